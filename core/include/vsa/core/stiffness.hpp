@@ -1,0 +1,89 @@
+#pragma once
+// Stiffness K of the variable stiffness mechanism and its elastic torque T_vs = ∫₀^θ K(θ', t) dθ'
+// (Eq. 1, last row; Eq. 2 for the mechanism). docs/model.md explains every interpretation.
+#include <vector>
+
+namespace vsa {
+
+enum class StiffnessMode { kConstant, kSine, kMechanism, kTable };
+
+// Which angle drives an angle-dependent stiffness (mechanism or table in θ).
+enum class StiffnessDrive {
+  kLoadAngle,   // K(θ): the paper's experiment (Section 4.4)
+  kChainAngle,  // K(θ_1): the ball-screw / cam angle of the stiffness-motor chain
+};
+
+// Geometry of the cantilever-beam / eccentric-cam mechanism of Eq. 2 (SI units).
+// Defaults give K from 0 to ≈200 N·m/rad over the cam's stroke (docs/model.md).
+struct MechanismGeometry {
+  double E = 2.0e11;     // Pa, Young's modulus of the (steel) beam
+  double width = 0.02;   // m, beam width b   → I = b·t³/12
+  double thick = 0.005;  // m, beam thickness t
+  double l = 0.031;      // m, free length of the beam
+  double e = 0.01;       // m, eccentric distance of the cam
+  double r_t = 0.005;    // m, roller radius
+  double r = 0.02;       // m, roller centre to cam axis
+  double h = 0.01;       // m, maximum travel of the push rod
+  double theta0 = 3.14159265358979323846;  // rad, cam angle at the maximum extending stroke
+
+  double inertia_moment() const { return width * thick * thick * thick / 12.0; }  // m⁴
+  // K per radian of cam angle on the rising flank: (12EI/l³)(e − r_t·e/r)·h/θ0².
+  double slope() const;  // N·m/rad²
+  double peak_stiffness() const { return slope() * theta0 / 2.0; }  // N·m/rad
+};
+
+// Piecewise-linear K over time or over an angle, held constant beyond its ends.
+struct StiffnessTable {
+  bool over_time = true;     // true: K(t); false: K(angle)
+  std::vector<double> x;     // s or rad, strictly increasing
+  std::vector<double> K;     // N·m/rad, ≥ 0
+  std::vector<double> area;  // ∫_{x0}^{x_i} K, filled by StiffnessProfile::table
+};
+
+class StiffnessProfile {
+ public:
+  static StiffnessProfile constant(double K0_Nm_per_rad);
+  // K0 + A·sin(2π·f·t + phase)
+  static StiffnessProfile sine(double K0, double amplitude, double frequency_hz, double phase_rad);
+  static StiffnessProfile mechanism(const MechanismGeometry& geometry, StiffnessDrive drive);
+  static StiffnessProfile table(StiffnessTable table, StiffnessDrive drive);
+
+  StiffnessMode mode() const { return mode_; }
+  StiffnessDrive drive() const { return drive_; }
+  // True when K varies with an angle of the plant (then T_vs is the integral of K over θ or uses θ_1).
+  bool angle_dependent() const;
+  bool time_dependent() const;
+  bool needs_chain() const { return angle_dependent() && drive_ == StiffnessDrive::kChainAngle; }
+
+  // K in N·m/rad at time t (s); theta is the load angle θ, theta1 the chain angle θ_1 (rad).
+  double stiffness(double t, double theta, double theta1) const;
+  // T_vs = ∫₀^θ K dθ' in N·m, with K evaluated at the same t and θ_1.
+  double elastic_torque(double t, double theta, double theta1) const;
+
+  // Parameters, for display and for scenarios.
+  double K0() const { return K0_; }
+  double amplitude() const { return amplitude_; }
+  double frequency_hz() const { return frequency_hz_; }
+  double phase_rad() const { return phase_rad_; }
+  const MechanismGeometry& geometry() const { return geometry_; }
+  const StiffnessTable& table_data() const { return table_; }
+
+ private:
+  double mechanism_k(double angle) const;
+  double mechanism_integral(double angle) const;  // ∫₀^angle K
+  double table_k(double x) const;
+  double table_integral(double x) const;  // ∫_{x0}^{x} K (constant extension)
+
+  StiffnessMode mode_ = StiffnessMode::kConstant;
+  StiffnessDrive drive_ = StiffnessDrive::kLoadAngle;
+  double K0_ = 100.0;
+  double amplitude_ = 0.0;
+  double frequency_hz_ = 0.0;
+  double phase_rad_ = 0.0;
+  double omega_ = 0.0;  // 2π·f, cached
+  MechanismGeometry geometry_{};
+  double slope_ = 0.0;  // cached geometry_.slope()
+  StiffnessTable table_{};
+};
+
+}  // namespace vsa
