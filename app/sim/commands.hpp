@@ -1,0 +1,10 @@
+#pragma once
+// Each vsa-sim subcommand lives in its own file and registers itself on the CLI11 app.
+#include <CLI/CLI.hpp>
+
+namespace vsa::cli {
+
+void register_run(CLI::App& app);    // vsa-sim run FILE.json …
+void register_bench(CLI::App& app);  // vsa-sim bench
+
+}  // namespace vsa::cli
