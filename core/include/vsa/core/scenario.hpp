@@ -9,6 +9,7 @@
 
 #include "vsa/core/controller.hpp"
 #include "vsa/core/params.hpp"
+#include "vsa/core/plant.hpp"
 #include "vsa/core/reference.hpp"
 #include "vsa/core/signal.hpp"
 #include "vsa/core/state.hpp"
@@ -98,5 +99,10 @@ nlohmann::json to_json(const Scenario& s);
 
 // Throws ScenarioError naming the key of the first impossible value.
 void validate(const Scenario& s, const std::string& origin);
+
+// The plant model of a (valid) scenario.
+PlantModel plant_model(const Scenario& s);
+// The nominal model the controller of a scenario uses: the scenario's own plant parameters.
+ControllerModel controller_model(const Scenario& s);
 
 }  // namespace vsa

@@ -1,0 +1,83 @@
+// vsa-sim bench: throughput of the paper setting and of the fast setting, with the fast setting's
+// error against the paper setting.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/core/simulation.hpp"
+
+namespace vsa::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::string study = (resource_dir() / "studies" / "fig2_friction_constant_k.json").string();
+  std::size_t variant = 0;
+  int repeat = 3;
+  std::vector<std::string> fast = {"sim.integrator=dopri5", "sim.rtol=1e-8", "sim.atol=1e-10",
+                                   "sim.max_dt=2e-4"};
+};
+
+struct Timing {
+  std::vector<Sample> samples;
+  std::size_t steps = 0;
+  double best_s = 1e300;
+};
+
+Timing time_runs(const Scenario& s, int repeat) {
+  Timing t;
+  for (int i = 0; i < repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    Simulation sim(s);
+    std::vector<Sample> out;
+    out.push_back(sim.current());
+    while (!sim.finished()) out.push_back(sim.advance());
+    t.best_s = std::min(t.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    t.steps = sim.steps();
+    t.samples = std::move(out);
+  }
+  return t;
+}
+
+void report(const char* label, const Scenario& s, const Timing& t) {
+  std::printf("%-14s %-7s dt=%-8.2g steps=%-9zu wall=%9.3f ms  %12.0f steps/s  %8.1f ns/step  %8.1fx real time\n",
+              label, s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5", s.sim.dt, t.steps,
+              1e3 * t.best_s, static_cast<double>(t.steps) / t.best_s,
+              1e9 * t.best_s / static_cast<double>(t.steps), s.sim.duration / t.best_s);
+}
+
+void bench_command(const BenchOptions& o) {
+  const Study study = load_study(o.study);
+  if (o.variant >= study.variants.size()) throw std::runtime_error("--variant out of range");
+  const Scenario paper = study.variants[o.variant].scenario;
+  std::printf("study %s, variant \"%s\", %.3g s simulated, best of %d\n", study.name.c_str(),
+              study.variants[o.variant].label.c_str(), paper.sim.duration, o.repeat);
+  const Timing ref = time_runs(paper, o.repeat);
+  report("paper", paper, ref);
+  const Scenario fast = parse_scenario(to_json(paper), "fast setting", o.fast);
+  const Timing quick = time_runs(fast, o.repeat);
+  report("fast", fast, quick);
+  double err = 0.0;
+  const std::size_t n = std::min(ref.samples.size(), quick.samples.size());
+  for (std::size_t i = 0; i < n; ++i) err = std::max(err, std::abs(ref.samples[i].theta - quick.samples[i].theta));
+  std::printf("fast setting: max |dtheta| against the paper setting = %.3g rad over %zu samples\n", err, n);
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "throughput of the paper setting and the fast setting");
+  cmd->add_option("--study", opts->study, "study or scenario JSON")->check(CLI::ExistingFile);
+  cmd->add_option("--variant", opts->variant, "index of the study variant to time");
+  cmd->add_option("--repeat", opts->repeat, "runs per setting (the best is reported)");
+  cmd->add_option("--fast", opts->fast, "overrides that make the fast setting");
+  cmd->callback([opts] { bench_command(*opts); });
+}
+
+}  // namespace vsa::cli

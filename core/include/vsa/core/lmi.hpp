@@ -1,0 +1,28 @@
+#pragma once
+// The LMI condition of Eq. 18 for the disturbance observer gain (Eq. 10): X + Xᵀ − Xᵀ J̇ X ≥ Ω.
+#include <Eigen/Dense>
+
+namespace vsa {
+
+// Feasible interval of a scalar X for ‖J̇‖ ≤ ξ: 2X − ξX² ≥ Ω, i.e.
+// X ∈ [(1 − √(1 − ξΩ))/ξ, (1 + √(1 − ξΩ))/ξ]; for ξ = 0 the upper end is +∞.
+struct LmiRange {
+  bool feasible = false;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+LmiRange lmi_feasible_range(double xi, double Omega);
+bool lmi_feasible(double X, double xi, double Omega);
+
+// Smallest eigenvalue of X + Xᵀ − ξ·XᵀX − Ω: the worst case of Eq. 18 over every symmetric J̇ with
+// ‖J̇‖ ≤ ξ (Xᵀ J̇ X ≤ ξ XᵀX). Feasible when ≥ 0. X and Ω are n×n, Ω symmetric positive definite.
+double lmi_margin(const Eigen::MatrixXd& X, double xi, const Eigen::MatrixXd& Omega);
+
+// Decay rate (1/s) of the observer error: ΔṪd = −X⁻¹J⁻¹ΔTd (Eq. 16) gives 1/(X·J).
+inline double observer_rate(double X, double J) { return 1.0 / (X * J); }
+// Rate of ΔTd guaranteed by Eq. 19 alone: V = X²J·ΔTd², V̇ ≤ −Ω·ΔTd² ⇒ |ΔTd| decays ≥ Ω/(2X²J).
+inline double observer_guaranteed_rate(double X, double J, double Omega) {
+  return Omega / (2.0 * X * X * J);
+}
+
+}  // namespace vsa

@@ -1,0 +1,264 @@
+#include "vsa/core/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "vsa/core/dopri5.hpp"
+#include "vsa/core/plant.hpp"
+#include "vsa/core/rk4.hpp"
+
+namespace vsa {
+
+namespace {
+
+// Beyond these the run is not physics any more (a runaway), even if still finite.
+constexpr double kMaxAngle = 1e4;     // rad
+constexpr double kMaxVelocity = 1e7;  // rad/s
+
+std::size_t ratio(double a, double b) { return static_cast<std::size_t>(std::llround(a / b)); }
+
+std::string describe_state(double t, const StateVector& x) {
+  static constexpr const char* kNames[kStateSize] = {"theta", "omega", "theta_pm", "omega_pm", "z",
+                                                     "theta_sm", "omega_sm", "theta_1", "omega_1"};
+  std::ostringstream msg;
+  msg << "simulation diverged at t = " << t << " s:";
+  for (std::size_t i = 0; i < kStateSize; ++i) msg << ' ' << kNames[i] << '=' << x[i];
+  return msg.str();
+}
+
+bool in_range(const StateVector& x) {
+  bool ok = true;
+  for (std::size_t i : {kTheta, kThetaPm, kThetaSm, kTheta1}) ok &= std::abs(x[i]) < kMaxAngle;
+  for (std::size_t i : {kOmega, kOmegaPm, kOmegaSm, kOmega1, kZ}) ok &= std::abs(x[i]) < kMaxVelocity;
+  return ok;  // NaN compares false and fails too
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  Scenario sc;
+  PlantModel model;
+  std::unique_ptr<Controller> controller;
+  StateVector x{};
+  double t = 0.0;
+  std::size_t steps = 0;       // integration steps taken
+  std::size_t outputs = 0;     // output samples produced after t = 0
+  std::size_t max_outputs = 0;
+  // Fixed-step bookkeeping (RK4).
+  std::size_t steps_per_output = 1;
+  std::size_t steps_per_control = 1;
+  // Control.
+  Command command{};
+  ReferenceSample reference{};
+  double control_period = 0.0;  // s
+  std::size_t controls = 0;     // control updates so far
+  std::mt19937 rng;
+  // DOPRI5.
+  double h_try = 0.0;
+  StateVector f_start{};
+  bool f_start_valid = false;
+
+  explicit Impl(const Scenario& s) : sc(s) {
+    validate(sc, sc.name);
+    configure();
+    reset();
+  }
+
+  void configure() {
+    model = plant_model(sc);
+    const double h = sc.sim.dt;
+    steps_per_output = ratio(sc.sim.output_dt, h);
+    control_period = sc.loop.sample_period > 0.0 ? sc.loop.sample_period : h;
+    steps_per_control = ratio(control_period, h);
+    max_outputs = static_cast<std::size_t>(std::floor(sc.sim.duration / sc.sim.output_dt + 1e-9));
+  }
+
+  void reset() {
+    x = sc.initial;
+    t = 0.0;
+    steps = outputs = controls = 0;
+    rng.seed(sc.loop.seed);
+    command = Command{};
+    reference = sc.reference.sample(0.0);
+    controller = sc.closed_loop() ? make_controller(sc.controller, controller_model(sc)) : nullptr;
+    h_try = sc.sim.dt;
+    f_start_valid = false;
+    if (controller) control();
+  }
+
+  PlantInput input_at(double time) const {
+    PlantInput u;
+    u.T_pm = controller ? command.T_pm : sc.input.value(time);
+    u.T_sm = sc.stiffness_input.value(time) + command.T_sm;
+    u.T_dd = sc.disturbance.value(time);
+    return u;
+  }
+
+  StateVector derivative(double time, const StateVector& state) const {
+    return plant_derivative(time, state, input_at(time), model);
+  }
+
+  Measurement measure() {
+    Measurement y{t, x[kTheta], x[kOmega], x[kThetaPm], x[kOmegaPm], x[kTheta1]};
+    const LoopSettings& l = sc.loop;
+    if (l.noise_rad > 0.0 || l.noise_rad_s > 0.0) {
+      std::normal_distribution<double> unit(0.0, 1.0);
+      y.theta += l.noise_rad * unit(rng);
+      y.theta_pm += l.noise_rad * unit(rng);
+      y.omega += l.noise_rad_s * unit(rng);
+      y.omega_pm += l.noise_rad_s * unit(rng);
+    }
+    if (l.encoder_bits > 0) {
+      const double q = 2.0 * 3.14159265358979323846 / std::ldexp(1.0, l.encoder_bits);
+      y.theta = q * std::round(y.theta / q);
+      y.theta_pm = q * std::round(y.theta_pm / q);
+    }
+    return y;
+  }
+
+  // Samples the sensors, runs the controller and holds its command until the next instant.
+  void control() {
+    reference = sc.reference.sample(t);
+    command = controller->update(measure(), reference, control_period);
+    ++controls;
+    f_start_valid = false;  // the input jumped
+  }
+
+  void check(const StateVector& state, double time) const {
+    if (!in_range(state)) throw DivergenceError(describe_state(time, state));
+  }
+
+  void step_rk4() {
+    if (controller && steps % steps_per_control == 0 && steps > 0) control();
+    const double h = sc.sim.dt;
+    const StateVector next =
+        rk4_step([this](double time, const StateVector& s) { return derivative(time, s); }, t, x, h);
+    check(next, t + h);
+    x = next;
+    ++steps;
+    t = static_cast<double>(steps) * h;
+  }
+
+  // Error-controlled steps up to `t_end`, landing exactly on control instants.
+  void integrate_dopri5(double t_end) {
+    const double eps = 1e-12 * std::max(1.0, t_end);
+    while (t < t_end - eps) {
+      double limit = t_end;
+      if (controller) {
+        const double next_control = static_cast<double>(controls) * control_period;
+        if (next_control <= t + eps) {
+          control();
+          continue;
+        }
+        limit = std::min(limit, next_control);
+      }
+      if (!f_start_valid) {
+        f_start = derivative(t, x);
+        f_start_valid = true;
+      }
+      const double h = std::min({h_try, limit - t, sc.sim.max_dt});
+      auto f = [this](double time, const StateVector& s) { return derivative(time, s); };
+      const Dopri5Result r = dopri5_step(f, t, x, f_start, h, sc.sim.rtol, sc.sim.atol);
+      if (!std::isfinite(r.error) || r.error > 1.0) {
+        h_try = h * (std::isfinite(r.error) ? dopri5_factor(r.error) : 0.2);
+        if (h_try < 1e-14) throw DivergenceError(describe_state(t, x) + " (step size underflow)");
+        continue;
+      }
+      check(r.x, t + h);
+      x = r.x;
+      t = (limit - (t + h) <= eps) ? limit : t + h;
+      f_start = r.f_end;
+      ++steps;
+      const double grown = h * dopri5_factor(r.error);
+      h_try = h < h_try ? std::max(h_try, grown) : grown;  // a step cut short says little
+    }
+    t = t_end;
+  }
+
+  Sample sample() const {
+    const PlantInput u = input_at(t);
+    const PlantTorques q = plant_torques(t, x, u, model);
+    Sample s;
+    s.t = t;
+    s.theta = x[kTheta];
+    s.omega = x[kOmega];
+    s.theta_pm = x[kThetaPm];
+    s.omega_pm = x[kOmegaPm];
+    s.theta1 = x[kTheta1];
+    s.K = q.K;
+    s.T_pm = u.T_pm;
+    s.T_a = q.T_a;
+    s.T_vs = q.T_vs;
+    s.T_f = q.T_f;
+    s.T_g = q.T_g;
+    s.T_d = q.T_d;
+    if (controller) {
+      s.theta_d = reference.theta_d;
+      s.e1 = command.terms.e1;
+      s.s1 = command.terms.s1;
+      s.T_d_hat = command.terms.T_d_hat;
+      s.T_a_star = command.terms.T_a_star;
+    }
+    return s;
+  }
+
+  Sample advance() {
+    if (outputs >= max_outputs) return sample();
+    ++outputs;
+    if (sc.sim.integrator == IntegratorType::kRk4) {
+      const std::size_t target = outputs * steps_per_output;
+      while (steps < target) step_rk4();
+    } else {
+      integrate_dopri5(static_cast<double>(outputs) * sc.sim.output_dt);
+    }
+    return sample();
+  }
+};
+
+Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+const Scenario& Simulation::scenario() const { return impl_->sc; }
+double Simulation::time() const { return impl_->t; }
+bool Simulation::finished() const { return impl_->outputs >= impl_->max_outputs; }
+std::size_t Simulation::steps() const { return impl_->steps; }
+Sample Simulation::advance() { return impl_->advance(); }
+Sample Simulation::current() const { return impl_->sample(); }
+void Simulation::reset() { impl_->reset(); }
+
+void Simulation::update_scenario(const Scenario& s) {
+  Scenario next = s;
+  next.sim = impl_->sc.sim;  // integrator, step and duration are fixed for a run
+  next.initial = impl_->sc.initial;
+  validate(next, next.name);
+  Impl& m = *impl_;
+  const ControllerType old_type = m.sc.controller.type;
+  m.sc = std::move(next);
+  m.configure();
+  if (!m.sc.closed_loop()) {
+    m.controller.reset();
+    m.command = Command{};
+  } else if (!m.controller || old_type != m.sc.controller.type) {
+    m.controller = make_controller(m.sc.controller, controller_model(m.sc));
+  } else {
+    m.controller->set_gains(m.sc.controller);
+    m.controller->set_model(controller_model(m.sc));
+  }
+  m.f_start_valid = false;
+}
+
+std::vector<Sample> run(const Scenario& scenario) {
+  Simulation sim(scenario);
+  std::vector<Sample> out;
+  out.reserve(static_cast<std::size_t>(scenario.sim.duration / scenario.sim.output_dt) + 2);
+  out.push_back(sim.current());
+  while (!sim.finished()) out.push_back(sim.advance());
+  return out;
+}
+
+}  // namespace vsa

@@ -1,0 +1,104 @@
+// Studies: a base scenario, labelled variants ("set" overrides) and the plots that show them.
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "json_reader.hpp"
+#include "vsa/core/scenario.hpp"
+
+namespace vsa {
+
+using nlohmann::json;
+
+namespace {
+
+json read_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ScenarioError(file.string() + ": cannot open the file");
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw ScenarioError(file.string() + ": not valid JSON");
+  return j;
+}
+
+// A variant's "set": {"friction.enabled": false, …} as key=value overrides.
+std::vector<std::string> set_overrides(const json& set, const std::string& origin,
+                                       const std::string& key) {
+  if (!set.is_object()) {
+    throw ScenarioError(detail::scenario_message(origin, key, "expected an object of overrides"));
+  }
+  std::vector<std::string> out;
+  for (const auto& [k, v] : set.items()) out.push_back(k + "=" + v.dump());
+  return out;
+}
+
+}  // namespace
+
+Study parse_study(const json& j, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
+  Study study;
+  if (!j.is_object() || !j.contains("base")) {
+    Scenario s = parse_scenario(j, origin, overrides);
+    study.name = study.title = s.name;
+    study.variants.push_back({s.name, std::move(s)});
+    return study;
+  }
+  detail::JsonReader r(j, "", origin);
+  {
+    detail::JsonReader meta = r.object("study");
+    study.name = meta.string("name", origin);
+    study.title = meta.string("title", study.name);
+    study.description = meta.string("description", "");
+    (void)meta.string("figure", "");
+    meta.finish();
+  }
+  const json& base = r.raw("base");
+  if (!r.has("variants")) {
+    study.variants.push_back({study.name, parse_scenario(base, origin, overrides)});
+  } else {
+    const json& variants = r.raw("variants");
+    if (!variants.is_array() || variants.empty()) r.fail("variants", "expected a non-empty array");
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const std::string key = "variants[" + std::to_string(i) + "]";
+      detail::JsonReader v(variants[i], key, origin);
+      const std::string label = v.string("label", "variant " + std::to_string(i + 1));
+      std::vector<std::string> sets;
+      if (v.has("set")) sets = set_overrides(v.raw("set"), origin, key + ".set");
+      v.finish();
+      sets.insert(sets.end(), overrides.begin(), overrides.end());  // the caller's --set wins
+      Scenario s = parse_scenario(base, origin + " (" + label + ")", sets);
+      s.name = label;
+      study.variants.push_back({label, std::move(s)});
+    }
+  }
+  if (r.has("plots")) {
+    const json& plots = r.raw("plots");
+    if (!plots.is_array()) r.fail("plots", "expected an array");
+    for (std::size_t i = 0; i < plots.size(); ++i) {
+      detail::JsonReader p(plots[i], "plots[" + std::to_string(i) + "]", origin);
+      PlotSpec spec;
+      spec.title = p.string("title", "");
+      spec.x = p.string("x", "t");
+      const json& y = p.raw("y");
+      if (!y.is_array()) p.fail("y", "expected an array of column names");
+      for (const json& name : y) {
+        if (!name.is_string()) p.fail("y", "column names must be strings");
+        spec.y.push_back(name.get<std::string>());
+      }
+      p.finish();
+      study.plots.push_back(std::move(spec));
+    }
+  }
+  r.finish();
+  return study;
+}
+
+Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return parse_study(read_file(file), file.string(), overrides);
+}
+
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& overrides) {
+  return parse_scenario(read_file(file), file.string(), overrides);
+}
+
+}  // namespace vsa
