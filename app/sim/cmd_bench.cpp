@@ -37,7 +37,8 @@ Timing time_runs(const Scenario& s, int repeat) {
     std::vector<Sample> out;
     out.push_back(sim.current());
     while (!sim.finished()) out.push_back(sim.advance());
-    t.best_s = std::min(t.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    t.best_s = std::min(
+        t.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     t.steps = sim.steps();
     t.samples = std::move(out);
   }
@@ -45,10 +46,12 @@ Timing time_runs(const Scenario& s, int repeat) {
 }
 
 void report(const char* label, const Scenario& s, const Timing& t) {
-  std::printf("%-14s %-7s dt=%-8.2g steps=%-9zu wall=%9.3f ms  %12.0f steps/s  %8.1f ns/step  %8.1fx real time\n",
-              label, s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5", s.sim.dt, t.steps,
-              1e3 * t.best_s, static_cast<double>(t.steps) / t.best_s,
-              1e9 * t.best_s / static_cast<double>(t.steps), s.sim.duration / t.best_s);
+  std::printf(
+      "%-14s %-7s dt=%-8.2g steps=%-9zu wall=%9.3f ms  %12.0f steps/s  %8.1f ns/step  %8.1fx real "
+      "time\n",
+      label, s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5", s.sim.dt, t.steps,
+      1e3 * t.best_s, static_cast<double>(t.steps) / t.best_s,
+      1e9 * t.best_s / static_cast<double>(t.steps), s.sim.duration / t.best_s);
 }
 
 void bench_command(const BenchOptions& o) {
@@ -64,15 +67,18 @@ void bench_command(const BenchOptions& o) {
   report("fast", fast, quick);
   double err = 0.0;
   const std::size_t n = std::min(ref.samples.size(), quick.samples.size());
-  for (std::size_t i = 0; i < n; ++i) err = std::max(err, std::abs(ref.samples[i].theta - quick.samples[i].theta));
-  std::printf("fast setting: max |dtheta| against the paper setting = %.3g rad over %zu samples\n", err, n);
+  for (std::size_t i = 0; i < n; ++i)
+    err = std::max(err, std::abs(ref.samples[i].theta - quick.samples[i].theta));
+  std::printf("fast setting: max |dtheta| against the paper setting = %.3g rad over %zu samples\n",
+              err, n);
 }
 
 }  // namespace
 
 void register_bench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "throughput of the paper setting and the fast setting");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "throughput of the paper setting and the fast setting");
   cmd->add_option("--study", opts->study, "study or scenario JSON")->check(CLI::ExistingFile);
   cmd->add_option("--variant", opts->variant, "index of the study variant to time");
   cmd->add_option("--repeat", opts->repeat, "runs per setting (the best is reported)");

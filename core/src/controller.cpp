@@ -17,8 +17,12 @@ void require(bool ok, const char* gain, double value, const char* rule) {
   msg << "controller." << gain << " = " << value << ": " << rule;
   throw std::invalid_argument(msg.str());
 }
-void positive(const char* name, double v) { require(std::isfinite(v) && v > 0.0, name, v, "must be a finite number > 0"); }
-void non_negative(const char* name, double v) { require(std::isfinite(v) && v >= 0.0, name, v, "must be a finite number >= 0"); }
+void positive(const char* name, double v) {
+  require(std::isfinite(v) && v > 0.0, name, v, "must be a finite number > 0");
+}
+void non_negative(const char* name, double v) {
+  require(std::isfinite(v) && v >= 0.0, name, v, "must be a finite number >= 0");
+}
 }  // namespace
 
 void validate_gains(const ControllerGains& g) {

@@ -14,8 +14,8 @@ std::string scenario_message(const std::string& origin, const std::string& key,
 JsonReader::JsonReader(const nlohmann::json& j, std::string path, const std::string& origin)
     : j_(j), path_(std::move(path)), origin_(origin) {
   if (!j_.is_object()) {
-    throw ScenarioError(scenario_message(origin_, path_, "expected an object, got " +
-                                                             std::string(j_.type_name())));
+    throw ScenarioError(
+        scenario_message(origin_, path_, "expected an object, got " + std::string(j_.type_name())));
   }
 }
 

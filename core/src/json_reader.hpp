@@ -22,7 +22,7 @@ class JsonReader {
   std::string string(const char* key, const std::string& current);
   template <class E>
   E choice(const char* key, E current, std::initializer_list<std::pair<const char*, E>> options);
-  JsonReader object(const char* key);         // an absent key reads as an empty object
+  JsonReader object(const char* key);          // an absent key reads as an empty object
   const nlohmann::json& raw(const char* key);  // marks the key used
   // Throws for the first key that nothing read.
   void finish() const;

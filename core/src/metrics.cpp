@@ -40,7 +40,8 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, d
       ++n;
     }
   }
-  m.stationary_error_pct = 100.0 * std::abs(sum / static_cast<double>(n) - target) / std::abs(delta);
+  m.stationary_error_pct =
+      100.0 * std::abs(sum / static_cast<double>(n) - target) / std::abs(delta);
   return m;
 }
 

@@ -46,14 +46,12 @@ double transient_skip_s(const Scenario& scenario) {
 namespace {
 
 nlohmann::json peak_of(std::span<const Sample> samples, double Sample::*field) {
-  const auto it = std::max_element(samples.begin(), samples.end(),
-                                   [field](const Sample& a, const Sample& b) {
-                                     return a.*field < b.*field;
-                                   });
-  const auto lo = std::min_element(samples.begin(), samples.end(),
-                                   [field](const Sample& a, const Sample& b) {
-                                     return a.*field < b.*field;
-                                   });
+  const auto it =
+      std::max_element(samples.begin(), samples.end(),
+                       [field](const Sample& a, const Sample& b) { return a.*field < b.*field; });
+  const auto lo =
+      std::min_element(samples.begin(), samples.end(),
+                       [field](const Sample& a, const Sample& b) { return a.*field < b.*field; });
   return {{"max", (*it).*field}, {"t_max", it->t}, {"min", (*lo).*field}, {"t_min", lo->t}};
 }
 

@@ -6,8 +6,8 @@
 
 namespace vsa {
 
-using nlohmann::json;
 using detail::JsonReader;
+using nlohmann::json;
 
 namespace {
 
@@ -72,8 +72,8 @@ StiffnessProfile read_stiffness(JsonReader r, const StiffnessProfile& current) {
   StiffnessTable table = current.table_data();
   if (r.has("table")) {
     JsonReader tr = r.object("table");
-    const std::string over = tr.choice<std::string>(
-        "over", table.over_time ? "time" : "angle", {{"time", "time"}, {"angle", "angle"}});
+    const std::string over = tr.choice<std::string>("over", table.over_time ? "time" : "angle",
+                                                    {{"time", "time"}, {"angle", "angle"}});
     table.over_time = over == "time";
     table.x.clear();
     table.K.clear();
@@ -116,8 +116,15 @@ json stiffness_json(const StiffnessProfile& p) {
             {"phase_rad", p.phase_rad()},
             {"drive", p.drive() == StiffnessDrive::kLoadAngle ? "load" : "chain"},
             {"geometry",
-             {{"E", g.E}, {"width", g.width}, {"thickness", g.thick}, {"l", g.l}, {"e", g.e},
-              {"r_t", g.r_t}, {"r", g.r}, {"h", g.h}, {"theta0", g.theta0}}}};
+             {{"E", g.E},
+              {"width", g.width},
+              {"thickness", g.thick},
+              {"l", g.l},
+              {"e", g.e},
+              {"r_t", g.r_t},
+              {"r", g.r},
+              {"h", g.h},
+              {"theta0", g.theta0}}}};
   const StiffnessTable& t = p.table_data();
   if (!t.x.empty()) {
     json points = json::array();
@@ -187,9 +194,9 @@ Reference read_reference(JsonReader r, Reference ref) {
 
 // The names of the state entries under "initial".
 constexpr std::pair<const char*, StateIndex> kInitialKeys[] = {
-    {"theta", kTheta},       {"omega", kOmega},       {"theta_pm", kThetaPm},
-    {"omega_pm", kOmegaPm},  {"z", kZ},               {"theta_sm", kThetaSm},
-    {"omega_sm", kOmegaSm},  {"theta_1", kTheta1},    {"omega_1", kOmega1}};
+    {"theta", kTheta},   {"omega", kOmega},      {"theta_pm", kThetaPm}, {"omega_pm", kOmegaPm},
+    {"z", kZ},           {"theta_sm", kThetaSm}, {"omega_sm", kOmegaSm}, {"theta_1", kTheta1},
+    {"omega_1", kOmega1}};
 
 }  // namespace
 
@@ -199,8 +206,8 @@ Scenario parse_scenario(const json& input, const std::string& origin,
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw ScenarioError(detail::scenario_message(origin, "", "override '" + o +
-                                                                   "' is not of the form key=value"));
+      throw ScenarioError(detail::scenario_message(
+          origin, "", "override '" + o + "' is not of the form key=value"));
     }
     std::string pointer(1, '/');
     for (char c : o.substr(0, eq)) pointer.push_back(c == '.' ? '/' : c);
@@ -220,13 +227,20 @@ Scenario parse_scenario(const json& input, const std::string& origin,
   {
     JsonReader p = r.object("plant");
     PlantParams& q = s.plant;
-    for (auto [key, field] : {std::pair{"J", &PlantParams::J}, {"C", &PlantParams::C},
-                              {"m", &PlantParams::m}, {"g", &PlantParams::g},
-                              {"L1", &PlantParams::L1}, {"J_pm", &PlantParams::J_pm},
-                              {"C_pm", &PlantParams::C_pm}, {"K_a", &PlantParams::K_a},
-                              {"C_a", &PlantParams::C_a}, {"J_sm", &PlantParams::J_sm},
-                              {"C_sm", &PlantParams::C_sm}, {"K_a1", &PlantParams::K_a1},
-                              {"C_a1", &PlantParams::C_a1}, {"J_1", &PlantParams::J_1},
+    for (auto [key, field] : {std::pair{"J", &PlantParams::J},
+                              {"C", &PlantParams::C},
+                              {"m", &PlantParams::m},
+                              {"g", &PlantParams::g},
+                              {"L1", &PlantParams::L1},
+                              {"J_pm", &PlantParams::J_pm},
+                              {"C_pm", &PlantParams::C_pm},
+                              {"K_a", &PlantParams::K_a},
+                              {"C_a", &PlantParams::C_a},
+                              {"J_sm", &PlantParams::J_sm},
+                              {"C_sm", &PlantParams::C_sm},
+                              {"K_a1", &PlantParams::K_a1},
+                              {"C_a1", &PlantParams::C_a1},
+                              {"J_1", &PlantParams::J_1},
                               {"C_1", &PlantParams::C_1}}) {
       q.*field = p.number(key, q.*field);
     }
@@ -238,8 +252,10 @@ Scenario parse_scenario(const json& input, const std::string& origin,
     q.enabled = f.boolean("enabled", q.enabled);
     for (auto [key, field] : {std::pair{"delta0", &FrictionParams::delta0},
                               {"delta1", &FrictionParams::delta1},
-                              {"delta2", &FrictionParams::delta2}, {"T_c", &FrictionParams::T_c},
-                              {"T_s", &FrictionParams::T_s}, {"v_s", &FrictionParams::v_s}}) {
+                              {"delta2", &FrictionParams::delta2},
+                              {"T_c", &FrictionParams::T_c},
+                              {"T_s", &FrictionParams::T_s},
+                              {"v_s", &FrictionParams::v_s}}) {
       q.*field = f.number(key, q.*field);
     }
     f.finish();
@@ -276,7 +292,8 @@ Scenario parse_scenario(const json& input, const std::string& origin,
     JsonReader m = r.object("sim");
     SimSettings& q = s.sim;
     q.integrator = m.choice<IntegratorType>(
-        "integrator", q.integrator, {{"rk4", IntegratorType::kRk4}, {"dopri5", IntegratorType::kDopri5}});
+        "integrator", q.integrator,
+        {{"rk4", IntegratorType::kRk4}, {"dopri5", IntegratorType::kDopri5}});
     q.dt = m.number("dt", q.dt);
     q.duration = m.number("duration", q.duration);
     q.output_dt = m.number("output_dt", q.output_dt);
@@ -301,44 +318,60 @@ json to_json(const Scenario& s) {
   json initial = json::object();
   for (auto [key, index] : kInitialKeys) initial[key] = s.initial[index];
   static constexpr const char* kRefTypes[] = {"none", "constant", "step", "sine"};
-  return {
-      {"name", s.name},
-      {"plant",
-       {{"J", p.J}, {"C", p.C}, {"m", p.m}, {"g", p.g}, {"L1", p.L1}, {"J_pm", p.J_pm},
-        {"C_pm", p.C_pm}, {"K_a", p.K_a}, {"C_a", p.C_a}, {"J_sm", p.J_sm}, {"C_sm", p.C_sm},
-        {"K_a1", p.K_a1}, {"C_a1", p.C_a1}, {"J_1", p.J_1}, {"C_1", p.C_1}}},
-      {"friction",
-       {{"enabled", f.enabled}, {"delta0", f.delta0}, {"delta1", f.delta1}, {"delta2", f.delta2},
-        {"T_c", f.T_c}, {"T_s", f.T_s}, {"v_s", f.v_s}}},
-      {"gravity", {{"enabled", s.gravity}}},
-      {"stiffness", stiffness_json(s.stiffness)},
-      {"stiffness_chain", {{"enabled", s.chain.enabled}, {"T_r", s.chain.T_r}}},
-      {"input", signal_json(s.input, "_Nm")},
-      {"stiffness_input", signal_json(s.stiffness_input, "_Nm")},
-      {"disturbance", signal_json(s.disturbance, "_Nm")},
-      {"controller", controller_json(s)},
-      {"reference",
-       {{"type", kRefTypes[static_cast<int>(s.reference.type)]},
-        {"amplitude", s.reference.amplitude},
-        {"offset", s.reference.offset},
-        {"frequency_hz", s.reference.frequency_hz},
-        {"phase_rad", s.reference.phase_rad},
-        {"t0", s.reference.t0}}},
-      {"loop",
-       {{"sample_period", s.loop.sample_period},
-        {"encoder_bits", s.loop.encoder_bits},
-        {"noise_rad", s.loop.noise_rad},
-        {"noise_rad_s", s.loop.noise_rad_s},
-        {"seed", s.loop.seed}}},
-      {"sim",
-       {{"integrator", s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5"},
-        {"dt", s.sim.dt},
-        {"duration", s.sim.duration},
-        {"output_dt", s.sim.output_dt},
-        {"rtol", s.sim.rtol},
-        {"atol", s.sim.atol},
-        {"max_dt", s.sim.max_dt}}},
-      {"initial", initial}};
+  return {{"name", s.name},
+          {"plant",
+           {{"J", p.J},
+            {"C", p.C},
+            {"m", p.m},
+            {"g", p.g},
+            {"L1", p.L1},
+            {"J_pm", p.J_pm},
+            {"C_pm", p.C_pm},
+            {"K_a", p.K_a},
+            {"C_a", p.C_a},
+            {"J_sm", p.J_sm},
+            {"C_sm", p.C_sm},
+            {"K_a1", p.K_a1},
+            {"C_a1", p.C_a1},
+            {"J_1", p.J_1},
+            {"C_1", p.C_1}}},
+          {"friction",
+           {{"enabled", f.enabled},
+            {"delta0", f.delta0},
+            {"delta1", f.delta1},
+            {"delta2", f.delta2},
+            {"T_c", f.T_c},
+            {"T_s", f.T_s},
+            {"v_s", f.v_s}}},
+          {"gravity", {{"enabled", s.gravity}}},
+          {"stiffness", stiffness_json(s.stiffness)},
+          {"stiffness_chain", {{"enabled", s.chain.enabled}, {"T_r", s.chain.T_r}}},
+          {"input", signal_json(s.input, "_Nm")},
+          {"stiffness_input", signal_json(s.stiffness_input, "_Nm")},
+          {"disturbance", signal_json(s.disturbance, "_Nm")},
+          {"controller", controller_json(s)},
+          {"reference",
+           {{"type", kRefTypes[static_cast<int>(s.reference.type)]},
+            {"amplitude", s.reference.amplitude},
+            {"offset", s.reference.offset},
+            {"frequency_hz", s.reference.frequency_hz},
+            {"phase_rad", s.reference.phase_rad},
+            {"t0", s.reference.t0}}},
+          {"loop",
+           {{"sample_period", s.loop.sample_period},
+            {"encoder_bits", s.loop.encoder_bits},
+            {"noise_rad", s.loop.noise_rad},
+            {"noise_rad_s", s.loop.noise_rad_s},
+            {"seed", s.loop.seed}}},
+          {"sim",
+           {{"integrator", s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5"},
+            {"dt", s.sim.dt},
+            {"duration", s.sim.duration},
+            {"output_dt", s.sim.output_dt},
+            {"rtol", s.sim.rtol},
+            {"atol", s.sim.atol},
+            {"max_dt", s.sim.max_dt}}},
+          {"initial", initial}};
 }
 
 }  // namespace vsa

@@ -90,8 +90,8 @@ double required_torque(const Scenario& s) {
   const double dt = std::min(1e-3, s.sim.duration / 1000.0);
   for (double t = 0.0; t <= s.sim.duration; t += dt) {
     const ReferenceSample r = s.reference.sample(t);
-    const double T = m.J * r.ddtheta_d + m.C * r.dtheta_d + s.plant.m * s.plant.g * s.plant.L1 *
-                     (s.gravity ? std::sin(r.theta_d) : 0.0) +
+    const double T = m.J * r.ddtheta_d + m.C * r.dtheta_d +
+                     s.plant.m * s.plant.g * s.plant.L1 * (s.gravity ? std::sin(r.theta_d) : 0.0) +
                      m.stiffness.elastic_torque(t, r.theta_d, 0.0);
     peak = std::max(peak, std::abs(T) + (s.friction.enabled ? s.friction.T_c : 0.0));
   }
@@ -161,8 +161,8 @@ void validate(const Scenario& s, const std::string& origin) {
   const LoopSettings& l = s.loop;
   c.non_negative("loop.sample_period", l.sample_period);
   if (l.sample_period > 0.0) {
-    c.require(l.sample_period >= m.dt && (m.integrator != IntegratorType::kRk4 ||
-                                          multiple_of(l.sample_period, m.dt)),
+    c.require(l.sample_period >= m.dt &&
+                  (m.integrator != IntegratorType::kRk4 || multiple_of(l.sample_period, m.dt)),
               "loop.sample_period", l.sample_period,
               "must be >= sim.dt and, with rk4, a whole multiple of it");
   } else if (s.closed_loop() && m.integrator == IntegratorType::kDopri5) {

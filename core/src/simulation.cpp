@@ -18,11 +18,13 @@ namespace {
 constexpr double kMaxAngle = 1e4;     // rad
 constexpr double kMaxVelocity = 1e7;  // rad/s
 
-std::size_t ratio(double a, double b) { return static_cast<std::size_t>(std::llround(a / b)); }
+std::size_t ratio(double a, double b) {
+  return static_cast<std::size_t>(std::llround(a / b));
+}
 
 std::string describe_state(double t, const StateVector& x) {
-  static constexpr const char* kNames[kStateSize] = {"theta", "omega", "theta_pm", "omega_pm", "z",
-                                                     "theta_sm", "omega_sm", "theta_1", "omega_1"};
+  static constexpr const char* kNames[kStateSize] = {
+      "theta", "omega", "theta_pm", "omega_pm", "z", "theta_sm", "omega_sm", "theta_1", "omega_1"};
   std::ostringstream msg;
   msg << "simulation diverged at t = " << t << " s:";
   for (std::size_t i = 0; i < kStateSize; ++i) msg << ' ' << kNames[i] << '=' << x[i];
@@ -32,7 +34,8 @@ std::string describe_state(double t, const StateVector& x) {
 bool in_range(const StateVector& x) {
   bool ok = true;
   for (std::size_t i : {kTheta, kThetaPm, kThetaSm, kTheta1}) ok &= std::abs(x[i]) < kMaxAngle;
-  for (std::size_t i : {kOmega, kOmegaPm, kOmegaSm, kOmega1, kZ}) ok &= std::abs(x[i]) < kMaxVelocity;
+  for (std::size_t i : {kOmega, kOmegaPm, kOmegaSm, kOmega1, kZ})
+    ok &= std::abs(x[i]) < kMaxVelocity;
   return ok;  // NaN compares false and fails too
 }
 
@@ -44,8 +47,8 @@ struct Simulation::Impl {
   std::unique_ptr<Controller> controller;
   StateVector x{};
   double t = 0.0;
-  std::size_t steps = 0;       // integration steps taken
-  std::size_t outputs = 0;     // output samples produced after t = 0
+  std::size_t steps = 0;    // integration steps taken
+  std::size_t outputs = 0;  // output samples produced after t = 0
   std::size_t max_outputs = 0;
   // Fixed-step bookkeeping (RK4).
   std::size_t steps_per_output = 1;
@@ -56,6 +59,10 @@ struct Simulation::Impl {
   double control_period = 0.0;  // s
   std::size_t controls = 0;     // control updates so far
   std::mt19937 rng;
+  // Per-step evaluation of the time signals (RK4).
+  SignalStepper input_stepper, stiffness_input_stepper, disturbance_stepper;
+  SineAnchor anchor;             // sin/cos of θ at the current step, advanced by angle addition
+  std::size_t anchor_steps = 0;  // exact refresh every SignalStepper::kRefresh steps
   // DOPRI5.
   double h_try = 0.0;
   StateVector f_start{};
@@ -74,6 +81,9 @@ struct Simulation::Impl {
     control_period = sc.loop.sample_period > 0.0 ? sc.loop.sample_period : h;
     steps_per_control = ratio(control_period, h);
     max_outputs = static_cast<std::size_t>(std::floor(sc.sim.duration / sc.sim.output_dt + 1e-9));
+    input_stepper = SignalStepper(sc.input, h);
+    stiffness_input_stepper = SignalStepper(sc.stiffness_input, h);
+    disturbance_stepper = SignalStepper(sc.disturbance, h);
   }
 
   void reset() {
@@ -86,6 +96,7 @@ struct Simulation::Impl {
     controller = sc.closed_loop() ? make_controller(sc.controller, controller_model(sc)) : nullptr;
     h_try = sc.sim.dt;
     f_start_valid = false;
+    anchor_steps = 0;
     if (controller) control();
   }
 
@@ -134,8 +145,23 @@ struct Simulation::Impl {
   void step_rk4() {
     if (controller && steps % steps_per_control == 0 && steps > 0) control();
     const double h = sc.sim.dt;
-    const StateVector next =
-        rk4_step([this](double time, const StateVector& s) { return derivative(time, s); }, t, x, h);
+    // The inputs at the three stage times, and sin θ anchored at θ_n (see SineAnchor).
+    const StepValues sm = stiffness_input_stepper.step(steps), dd = disturbance_stepper.step(steps);
+    StepValues pm;
+    if (controller) {
+      pm = {command.T_pm, command.T_pm, command.T_pm};
+    } else {
+      pm = input_stepper.step(steps);
+    }
+    const PlantInput u[3] = {{pm.start, sm.start + command.T_sm, dd.start},
+                             {pm.mid, sm.mid + command.T_sm, dd.mid},
+                             {pm.end, sm.end + command.T_sm, dd.end}};
+    if (anchor_steps++ % SignalStepper::kRefresh == 0) anchor = SineAnchor::at(x[kTheta]);
+    auto f = [&](Rk4Stage stage, double time, const StateVector& s) {
+      return plant_derivative(time, s, u[static_cast<int>(stage)], model, nullptr, &anchor);
+    };
+    const StateVector next = rk4_step_staged(f, t, x, h);
+    anchor = anchor.moved_to(next[kTheta]);
     check(next, t + h);
     x = next;
     ++steps;
@@ -223,13 +249,27 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-const Scenario& Simulation::scenario() const { return impl_->sc; }
-double Simulation::time() const { return impl_->t; }
-bool Simulation::finished() const { return impl_->outputs >= impl_->max_outputs; }
-std::size_t Simulation::steps() const { return impl_->steps; }
-Sample Simulation::advance() { return impl_->advance(); }
-Sample Simulation::current() const { return impl_->sample(); }
-void Simulation::reset() { impl_->reset(); }
+const Scenario& Simulation::scenario() const {
+  return impl_->sc;
+}
+double Simulation::time() const {
+  return impl_->t;
+}
+bool Simulation::finished() const {
+  return impl_->outputs >= impl_->max_outputs;
+}
+std::size_t Simulation::steps() const {
+  return impl_->steps;
+}
+Sample Simulation::advance() {
+  return impl_->advance();
+}
+Sample Simulation::current() const {
+  return impl_->sample();
+}
+void Simulation::reset() {
+  impl_->reset();
+}
 
 void Simulation::update_scenario(const Scenario& s) {
   Scenario next = s;

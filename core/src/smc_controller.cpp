@@ -6,8 +6,7 @@
 
 namespace vsa::detail {
 
-SmcController::SmcController(const ControllerGains& g, const ControllerModel& m,
-                             bool with_observer)
+SmcController::SmcController(const ControllerGains& g, const ControllerModel& m, bool with_observer)
     : gains_(g), model_(m), with_observer_(with_observer), observer_(g.X, m.J) {}
 
 void SmcController::set_gains(const ControllerGains& g) {
@@ -25,9 +24,9 @@ Command SmcController::update(const Measurement& y, const ReferenceSample& r, do
   const double kp1 = gains_.kp1;
   Command c;
   ControlTerms& k = c.terms;
-  k.e1 = y.theta - r.theta_d;                 // Eq. 20
+  k.e1 = y.theta - r.theta_d;  // Eq. 20
   const double de1 = y.omega - r.dtheta_d;
-  k.s1 = de1 + kp1 * k.e1;                    // Eq. 21
+  k.s1 = de1 + kp1 * k.e1;                     // Eq. 21
   const double de2 = r.dtheta_d - kp1 * k.e1;  // Eq. 22: ė2 = θ̇d − kp1·e1
   const double dde2 = r.ddtheta_d - kp1 * de1;
   const double G2 = m.mgL * std::sin(y.theta);

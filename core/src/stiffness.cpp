@@ -62,7 +62,8 @@ StiffnessProfile StiffnessProfile::table(StiffnessTable table, StiffnessDrive dr
 }
 
 bool StiffnessProfile::angle_dependent() const {
-  return mode_ == StiffnessMode::kMechanism || (mode_ == StiffnessMode::kTable && !table_.over_time);
+  return mode_ == StiffnessMode::kMechanism ||
+         (mode_ == StiffnessMode::kTable && !table_.over_time);
 }
 
 bool StiffnessProfile::time_dependent() const {
@@ -115,7 +116,7 @@ double StiffnessProfile::table_integral(double x) const {
   return table_.area[i - 1] + 0.5 * (table_.K[i - 1] + table_k(x)) * (x - xs[i - 1]);
 }
 
-double StiffnessProfile::stiffness(double t, double theta, double theta1) const {
+double StiffnessProfile::stiffness_slow(double t, double theta, double theta1) const {
   const double q = drive_ == StiffnessDrive::kLoadAngle ? theta : theta1;
   switch (mode_) {
     case StiffnessMode::kConstant:
@@ -130,7 +131,7 @@ double StiffnessProfile::stiffness(double t, double theta, double theta1) const 
   return K0_;
 }
 
-double StiffnessProfile::elastic_torque(double t, double theta, double theta1) const {
+double StiffnessProfile::elastic_torque_slow(double t, double theta, double theta1) const {
   // For a K that does not depend on θ itself, the integral over θ is K·θ.
   if (angle_dependent() && drive_ == StiffnessDrive::kLoadAngle) {
     if (mode_ == StiffnessMode::kMechanism) return mechanism_integral(theta);

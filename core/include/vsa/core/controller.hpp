@@ -21,12 +21,12 @@ struct Measurement {
 
 // The controller's internal terms worth plotting (NaN-free; zero where a law has no such term).
 struct ControlTerms {
-  double e1 = 0.0;        // rad, θ − θd (Eq. 20)
-  double s1 = 0.0;        // rad/s, ė1 + kp1·e1 (Eq. 21)
-  double T_d_hat = 0.0;   // N·m, observer estimate T̂d (Eq. 9)
-  double T_a_star = 0.0;  // N·m, desired transmission torque (Eq. 24)
-  double theta_pmv = 0.0; // rad, virtual motor angle (Eq. 28)
-  double switching = 0.0; // N·m, η1·sgn(s1) (or its boundary-layer version)
+  double e1 = 0.0;         // rad, θ − θd (Eq. 20)
+  double s1 = 0.0;         // rad/s, ė1 + kp1·e1 (Eq. 21)
+  double T_d_hat = 0.0;    // N·m, observer estimate T̂d (Eq. 9)
+  double T_a_star = 0.0;   // N·m, desired transmission torque (Eq. 24)
+  double theta_pmv = 0.0;  // rad, virtual motor angle (Eq. 28)
+  double switching = 0.0;  // N·m, η1·sgn(s1) (or its boundary-layer version)
 };
 
 struct Command {
@@ -41,7 +41,7 @@ enum class SwitchingFunction { kSign, kSat, kTanh };
 
 // Nominal model the model-based laws use (Eq. 24, 29); a copy of the plant's parameters by default.
 struct ControllerModel {
-  double J = 6.636e-3, C = 5e-3;    // kg·m², N·m·s/rad
+  double J = 6.636e-3, C = 5e-3;      // kg·m², N·m·s/rad
   double mgL = 0.2212 * 9.81 * 0.15;  // N·m, m·g·L1 (0 when gravity compensation is off)
   double K_a = 1.3752e4, C_a = 0.3;   // N·m/rad, N·m·s/rad
   double J_pm = 5.2736e-5, C_pm = 4.5e-2;
@@ -58,8 +58,8 @@ struct ControllerGains {
   double Omega = 0.1;   // Ω of Eq. 18
   SwitchingFunction switching = SwitchingFunction::kSign;
   double boundary_layer = 0.01;  // rad/s, φ for sat(s1/φ) or tanh(s1/φ)
-  double Kp = 400.0;   // N·m/rad, PD proportional gain
-  double Kd = 4.0;     // N·m·s/rad, PD derivative gain
+  double Kp = 400.0;             // N·m/rad, PD proportional gain
+  double Kd = 4.0;               // N·m·s/rad, PD derivative gain
   double torque_limit_Nm = 0.0;  // |T_pm| limit, 0 = none
 };
 

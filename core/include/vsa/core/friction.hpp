@@ -7,12 +7,13 @@
 namespace vsa {
 
 struct LuGreRate {
-  double dz;        // rad/s, ż11
+  double dz;         // rad/s, ż11
   double torque_Nm;  // T_f1
 };
 
-// Stribeck level g(v) = T_c + (T_s − T_c)·exp(−(v/v_s)²). Beyond (v/v_s)² = cutoff_x2 the exponential
-// term is below half an ulp of T_c, so skipping it returns the very same double (docs/model.md).
+// Stribeck level g(v) = T_c + (T_s − T_c)·exp(−(v/v_s)²). Beyond (v/v_s)² = cutoff_x2 the
+// exponential term is below half an ulp of T_c, so skipping it returns the very same double
+// (docs/model.md).
 inline double lugre_stribeck(const FrictionParams& f, double v, double cutoff_x2) {
   const double x = v / f.v_s;
   const double x2 = x * x;

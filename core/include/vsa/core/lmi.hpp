@@ -19,7 +19,9 @@ bool lmi_feasible(double X, double xi, double Omega);
 double lmi_margin(const Eigen::MatrixXd& X, double xi, const Eigen::MatrixXd& Omega);
 
 // Decay rate (1/s) of the observer error: ΔṪd = −X⁻¹J⁻¹ΔTd (Eq. 16) gives 1/(X·J).
-inline double observer_rate(double X, double J) { return 1.0 / (X * J); }
+inline double observer_rate(double X, double J) {
+  return 1.0 / (X * J);
+}
 // Rate of ΔTd guaranteed by Eq. 19 alone: V = X²J·ΔTd², V̇ ≤ −Ω·ΔTd² ⇒ |ΔTd| decays ≥ Ω/(2X²J).
 inline double observer_guaranteed_rate(double X, double J, double Omega) {
   return Omega / (2.0 * X * X * J);

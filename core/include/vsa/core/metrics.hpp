@@ -20,11 +20,11 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, d
                          double initial, double target, double band_fraction = 0.02);
 
 struct TrackingMetrics {
-  double rms_e1 = 0.0;              // rad, after t_skip
-  double max_abs_e1 = 0.0;          // rad, after t_skip
-  double max_rel_e1_pct = 0.0;      // max |e1| / max |θd| · 100, after t_skip
-  double chattering_Nm_per_s = 0.0; // total variation of T_pm per second, after t_skip
-  double rms_observer_error = 0.0;  // N·m, RMS of T̂d − T_d after t_skip
+  double rms_e1 = 0.0;               // rad, after t_skip
+  double max_abs_e1 = 0.0;           // rad, after t_skip
+  double max_rel_e1_pct = 0.0;       // max |e1| / max |θd| · 100, after t_skip
+  double chattering_Nm_per_s = 0.0;  // total variation of T_pm per second, after t_skip
+  double rms_observer_error = 0.0;   // N·m, RMS of T̂d − T_d after t_skip
 };
 
 // Tracking metrics of a closed-loop run, ignoring the start-up transient before t_skip (s).

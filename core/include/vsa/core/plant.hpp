@@ -45,20 +45,58 @@ struct PlantTorques {
   double T_a1 = 0.0;  // N·m, stiffness-chain transmission torque
 };
 
+// sin θ near an angle whose sine and cosine are known. Every RK4 stage state lies within
+// |δ| = |θ − θ_n| ≪ 1 of the step's start θ_n; for |δ| < 1e-3 the angle-addition formula with the
+// Taylor series of sin δ and cos δ to 5th order equals std::sin(θ) to rounding (the first dropped
+// term is below 1e-22); beyond that it falls back to std::sin. docs/model.md, "Speed".
+struct SineAnchor {
+  double theta = 0.0;
+  double sin_theta = 0.0;
+  double cos_theta = 1.0;
+
+  static SineAnchor at(double angle) { return {angle, std::sin(angle), std::cos(angle)}; }
+  double sin(double angle) const {
+    const double d = angle - theta;
+    if (!(std::abs(d) < 1e-3)) return std::sin(angle);
+    double sd, cd;
+    series(d, sd, cd);
+    return sin_theta * cd + cos_theta * sd;
+  }
+  // The anchor moved to `angle` by angle addition (exact sincos when |δ| ≥ 1e-3).
+  SineAnchor moved_to(double angle) const {
+    const double d = angle - theta;
+    if (!(std::abs(d) < 1e-3)) return at(angle);
+    double sd, cd;
+    series(d, sd, cd);
+    return {angle, sin_theta * cd + cos_theta * sd, cos_theta * cd - sin_theta * sd};
+  }
+
+ private:
+  static void series(double d, double& sin_d, double& cos_d) {
+    constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k12 = 1.0 / 12.0;
+    const double d2 = d * d;
+    sin_d = d * (1.0 - d2 * k6 * (1.0 - d2 * k20));
+    cos_d = 1.0 - 0.5 * d2 * (1.0 - d2 * k12);
+  }
+};
+
 // Eq. 1:
 //   J θ̈ + C θ̇ + m g L1 sin θ + T_d + T_vs = T_a,      T_a  = K_a(θ_pm − θ) + C_a(θ̇_pm − θ̇)
 //   J_pm θ̈_pm + C_pm θ̇_pm + T_a = T_pm
 //   J_sm θ̈_sm + C_sm θ̇_sm + T_a1 = T_sm,              T_a1 = K_a1(θ_sm − θ_1) + C_a1(θ̇_sm − θ̇_1)
 //   J_1 θ̈_1 + C_1 θ̇_1 + T_r = T_a1
 // with T_d = T_dd + T_f1 (Eq. 3) and T_vs = ∫₀^θ K dθ'.
+// `anchor`, if given, only speeds up sin θ (see SineAnchor); the result does not depend on it.
 template <bool kWantTorques = false>
 inline StateVector plant_derivative(double t, const StateVector& x, const PlantInput& u,
-                                    const PlantModel& m, PlantTorques* out = nullptr) {
+                                    const PlantModel& m, PlantTorques* out = nullptr,
+                                    const SineAnchor* anchor = nullptr) {
   const PlantParams& p = m.plant;
   const double theta = x[kTheta], omega = x[kOmega];
   const double T_a = p.K_a * (x[kThetaPm] - theta) + p.C_a * (x[kOmegaPm] - omega);
   const double T_vs = m.stiffness.elastic_torque(t, theta, x[kTheta1]);
-  const double T_g = m.gravity ? m.mgL * std::sin(theta) : 0.0;
+  const double T_g =
+      m.gravity ? m.mgL * (anchor != nullptr ? anchor->sin(theta) : std::sin(theta)) : 0.0;
   double dz = 0.0, T_f = 0.0;
   if (m.friction.enabled) {
     const LuGreRate f = lugre_rate(m.friction, omega, x[kZ], m.friction_cutoff_x2);
@@ -83,15 +121,16 @@ inline StateVector plant_derivative(double t, const StateVector& x, const PlantI
   }
   if constexpr (kWantTorques) {
     if (out != nullptr) {
-      *out = PlantTorques{m.stiffness.stiffness(t, theta, x[kTheta1]), T_a, T_vs, T_f, T_g, T_d,
-                          T_a1};
+      *out =
+          PlantTorques{m.stiffness.stiffness(t, theta, x[kTheta1]), T_a, T_vs, T_f, T_g, T_d, T_a1};
     }
   }
   return dx;
 }
 
 // The torques of Eq. 1 at (t, x, u), for logging and plots.
-PlantTorques plant_torques(double t, const StateVector& x, const PlantInput& u, const PlantModel& m);
+PlantTorques plant_torques(double t, const StateVector& x, const PlantInput& u,
+                           const PlantModel& m);
 
 // Total mechanical energy (J): kinetic + elastic (transmissions and T_vs) + gravity potential.
 double mechanical_energy(const StateVector& x, const PlantModel& m);

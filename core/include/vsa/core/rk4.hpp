@@ -14,19 +14,30 @@ inline StateVector axpy(const StateVector& x, double a, const StateVector& k) {
 }
 }  // namespace detail
 
-// One step of size h from (t, x). f(t, x) → ẋ is called four times, twice at t + h/2.
+// Stage times of one step: t (stage 0), t + h/2 (stage 1, twice), t + h (stage 2).
+enum class Rk4Stage { kStart = 0, kMid = 1, kEnd = 2 };
+
+// One step of size h from (t, x); f(stage, t, x) → ẋ. Knowing the stage lets the caller evaluate
+// time-dependent inputs once per distinct stage time.
 template <class F>
-inline StateVector rk4_step(F&& f, double t, const StateVector& x, double h) {
-  const StateVector k1 = f(t, x);
-  const StateVector k2 = f(t + 0.5 * h, detail::axpy(x, 0.5 * h, k1));
-  const StateVector k3 = f(t + 0.5 * h, detail::axpy(x, 0.5 * h, k2));
-  const StateVector k4 = f(t + h, detail::axpy(x, h, k3));
+inline StateVector rk4_step_staged(F&& f, double t, const StateVector& x, double h) {
+  const StateVector k1 = f(Rk4Stage::kStart, t, x);
+  const StateVector k2 = f(Rk4Stage::kMid, t + 0.5 * h, detail::axpy(x, 0.5 * h, k1));
+  const StateVector k3 = f(Rk4Stage::kMid, t + 0.5 * h, detail::axpy(x, 0.5 * h, k2));
+  const StateVector k4 = f(Rk4Stage::kEnd, t + h, detail::axpy(x, h, k3));
   StateVector r;
   const double w = h / 6.0;
   for (std::size_t i = 0; i < kStateSize; ++i) {
     r[i] = x[i] + w * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
   }
   return r;
+}
+
+// One step of size h from (t, x) with f(t, x) → ẋ.
+template <class F>
+inline StateVector rk4_step(F&& f, double t, const StateVector& x, double h) {
+  return rk4_step_staged([&f](Rk4Stage, double time, const StateVector& s) { return f(time, s); },
+                         t, x, h);
 }
 
 }  // namespace vsa

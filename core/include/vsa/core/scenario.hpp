@@ -37,11 +37,11 @@ struct SimSettings {
 
 // Realism of the sampled control loop (all off for the paper's presets).
 struct LoopSettings {
-  double sample_period = 0.0;     // s, controller period with zero-order hold; 0 = every step
-  int encoder_bits = 0;           // counts per revolution = 2^bits; 0 = ideal
-  double noise_rad = 0.0;         // rad, standard deviation of angle noise
-  double noise_rad_s = 0.0;       // rad/s, standard deviation of velocity noise
-  unsigned seed = 1;              // noise seed (runs are reproducible)
+  double sample_period = 0.0;  // s, controller period with zero-order hold; 0 = every step
+  int encoder_bits = 0;        // counts per revolution = 2^bits; 0 = ideal
+  double noise_rad = 0.0;      // rad, standard deviation of angle noise
+  double noise_rad_s = 0.0;    // rad/s, standard deviation of velocity noise
+  unsigned seed = 1;           // noise seed (runs are reproducible)
 };
 
 struct Scenario {

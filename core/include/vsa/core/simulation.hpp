@@ -25,7 +25,7 @@ class Simulation {
 
   const Scenario& scenario() const;
   double time() const;
-  bool finished() const;  // time() ≥ sim.duration
+  bool finished() const;      // time() ≥ sim.duration
   std::size_t steps() const;  // integration steps taken so far
 
   // Integrates to the next output instant (k·output_dt) and returns its sample.

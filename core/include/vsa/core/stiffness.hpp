@@ -16,19 +16,19 @@ enum class StiffnessDrive {
 // Geometry of the cantilever-beam / eccentric-cam mechanism of Eq. 2 (SI units).
 // Defaults give K from 0 to ≈200 N·m/rad over the cam's stroke (docs/model.md).
 struct MechanismGeometry {
-  double E = 2.0e11;     // Pa, Young's modulus of the (steel) beam
-  double width = 0.02;   // m, beam width b   → I = b·t³/12
-  double thick = 0.005;  // m, beam thickness t
-  double l = 0.031;      // m, free length of the beam
-  double e = 0.01;       // m, eccentric distance of the cam
-  double r_t = 0.005;    // m, roller radius
-  double r = 0.02;       // m, roller centre to cam axis
-  double h = 0.01;       // m, maximum travel of the push rod
+  double E = 2.0e11;                       // Pa, Young's modulus of the (steel) beam
+  double width = 0.02;                     // m, beam width b   → I = b·t³/12
+  double thick = 0.005;                    // m, beam thickness t
+  double l = 0.031;                        // m, free length of the beam
+  double e = 0.01;                         // m, eccentric distance of the cam
+  double r_t = 0.005;                      // m, roller radius
+  double r = 0.02;                         // m, roller centre to cam axis
+  double h = 0.01;                         // m, maximum travel of the push rod
   double theta0 = 3.14159265358979323846;  // rad, cam angle at the maximum extending stroke
 
   double inertia_moment() const { return width * thick * thick * thick / 12.0; }  // m⁴
   // K per radian of cam angle on the rising flank: (12EI/l³)(e − r_t·e/r)·h/θ0².
-  double slope() const;  // N·m/rad²
+  double slope() const;                                             // N·m/rad²
   double peak_stiffness() const { return slope() * theta0 / 2.0; }  // N·m/rad
 };
 
@@ -50,15 +50,20 @@ class StiffnessProfile {
 
   StiffnessMode mode() const { return mode_; }
   StiffnessDrive drive() const { return drive_; }
-  // True when K varies with an angle of the plant (then T_vs is the integral of K over θ or uses θ_1).
+  // True when K varies with an angle of the plant (then T_vs is the integral of K over θ or uses
+  // θ_1).
   bool angle_dependent() const;
   bool time_dependent() const;
   bool needs_chain() const { return angle_dependent() && drive_ == StiffnessDrive::kChainAngle; }
 
   // K in N·m/rad at time t (s); theta is the load angle θ, theta1 the chain angle θ_1 (rad).
-  double stiffness(double t, double theta, double theta1) const;
+  double stiffness(double t, double theta, double theta1) const {
+    return mode_ == StiffnessMode::kConstant ? K0_ : stiffness_slow(t, theta, theta1);
+  }
   // T_vs = ∫₀^θ K dθ' in N·m, with K evaluated at the same t and θ_1.
-  double elastic_torque(double t, double theta, double theta1) const;
+  double elastic_torque(double t, double theta, double theta1) const {
+    return mode_ == StiffnessMode::kConstant ? K0_ * theta : elastic_torque_slow(t, theta, theta1);
+  }
 
   // Parameters, for display and for scenarios.
   double K0() const { return K0_; }
@@ -69,6 +74,8 @@ class StiffnessProfile {
   const StiffnessTable& table_data() const { return table_; }
 
  private:
+  double stiffness_slow(double t, double theta, double theta1) const;
+  double elastic_torque_slow(double t, double theta, double theta1) const;
   double mechanism_k(double angle) const;
   double mechanism_integral(double angle) const;  // ∫₀^angle K
   double table_k(double x) const;
