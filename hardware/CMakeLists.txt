@@ -14,6 +14,7 @@ if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_link_libraries(vsa_hardware PRIVATE ${VSA_MATIO_LIB})
   target_compile_definitions(vsa_hardware PUBLIC VSA_HAVE_MATIO=1)
 endif()
+target_compile_definitions(vsa_hardware PRIVATE VSA_APP_VERSION="${PROJECT_VERSION}")
 set_target_properties(vsa_hardware PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The protocol header alone, as firmware sees it: compiled without exceptions, RTTI or Boost.

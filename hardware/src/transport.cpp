@@ -7,11 +7,14 @@
 #include <linux/serial.h>
 #include <net/if.h>
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <boost/asio/buffer.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
@@ -539,6 +542,13 @@ bool slcan_parse(const char* line, std::size_t n, proto::CanFrame& out) {
   }
   out = f;
   return true;
+}
+
+bool set_realtime_priority(int priority) {
+  if (priority <= 0) return false;
+  sched_param sp{};
+  sp.sched_priority = std::min(priority, 99);
+  return ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &sp) == 0;
 }
 
 void make_raw(int fd) {

@@ -94,6 +94,9 @@ int open_serial_fd(const std::string& device, unsigned baud);
 void make_raw(int fd);
 
 // SLCAN text for one CAN frame ("tIIILDD…\r"), and the parser for one line without its '\r'.
+// Raises the calling thread to SCHED_FIFO at `priority` (1…99); false if not permitted.
+bool set_realtime_priority(int priority);
+
 std::string slcan_format(const proto::CanFrame& f);
 bool slcan_parse(const char* line, std::size_t n, proto::CanFrame& out);
 

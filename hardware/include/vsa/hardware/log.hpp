@@ -1,0 +1,77 @@
+#pragma once
+// Bench logging off the control thread: every cycle to CSV, plus a JSON sidecar (<csv>.json).
+// The control thread pushes into a wait-free SPSC ring; a writer thread formats whole rows and
+// hands them to the kernel with single write() calls at least every flush interval, so a kill -9
+// loses at most the last flush interval (+ one poll) and never leaves half a row behind.
+#include <atomic>
+#include <boost/lockfree/spsc_queue.hpp>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vsa/hardware/bench.hpp"
+
+namespace vsa::hw {
+
+struct LogOptions {
+  std::chrono::milliseconds flush_interval{50};  // ≤ 100 ms is the crash-safety promise
+  std::size_t ring = 1 << 17;                    // rows buffered between the threads
+};
+
+// CSV column names in order, with units (the sidecar lists them too).
+const std::vector<std::pair<std::string, std::string>>& bench_columns();
+// One CSV row (with its '\n') for a sample.
+std::string format_row(const BenchSample& s);
+
+class CsvLogger : public SampleSink {
+ public:
+  // Creates (truncates) the CSV, writes the header row and the sidecar with `meta` (scenario,
+  // gains, …) plus protocol and app versions and the start time. Throws std::runtime_error.
+  CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogOptions options = {});
+  ~CsvLogger() override;
+  CsvLogger(const CsvLogger&) = delete;
+  CsvLogger& operator=(const CsvLogger&) = delete;
+
+  bool push(const BenchSample& s) override;  // wait-free; false (and counted) if the ring is full
+  // Drains the ring, writes the last rows, closes the CSV and rewrites the sidecar with `final`
+  // merged in (link statistics, end reason). Idempotent.
+  void close(const nlohmann::json& final_info = {});
+
+  std::uint64_t rows_written() const { return rows_written_.load(); }
+  std::uint64_t rows_dropped() const { return rows_dropped_.load(); }
+  const std::filesystem::path& csv_path() const { return csv_; }
+  std::filesystem::path sidecar_path() const;
+
+ private:
+  void run();
+  void write_all(const std::string& text);
+  void write_sidecar(const nlohmann::json& j) const;
+
+  std::filesystem::path csv_;
+  nlohmann::json meta_;
+  LogOptions options_;
+  int fd_ = -1;
+  boost::lockfree::spsc_queue<BenchSample> ring_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> rows_written_{0}, rows_dropped_{0};
+  std::string error_;
+  std::thread writer_;
+  bool closed_ = false;
+};
+
+// The rows of a bench CSV (header checked); a trailing line without '\n' is not a row.
+// Throws std::runtime_error naming the line of a malformed row.
+struct BenchLog {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+BenchLog read_bench_csv(const std::filesystem::path& csv);
+
+// Writes every column of a bench CSV as a double vector of that name to a MATLAB .mat file
+// (MAT 5, libmatio). Throws std::runtime_error; throws if built without libmatio.
+void export_mat(const BenchLog& log, const std::filesystem::path& mat);
+
+}  // namespace vsa::hw

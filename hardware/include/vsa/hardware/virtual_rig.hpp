@@ -1,0 +1,73 @@
+#pragma once
+// The virtual rig: the core plant (Eq. 1, RK4 at h = 1 µs) behind the rig protocol, in real time,
+// with the firmware's own command watchdog, limits and optional injected latency, noise, dropped
+// and corrupted frames. vsa-rig-sim wraps it; the tests run it in-process.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "vsa/core/scenario.hpp"
+#include "vsa/hardware/transport.hpp"
+
+namespace vsa::hw {
+
+struct RigOptions {
+  unsigned telemetry_rate_hz = 1000;  // the host may ask for another rate in its Hello
+  double h = 1e-6;                    // s, RK4 step of the plant
+  double watchdog_s = 0.02;           // no command for this many s of rig time → zero torque
+  double latency_s = 0.0;             // telemetry held back (rounded up to whole periods)
+  double noise_rad = -1.0;            // angle noise σ; < 0 → the scenario's loop.noise_rad
+  double noise_rad_s = -1.0;          // velocity noise σ; < 0 → the scenario's loop.noise_rad_s
+  int encoder_bits = -1;              // < 0 → the scenario's loop.encoder_bits (0 = ideal)
+  double torque_limit_Nm = 30.0;      // the drive never applies more; 0 = none
+  double angle_limit_rad = 0.0;       // |θ| beyond → fault, zero torque; 0 = none
+  double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → fault, zero torque; 0 = none
+  Impairments impairments{};          // applied to telemetry
+  bool stream_before_hello = false;   // firmware that streams from power-up
+  int realtime_priority = 0;          // SCHED_FIFO priority of the rig thread; 0 = normal
+};
+
+struct RigStatus {
+  bool running = false;
+  bool connected = false;  // a Hello has been received
+  bool enabled = false;    // torque is being applied
+  double rig_time = 0.0;   // s
+  double T_pm = 0.0;       // N·m, applied
+  double theta = 0.0;      // rad
+  std::uint8_t faults = 0;
+  std::uint64_t commands = 0;  // valid commands received
+  std::uint64_t telemetry_sent = 0;
+  std::uint64_t watchdog_trips = 0;
+  std::uint64_t overruns = 0;       // ticks that started late by more than one period
+  double max_step_compute_s = 0.0;  // slowest tick's integration time
+  std::string error;                // set when the port failed
+  LinkCounters link{};
+};
+
+class VirtualRig {
+ public:
+  // Validates nothing beyond what PlantModel::make does; the scenario's plant, friction, gravity,
+  // stiffness, disturbance and initial state are used, its controller is not.
+  VirtualRig(const Scenario& scenario, std::unique_ptr<Transport> transport, RigOptions options);
+  ~VirtualRig();
+  VirtualRig(const VirtualRig&) = delete;
+  VirtualRig& operator=(const VirtualRig&) = delete;
+
+  void start();  // opens the transport and runs on its own thread
+  void stop();   // zero torque, closes the transport, joins
+  RigStatus status() const;
+  // Closes the port from the rig's side (tests: the host must see it disappear).
+  void close_port();
+  // Stops answering: no telemetry, commands ignored (tests: the host watchdog must trip).
+  void set_silent(bool silent) { silent_ = silent; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> silent_{false};
+  std::thread thread_;
+};
+
+}  // namespace vsa::hw

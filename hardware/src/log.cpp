@@ -1,0 +1,290 @@
+#include "vsa/hardware/log.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#ifdef VSA_HAVE_MATIO
+#include <matio.h>
+#endif
+
+#ifndef VSA_APP_VERSION
+#define VSA_APP_VERSION "unknown"
+#endif
+
+namespace vsa::hw {
+
+const std::vector<std::pair<std::string, std::string>>& bench_columns() {
+  static const std::vector<std::pair<std::string, std::string>> cols = {
+      {"host_time", "s"},   {"rig_time", "s"},  {"t", "s"},          {"seq", "1"},
+      {"theta", "rad"},     {"omega", "rad/s"}, {"theta_pm", "rad"}, {"omega_pm", "rad/s"},
+      {"theta_d", "rad"},   {"e1", "rad"},      {"s1", "rad/s"},     {"T_cmd", "N*m"},
+      {"T_meas", "N*m"},    {"T_d_hat", "N*m"}, {"K", "N*m/rad"},    {"armed", "1"},
+      {"saturated", "1"},   {"status", "bits"}, {"faults", "bits"},  {"period_us", "us"},
+      {"latency_us", "us"}, {"rtt_us", "us"}};
+  return cols;
+}
+
+namespace {
+
+void put(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  out.append(buf, r.ptr);
+}
+void put(std::string& out, std::uint64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+std::string format_row(const BenchSample& s) {
+  std::string r;
+  r.reserve(256);
+  const double vals1[] = {s.host_time, s.rig_time, s.t};
+  for (double v : vals1) {
+    put(r, v);
+    r += ',';
+  }
+  put(r, static_cast<std::uint64_t>(s.seq));
+  r += ',';
+  const double vals2[] = {s.theta, s.omega, s.theta_pm, s.omega_pm, s.theta_d, s.e1,
+                          s.s1,    s.T_cmd, s.T_meas,   s.T_d_hat,  s.K};
+  for (double v : vals2) {
+    put(r, v);
+    r += ',';
+  }
+  const std::uint64_t ints[] = {s.armed ? 1u : 0u, s.saturated ? 1u : 0u, s.status, s.faults};
+  for (std::uint64_t v : ints) {
+    put(r, v);
+    r += ',';
+  }
+  put(r, s.period_us);
+  r += ',';
+  put(r, s.latency_us);
+  r += ',';
+  put(r, s.rtt_us);
+  r += '\n';
+  return r;
+}
+
+CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogOptions options)
+    : csv_(csv),
+      meta_(std::move(meta)),
+      options_(options),
+      ring_(std::max<std::size_t>(options.ring, 16)) {
+  if (options_.flush_interval.count() <= 0 || options_.flush_interval.count() > 100) {
+    throw std::invalid_argument("log flush interval must be 1…100 ms");
+  }
+  fd_ = ::open(csv_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw std::runtime_error("cannot create log " + csv_.string() + ": " + std::strerror(errno));
+  }
+  std::string header;
+  for (const auto& [name, unit] : bench_columns()) {
+    if (!header.empty()) header += ',';
+    header += name;
+  }
+  header += '\n';
+  write_all(header);
+  nlohmann::json cols = nlohmann::json::array();
+  for (const auto& [name, unit] : bench_columns()) cols.push_back({{"name", name}, {"unit", unit}});
+  meta_["columns"] = cols;
+  meta_["protocol_version"] = proto::kProtocolVersion;
+  meta_["app_version"] = VSA_APP_VERSION;
+  meta_["start_time_utc"] = utc_now();
+  meta_["csv"] = csv_.filename().string();
+  meta_["complete"] = false;
+  write_sidecar(meta_);
+  writer_ = std::thread([this] { run(); });
+}
+
+CsvLogger::~CsvLogger() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+std::filesystem::path CsvLogger::sidecar_path() const {
+  std::filesystem::path p = csv_;
+  p += ".json";
+  return p;
+}
+
+bool CsvLogger::push(const BenchSample& s) {
+  if (ring_.push(s)) return true;
+  rows_dropped_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
+
+void CsvLogger::write_all(const std::string& text) {
+  std::size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t r = ::write(fd_, text.data() + off, text.size() - off);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) {
+      error_ = std::string("write failed: ") + std::strerror(errno);
+      return;
+    }
+    off += static_cast<std::size_t>(r);
+  }
+}
+
+void CsvLogger::run() {
+  using Clock = std::chrono::steady_clock;
+  std::string buf;
+  buf.reserve(1 << 20);
+  auto last_flush = Clock::now();
+  std::uint64_t pending_rows = 0;
+  BenchSample s;
+  for (;;) {
+    const bool stopping = stop_.load();
+    while (ring_.pop(s)) {
+      buf += format_row(s);
+      ++pending_rows;
+      if (buf.size() > (1u << 19)) break;
+    }
+    const auto now = Clock::now();
+    if (!buf.empty() &&
+        (stopping || buf.size() > (1u << 19) || now - last_flush >= options_.flush_interval)) {
+      write_all(buf);  // whole rows only, one write() call (loops only on a short write)
+      rows_written_.fetch_add(pending_rows);
+      pending_rows = 0;
+      buf.clear();
+      last_flush = now;
+    } else if (buf.empty()) {
+      last_flush = now;
+    }
+    if (stopping && ring_.read_available() == 0 && buf.empty()) break;
+    if (ring_.read_available() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+void CsvLogger::write_sidecar(const nlohmann::json& j) const {
+  // Write to a temporary and rename: the sidecar is always either the old or the new one.
+  std::filesystem::path tmp = sidecar_path();
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << j.dump(2) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, sidecar_path());
+}
+
+void CsvLogger::close(const nlohmann::json& final_info) {
+  if (closed_) return;
+  closed_ = true;
+  stop_ = true;
+  if (writer_.joinable()) writer_.join();
+  if (fd_ >= 0) {
+    ::fsync(fd_);
+    ::close(fd_);
+    fd_ = -1;
+  }
+  nlohmann::json j = meta_;
+  if (final_info.is_object()) {
+    for (auto it = final_info.begin(); it != final_info.end(); ++it) j[it.key()] = it.value();
+  }
+  j["rows"] = rows_written_.load();
+  j["rows_dropped"] = rows_dropped_.load();
+  j["end_time_utc"] = utc_now();
+  j["complete"] = true;
+  if (!error_.empty()) j["log_error"] = error_;
+  write_sidecar(j);
+}
+
+BenchLog read_bench_csv(const std::filesystem::path& csv) {
+  std::ifstream in(csv, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + csv.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  BenchLog log;
+  std::size_t pos = 0, line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) break;  // an unfinished last line is not a row
+    const std::string line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    std::vector<std::string> fields;
+    std::size_t a = 0;
+    for (;;) {
+      const std::size_t c = line.find(',', a);
+      fields.push_back(line.substr(a, c == std::string::npos ? std::string::npos : c - a));
+      if (c == std::string::npos) break;
+      a = c + 1;
+    }
+    if (line_no == 1) {
+      log.columns = fields;
+      continue;
+    }
+    if (fields.size() != log.columns.size()) {
+      throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": " +
+                               std::to_string(fields.size()) + " fields, expected " +
+                               std::to_string(log.columns.size()));
+    }
+    std::vector<double> row(fields.size());
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const char* b = fields[i].data();
+      const char* e = b + fields[i].size();
+      const auto r = std::from_chars(b, e, row[i]);
+      if (r.ec != std::errc() || r.ptr != e) {
+        throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": bad number '" +
+                                 fields[i] + "'");
+      }
+    }
+    log.rows.push_back(std::move(row));
+  }
+  if (log.columns.empty()) throw std::runtime_error(csv.string() + ": no header");
+  return log;
+}
+
+void export_mat(const BenchLog& log, const std::filesystem::path& mat) {
+#ifdef VSA_HAVE_MATIO
+  mat_t* f = Mat_CreateVer(mat.c_str(), "VSA Workbench bench log", MAT_FT_MAT5);
+  if (f == nullptr) throw std::runtime_error("cannot create " + mat.string());
+  const std::size_t n = log.rows.size();
+  std::vector<double> col(n);
+  for (std::size_t c = 0; c < log.columns.size(); ++c) {
+    for (std::size_t i = 0; i < n; ++i) col[i] = log.rows[i][c];
+    std::size_t dims[2] = {n, 1};
+    matvar_t* v = Mat_VarCreate(log.columns[c].c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                                col.data(), MAT_F_DONT_COPY_DATA);
+    if (v == nullptr || Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) != 0) {
+      if (v != nullptr) Mat_VarFree(v);
+      Mat_Close(f);
+      throw std::runtime_error("cannot write variable " + log.columns[c] + " to " + mat.string());
+    }
+    Mat_VarFree(v);
+  }
+  Mat_Close(f);
+#else
+  (void)log;
+  throw std::runtime_error("built without libmatio: cannot write " + mat.string());
+#endif
+}
+
+}  // namespace vsa::hw

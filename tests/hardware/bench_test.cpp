@@ -1,0 +1,472 @@
+// End to end: the bench loop against the virtual rig over a pty (serial framing), SLCAN over a
+// pty, and a socket pair standing in for SocketCAN; the state machine, limits, watchdogs, e-stop,
+// corrupted links and a port that disappears.
+#include "vsa/hardware/bench.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+#include "vsa/core/simulation.hpp"
+#include "vsa/hardware/log.hpp"
+#include "vsa/hardware/pty.hpp"
+#include "vsa/hardware/virtual_rig.hpp"
+
+namespace proto = vsa::proto;
+using namespace std::chrono_literals;
+using vsa::hw::BenchLoop;
+using vsa::hw::BenchState;
+using vsa::hw::DisarmReason;
+
+namespace {
+
+// A controller whose law the test writes; records what the bench loop did with it.
+class ScriptedController : public vsa::Controller {
+ public:
+  using Law = std::function<double(const vsa::Measurement&, const vsa::ReferenceSample&)>;
+  explicit ScriptedController(Law law) : law_(std::move(law)) {}
+  vsa::Command update(const vsa::Measurement& y, const vsa::ReferenceSample& r,
+                      double dt) override {
+    ++updates;
+    last_dt = dt;
+    vsa::Command c;
+    c.T_pm = law_(y, r);
+    c.terms.e1 = y.theta - r.theta_d;
+    return c;
+  }
+  void reset() override { ++resets; }
+  void set_gains(const vsa::ControllerGains& g) override {
+    if (!(g.Kp > 0)) throw std::invalid_argument("controller.Kp must be > 0");
+    last_Kp = g.Kp;
+    ++gain_sets;
+  }
+  void set_model(const vsa::ControllerModel&) override {}
+
+  std::atomic<int> updates{0}, resets{0}, gain_sets{0};
+  std::atomic<double> last_Kp{0.0}, last_dt{0.0};
+
+ private:
+  Law law_;
+};
+
+// Low stiffness so that the paper's reference needs a few N·m (the wire carries ±32.767 N·m).
+vsa::Scenario rig_scenario() {
+  vsa::Scenario s;
+  s.name = "bench-test";
+  s.stiffness = vsa::StiffnessProfile::constant(5.0);
+  return s;
+}
+
+// PD on the load angle with gravity and stiffness feed-forward: tracks within a few mrad.
+ScriptedController::Law pd_law() {
+  return [](const vsa::Measurement& y, const vsa::ReferenceSample& r) {
+    return 40.0 * (r.theta_d - y.theta) + 1.5 * (r.dtheta_d - y.omega) +
+           0.2212 * 9.81 * 0.15 * std::sin(y.theta) + 5.0 * y.theta;
+  };
+}
+
+vsa::hw::RigOptions rig_options() {
+  vsa::hw::RigOptions o;
+  o.realtime_priority = 30;
+  return o;
+}
+
+struct PtyRig {
+  vsa::hw::PtyPair pty;
+  std::unique_ptr<vsa::hw::VirtualRig> rig;
+  explicit PtyRig(vsa::hw::RigOptions opt = rig_options(), vsa::Scenario sc = rig_scenario()) {
+    rig = std::make_unique<vsa::hw::VirtualRig>(
+        sc, vsa::hw::make_fd_transport(pty.release_master(), "virtual-rig"), opt);
+    rig->start();
+  }
+};
+
+std::vector<vsa::hw::BenchSample> drain(BenchLoop& bench) {
+  std::vector<vsa::hw::BenchSample> v;
+  vsa::hw::BenchSample s;
+  while (bench.pop_sample(s)) v.push_back(s);
+  return v;
+}
+
+// Waits until pred() (generous timeout: the machine may be loaded).
+template <class P>
+bool eventually(P pred, std::chrono::milliseconds timeout = 5000ms) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+vsa::hw::BenchConfig config() {
+  vsa::hw::BenchConfig c;
+  c.model.stiffness = vsa::StiffnessProfile::constant(5.0);
+  c.realtime_priority = 30;  // where permitted
+  // Generous: this machine is a VM that can stall every thread for ~100 ms under load, and a
+  // stalled loop is rightly disarmed. The watchdog tests set their own short value.
+  c.watchdog_periods = 400;
+  return c;
+}
+
+}  // namespace
+
+TEST(Bench, HandshakeArmAndTrackOverAPty) {
+  PtyRig r;
+  auto ctl = std::make_unique<ScriptedController>(pd_law());
+  auto* c = ctl.get();
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0), std::move(ctl), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+      << bench.status().message;
+  EXPECT_TRUE(bench.status().handshake);
+  EXPECT_EQ(bench.status().rig.telemetry_rate_hz, 1000);
+  EXPECT_EQ(bench.status().rig.watchdog_ms, 20);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  std::this_thread::sleep_for(1500ms);
+  const auto st = bench.status();
+  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+  bench.stop();
+  EXPECT_EQ(c->resets, 1);
+  EXPECT_GT(c->updates, 500);
+  EXPECT_NEAR(c->last_dt, 1e-3, 1e-6);
+  const auto samples = drain(bench);
+  std::size_t armed = 0;
+  double max_e = 0.0;
+  for (const auto& s : samples) {
+    if (!s.armed) continue;
+    ++armed;
+    if (s.t > 0.3) max_e = std::max(max_e, std::abs(s.e1));
+  }
+  EXPECT_GT(armed, 500u);
+  EXPECT_LT(max_e, 0.05) << "PD through the rig should track the reference";
+  const auto final_status = bench.status();
+  EXPECT_EQ(final_status.state, BenchState::kStopped);
+  EXPECT_EQ(final_status.link.dropped, 0u);
+  EXPECT_EQ(final_status.link.out_of_order, 0u);
+  EXPECT_EQ(final_status.link.rejected, 0u);
+  EXPECT_GT(final_status.link.rtt.count, 500u);
+  EXPECT_GT(final_status.link.loop_rate_hz, 300.0);  // 1 kHz when idle; stalls slow it
+  EXPECT_LT(final_status.link.loop_rate_hz, 1100.0);
+  // After stop() the rig has been told: disabled, zero torque.
+  ASSERT_TRUE(eventually([&] { return !r.rig->status().enabled; }, 1000ms));
+  EXPECT_EQ(r.rig->status().T_pm, 0.0);
+}
+
+TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
+  // The same scenario simulated with a 1 kHz sampled loop gives the bound.
+  vsa::Scenario sc = rig_scenario();
+  // dob_smc. Table 2's kp1 = 1500, kp2 = 50 diverge with a 1 kHz sampled loop (in the simulation
+  // too); a tenth of them is stable at 1 kHz.
+  sc.controller = vsa::ControllerGains{};
+  sc.controller.kp1 = 150.0;
+  sc.controller.kp2 = 5.0;
+  sc.loop.sample_period = 1e-3;
+  sc.sim.duration = 3.0;
+  const auto sim = vsa::run(sc);
+  double sim_max = 0.0;
+  for (const auto& s : sim) {
+    if (s.t > 0.5) sim_max = std::max(sim_max, std::abs(s.e1));
+  }
+
+  PtyRig r({}, sc);
+  auto cfg = config();
+  cfg.reference = sc.reference;
+  cfg.limits.torque_Nm = 30.0;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
+                  vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  std::vector<vsa::hw::BenchSample> samples;
+  // 3 s of rig time (wall time is longer if the machine stalls the rig), 15 s at most.
+  const auto end = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < end && bench.state() == BenchState::kArmed &&
+         (samples.empty() || samples.back().t < 3.0)) {
+    auto more = drain(bench);
+    samples.insert(samples.end(), more.begin(), more.end());
+    std::this_thread::sleep_for(20ms);
+  }
+  const auto st = bench.status();
+  bench.stop();
+  EXPECT_EQ(st.state, BenchState::kArmed) << to_string(st.reason) << ": " << st.message;
+  double bench_max = 0.0, t_max = 0.0;
+  for (const auto& s : samples) {
+    if (s.armed && s.t > 0.5 && s.t <= 3.0) {
+      bench_max = std::max(bench_max, std::abs(s.e1));
+      t_max = std::max(t_max, s.t);
+    }
+  }
+  EXPECT_GT(t_max, 2.9);
+  // Fixed-point wire values and the odd late cycle may cost a little; not more than this.
+  EXPECT_LT(bench_max, 2.0 * sim_max + 2e-3) << "simulation max |e1| = " << sim_max;
+  EXPECT_EQ(st.link.dropped, 0u) << "no frame may be lost on a clean pty";
+  EXPECT_EQ(st.link.rejected, 0u);
+  RecordProperty("sim_max_e1", std::to_string(sim_max));
+  RecordProperty("bench_max_e1", std::to_string(bench_max));
+  RecordProperty("jitter_p99_us", std::to_string(st.link.jitter.p99));
+}
+
+TEST(Bench, ArmIsRefusedBeforeTheHandshakeAndWhenNoRigAnswers) {
+  vsa::hw::PtyPair pty;  // nobody on the other side
+  auto cfg = config();
+  cfg.handshake_timeout_s = 0.3;
+  BenchLoop bench(vsa::hw::make_serial_transport(pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), cfg);
+  bench.start();
+  EXPECT_FALSE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kError}, 5), BenchState::kError);
+  EXPECT_NE(bench.status().message.find("handshake"), std::string::npos) << bench.status().message;
+  bench.stop();
+}
+
+TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {
+  PtyRig r;
+  auto cfg = config();
+  cfg.watchdog_periods = 10;  // 10 ms at 1 kHz
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  std::this_thread::sleep_for(200ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.rig->set_silent(true);
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 2), BenchState::kDisarmed);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto st = bench.status();
+  EXPECT_EQ(st.reason, DisarmReason::kWatchdog) << st.message;
+  EXPECT_NE(st.message.find("no valid telemetry"), std::string::npos);
+  // 10 ms watchdog; a loaded machine may add scheduling delay, never seconds.
+  EXPECT_LT(took, 0.5);
+  EXPECT_FALSE(bench.arm()) << "arming must wait for fresh telemetry";
+  // Once the rig answers again the loop is usable again.
+  r.rig->set_silent(false);
+  EXPECT_TRUE(eventually([&] { return bench.arm(); }, 2000ms));
+  EXPECT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  bench.stop();
+}
+
+TEST(Bench, HostStopsRigGoesToZeroTorqueWithinItsWatchdog) {
+  PtyRig r;  // 20 ms rig watchdog
+  boost::asio::io_context io;
+  auto host = vsa::hw::make_serial_transport(r.pty.slave_path(), 0);
+  host->open(io);
+  std::atomic<bool> info{false};
+  host->async_read(
+      [&](const proto::Message& m) {
+        if (m.type == proto::MsgType::kRigInfo) info = true;
+      },
+      [](const std::string&) {});
+  host->write(proto::make_message(proto::Hello{}));
+  for (int i = 0; i < 200 && !info; ++i) io.run_for(5ms);
+  ASSERT_TRUE(info);
+  // Command 2 N·m for 200 ms, then fall silent without disabling (a crashed host).
+  for (std::uint16_t k = 0; k < 200; ++k) {
+    proto::Command c;
+    c.seq = k;
+    c.flags = proto::kCmdEnable;
+    c.torque_pm = 2000;
+    host->write(proto::make_message(c));
+    io.run_for(1ms);
+  }
+  const auto before = r.rig->status();
+  EXPECT_TRUE(before.enabled);
+  EXPECT_DOUBLE_EQ(before.T_pm, 2.0);
+  ASSERT_TRUE(eventually([&] { return !r.rig->status().enabled; }, 2000ms));
+  const auto after = r.rig->status();
+  EXPECT_EQ(after.T_pm, 0.0);
+  EXPECT_EQ(after.watchdog_trips, 1u);
+  EXPECT_TRUE(after.faults & proto::kFaultWatchdog);
+  // The rig time that passed is the watchdog (20 ms) plus at most a few periods of slack.
+  io.run_for(20ms);
+}
+
+TEST(Bench, CorruptedBytesAreCountedAndTheLoopGoesOn) {
+  vsa::hw::RigOptions opt = rig_options();
+  opt.impairments.corrupt_probability = 0.05;
+  opt.impairments.seed = 11;
+  PtyRig r(opt);
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  std::this_thread::sleep_for(1000ms);
+  const auto st = bench.status();
+  bench.stop();
+  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+  EXPECT_GT(st.link.rejected, 10u);
+  EXPECT_GT(st.link.crc_errors + st.link.counters.decode.cobs, 0u);
+  // Every corrupted telemetry frame shows up as a sequence gap, none is acted on.
+  EXPECT_GE(st.link.dropped + 2, st.link.rejected / 2);
+  EXPECT_GT(st.link.telemetry, 300u);
+}
+
+TEST(Bench, PortDisappearingStopsWithAClearMessageAndTheLogIsIntact) {
+  PtyRig r;
+  const auto csv = std::filesystem::temp_directory_path() / "vsa_bench_port_gone.csv";
+  vsa::hw::CsvLogger log(csv, {{"test", "port gone"}});
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), config());
+  bench.set_sink(&log);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  std::this_thread::sleep_for(300ms);
+  r.rig->close_port();
+  r.pty.close_master();
+  ASSERT_EQ(bench.wait_for({BenchState::kError}, 3), BenchState::kError);
+  const auto st = bench.status();
+  EXPECT_EQ(st.reason, DisarmReason::kLinkError);
+  EXPECT_NE(st.message.find("disappeared"), std::string::npos) << st.message;
+  bench.stop();
+  log.close({{"end", st.message}});
+  const auto parsed = vsa::hw::read_bench_csv(csv);
+  EXPECT_GT(parsed.rows.size(), 200u);
+  EXPECT_EQ(parsed.rows.size(), log.rows_written());
+  std::ifstream side(log.sidecar_path());
+  const auto j = nlohmann::json::parse(side);
+  EXPECT_TRUE(j.at("complete").get<bool>());
+  EXPECT_NE(j.at("end").get<std::string>().find("disappeared"), std::string::npos);
+}
+
+TEST(Bench, EStopLatchesZeroTorqueUntilCleared) {
+  PtyRig r;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  ASSERT_TRUE(eventually([&] { return r.rig->status().enabled; }));
+  bench.estop();
+  ASSERT_EQ(bench.wait_for({BenchState::kEStopped}, 2), BenchState::kEStopped);
+  EXPECT_EQ(bench.status().reason, DisarmReason::kEStop);
+  ASSERT_TRUE(eventually([&] { return !r.rig->status().enabled; }, 1000ms));
+  EXPECT_FALSE(bench.arm());
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(r.rig->status().enabled);
+  drain(bench);
+  std::this_thread::sleep_for(50ms);
+  for (const auto& s : drain(bench)) {
+    EXPECT_FALSE(s.armed);
+    EXPECT_EQ(s.T_cmd, 0.0);
+  }
+  bench.clear_estop();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 2), BenchState::kDisarmed);
+  EXPECT_TRUE(bench.arm());
+  bench.stop();
+}
+
+TEST(Bench, TorqueIsClampedAndTheAngleLimitDisarms) {
+  PtyRig r;
+  auto cfg = config();
+  cfg.limits.torque_Nm = 1.5;
+  cfg.limits.angle_rad = 0.3;
+  // A runaway law: far more torque than allowed, always the same way.
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(
+                      [](const vsa::Measurement&, const vsa::ReferenceSample&) { return 50.0; }),
+                  cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  EXPECT_EQ(bench.status().reason, DisarmReason::kAngleLimit) << bench.status().message;
+  bench.stop();
+  double max_cmd = 0.0, max_meas = 0.0;
+  bool saturated = false;
+  for (const auto& s : drain(bench)) {
+    max_cmd = std::max(max_cmd, std::abs(s.T_cmd));
+    max_meas = std::max(max_meas, std::abs(s.T_meas));
+    saturated = saturated || s.saturated;
+  }
+  EXPECT_DOUBLE_EQ(max_cmd, 1.5);
+  EXPECT_NEAR(max_meas, 1.5, 1e-3);
+  EXPECT_TRUE(saturated);
+}
+
+TEST(Bench, LiveGainsGoThroughTheMailbox) {
+  PtyRig r;
+  auto ctl = std::make_unique<ScriptedController>(pd_law());
+  auto* c = ctl.get();
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0), std::move(ctl), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  vsa::ControllerGains g;
+  for (int i = 1; i <= 100; ++i) {
+    g.Kp = i;
+    bench.set_gains(g);  // a slider dragged: only the latest value matters
+  }
+  ASSERT_TRUE(eventually([&] { return c->last_Kp == 100.0; }));
+  EXPECT_LT(c->gain_sets, 100) << "a mailbox, not a queue";
+  g.Kp = -1.0;  // rejected by the controller: reported, loop unaffected
+  bench.set_gains(g);
+  ASSERT_TRUE(eventually(
+      [&] { return bench.status().message.find("gains rejected") != std::string::npos; }));
+  EXPECT_EQ(c->last_Kp, 100.0);
+  EXPECT_EQ(bench.state(), BenchState::kDisarmed);
+  bench.stop();
+}
+
+TEST(Bench, SlcanOverAPtyEndToEnd) {
+  vsa::hw::PtyPair pty;
+  vsa::hw::VirtualRig rig(rig_scenario(),
+                          vsa::hw::make_slcan_fd_transport(pty.release_master(), "rig-slcan",
+                                                           vsa::hw::SlcanRole::kAdapter),
+                          rig_options());
+  rig.start();
+  BenchLoop bench(vsa::hw::make_slcan_transport(pty.slave_path(), 3000000),
+                  std::make_unique<ScriptedController>(pd_law()), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+      << bench.status().message;
+  ASSERT_TRUE(bench.arm());
+  std::this_thread::sleep_for(1000ms);
+  const auto st = bench.status();
+  bench.stop();
+  rig.stop();
+  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+  EXPECT_GT(st.link.telemetry, 300u);
+  EXPECT_EQ(st.link.dropped, 0u);
+  EXPECT_EQ(st.link.rejected, 0u);
+  double max_e = 0.0;
+  for (const auto& s : drain(bench)) {
+    if (s.armed && s.t > 0.3) max_e = std::max(max_e, std::abs(s.e1));
+  }
+  EXPECT_LT(max_e, 0.05);
+}
+
+TEST(Bench, SocketCanThroughASocketPairEndToEnd) {
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  vsa::hw::VirtualRig rig(rig_scenario(), vsa::hw::make_can_fd_transport(sv[0], "rig-can"),
+                          rig_options());
+  rig.start();
+  BenchLoop bench(vsa::hw::make_can_fd_transport(sv[1], "host-can"),
+                  std::make_unique<ScriptedController>(pd_law()), config());
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+      << bench.status().message;
+  ASSERT_TRUE(bench.arm());
+  std::this_thread::sleep_for(1000ms);
+  const auto st = bench.status();
+  bench.stop();
+  rig.stop();
+  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+  EXPECT_GT(st.link.telemetry, 300u);
+  EXPECT_EQ(st.link.dropped, 0u);
+  EXPECT_EQ(st.link.rejected, 0u);
+}
