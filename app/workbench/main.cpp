@@ -1,0 +1,39 @@
+// vsa-workbench: the Qt 6 desktop workbench. Starts on the built-in simulated plant with the
+// paper's Figure 7 study loaded (or the study / session given on the command line).
+#include <QApplication>
+#include <QCommandLineParser>
+
+#include "vsa/widgets/main_window.hpp"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("VSA Workbench"));
+  QApplication::setApplicationName(QStringLiteral("vsa-workbench"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(
+      QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  const QCommandLineOption study({QStringLiteral("s"), QStringLiteral("study")},
+                                 QStringLiteral("Open this study or scenario file."),
+                                 QStringLiteral("FILE"));
+  const QCommandLineOption session(
+      QStringLiteral("session"), QStringLiteral("Open this session file."), QStringLiteral("FILE"));
+  const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start the run at once."));
+  cli.addOptions({study, session, run});
+  cli.process(app);
+
+  vsa::widgets::MainWindow window;
+  if (cli.isSet(session)) {
+    window.openSession(cli.value(session));
+  } else if (cli.isSet(study)) {
+    window.openStudy(cli.value(study));
+  } else {
+    window.openDefault();
+  }
+  window.show();
+  if (cli.isSet(run)) window.runPause();
+  return QApplication::exec();
+}

@@ -1,0 +1,122 @@
+#include "vsa/widgets/sim_worker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "test_support.hpp"
+#include "vsa/widgets/mailbox.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+std::vector<Sample> drain_until_finished(SimWorker& w, int timeout_ms = 10000) {
+  std::vector<Sample> out;
+  test::wait_until(
+      [&] {
+        w.drain([&](const Sample& s) { out.push_back(s); });
+        return w.finished();
+      },
+      timeout_ms);
+  w.drain([&](const Sample& s) { out.push_back(s); });
+  return out;
+}
+
+TEST(Mailbox, KeepsOnlyTheLatestValue) {
+  Mailbox<int> box;
+  EXPECT_FALSE(box.take().has_value());
+  box.post(1);
+  box.post(2);
+  EXPECT_EQ(box.take(), 2);
+  EXPECT_FALSE(box.take().has_value());
+}
+
+TEST(SimWorker, StreamsEverySampleInOrderAndFinishes) {
+  SimWorker w;
+  w.set_speed(0.0);
+  const Scenario s = test::short_closed_loop(0.1);
+  w.load(s);
+  w.run();
+  const std::vector<Sample> samples = drain_until_finished(w);
+  ASSERT_TRUE(w.finished());
+  ASSERT_EQ(samples.size(), 101u);  // t = 0 … 0.1 every 1 ms
+  for (std::size_t i = 1; i < samples.size(); ++i) EXPECT_GT(samples[i].t, samples[i - 1].t);
+  EXPECT_NEAR(samples.back().t, 0.1, 1e-9);
+  EXPECT_FALSE(w.running());
+}
+
+TEST(SimWorker, PausedRunDoesNotAdvanceAndStepGivesOneSample) {
+  SimWorker w;
+  w.load(test::short_closed_loop());
+  std::vector<Sample> got;
+  test::wait_until([&] {
+    w.drain([&](const Sample& s) { got.push_back(s); });
+    return !got.empty();
+  });
+  ASSERT_EQ(got.size(), 1u);  // the t = 0 sample of the loaded run
+  QTest::qWait(50);
+  w.drain([&](const Sample& s) { got.push_back(s); });
+  EXPECT_EQ(got.size(), 1u);
+  w.step();
+  test::wait_until([&] {
+    w.drain([&](const Sample& s) { got.push_back(s); });
+    return got.size() >= 2;
+  });
+  QTest::qWait(30);
+  w.drain([&](const Sample& s) { got.push_back(s); });
+  EXPECT_EQ(got.size(), 2u);
+}
+
+TEST(SimWorker, TuneReachesTheRunningSimulation) {
+  SimWorker w;
+  w.set_speed(0.5);  // slow enough that the change lands mid-run
+  Scenario s = test::short_closed_loop(1.0);
+  w.load(s);
+  w.run();
+  std::vector<Sample> got;
+  test::wait_until([&] {
+    w.drain([&](const Sample& x) { got.push_back(x); });
+    return got.size() > 20;
+  });
+  s.stiffness = StiffnessProfile::constant(60.0);
+  w.tune(s);
+  test::wait_until([&] {
+    w.drain([&](const Sample& x) { got.push_back(x); });
+    return !got.empty() && got.back().K == 60.0;
+  });
+  ASSERT_EQ(got.front().K, 100.0);
+  EXPECT_EQ(got.back().K, 60.0);
+  EXPECT_LT(got.back().t, 1.0);  // changed while running, not at a restart
+}
+
+TEST(SimWorker, LoadDropsTheSamplesOfTheEarlierRun) {
+  SimWorker w;
+  w.set_speed(0.0);
+  w.load(test::short_closed_loop(0.5));
+  w.run();
+  QTest::qWait(30);
+  Scenario other = test::short_closed_loop(0.05);
+  other.stiffness = StiffnessProfile::constant(42.0);
+  w.load(other);
+  w.run();
+  const std::vector<Sample> samples = drain_until_finished(w);
+  ASSERT_FALSE(samples.empty());
+  EXPECT_EQ(samples.front().t, 0.0);
+  for (const Sample& x : samples) EXPECT_EQ(x.K, 42.0);
+  EXPECT_EQ(samples.size(), 51u);
+}
+
+TEST(SimWorker, InvalidScenarioGivesAMessage) {
+  SimWorker w;
+  Scenario s = test::short_closed_loop();
+  s.plant.J = -1.0;
+  w.load(s);
+  w.run();
+  std::optional<std::string> error;
+  test::wait_until([&] { return (error = w.take_error()).has_value(); });
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("J"), std::string::npos) << *error;
+}
+
+}  // namespace
+}  // namespace vsa::widgets

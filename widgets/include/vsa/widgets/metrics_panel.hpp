@@ -1,0 +1,27 @@
+#pragma once
+// Metrics panel: the step, tracking and chattering metrics of each run side by side (one column per
+// run), the same numbers `vsa-sim run --summary` prints; for the Table 2 study this is Table 2.
+#include <QWidget>
+#include <vector>
+
+#include "vsa/core/scenario.hpp"
+#include "vsa/widgets/study_runner.hpp"
+
+class QTableWidget;
+
+namespace vsa::widgets {
+
+class MetricsPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MetricsPanel(QWidget* parent = nullptr);
+  // One column per run; scenarios[i] is the scenario of runs[i].
+  void setRuns(const std::vector<Scenario>& scenarios, const std::vector<RunResult>& runs);
+  QTableWidget* table() const { return table_; }
+
+ private:
+  QTableWidget* table_ = nullptr;
+};
+
+}  // namespace vsa::widgets

@@ -1,0 +1,47 @@
+#pragma once
+// Stiffness panel: the mode of K (constant / sine in time / the cam mechanism of Eq. 2 / a table),
+// sliders for K0, amplitude and frequency, and a preview of K(t) or K(θ).
+#include <QWidget>
+
+#include "vsa/core/scenario.hpp"
+#include "vsa/widgets/scenario_edit.hpp"
+
+class QComboBox;
+class QCustomPlot;
+
+namespace vsa::widgets {
+
+class ParamSlider;
+
+class StiffnessPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit StiffnessPanel(QWidget* parent = nullptr);
+  void setScenario(const Scenario& s);
+
+  QComboBox* mode() const { return mode_; }
+  ParamSlider* K0() const { return K0_; }
+  ParamSlider* amplitude() const { return amplitude_; }
+  ParamSlider* frequency() const { return frequency_; }
+  QCustomPlot* preview() const { return preview_; }
+
+ signals:
+  void edited(const vsa::widgets::ScenarioEdit& edit);
+
+ private:
+  StiffnessProfile profileFromControls() const;
+  void emitProfile(const QString& what);
+  void updatePreview();
+  void updateEnabled();
+
+  QComboBox* mode_ = nullptr;
+  ParamSlider* K0_ = nullptr;
+  ParamSlider* amplitude_ = nullptr;
+  ParamSlider* frequency_ = nullptr;
+  QCustomPlot* preview_ = nullptr;
+  StiffnessProfile loaded_ = StiffnessProfile::constant(100.0);  // keeps geometry, table, phase
+  double duration_ = 4.0;
+};
+
+}  // namespace vsa::widgets

@@ -1,0 +1,295 @@
+#include "vsa/widgets/plot_view.hpp"
+
+#include <qcustomplot.h>
+#include <QFileInfo>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "vsa/widgets/columns.hpp"
+
+namespace vsa::widgets {
+
+namespace {
+
+QColor palette_color(int i) {
+  static const QColor colors[] = {QColor(31, 119, 180),  QColor(214, 39, 40),   QColor(44, 160, 44),
+                                  QColor(255, 127, 14),  QColor(148, 103, 189), QColor(140, 86, 75),
+                                  QColor(227, 119, 194), QColor(23, 190, 207)};
+  constexpr int n = static_cast<int>(std::size(colors));
+  return colors[((i % n) + n) % n];
+}
+
+QString axis_label(const PlotSpec& spec) {
+  QString unit;
+  if (!spec.y.empty()) {
+    if (const ColumnInfo* c = find_column(spec.y.front())) unit = c->unit;
+  }
+  return unit.isEmpty() ? QString::fromStdString(spec.title)
+                        : QStringLiteral("%1 [%2]").arg(QString::fromStdString(spec.title), unit);
+}
+
+}  // namespace
+
+PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(plot_);
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot_->setNoAntialiasingOnDrag(true);
+  plot_->setAutoAddPlottableToLegend(false);
+  // Any zoom or pan by the user ends autoscale; a double click brings it back.
+  connect(plot_, &QCustomPlot::mousePress, this, [this] { autoscale_ = false; });
+  connect(plot_, &QCustomPlot::mouseWheel, this, [this] { autoscale_ = false; });
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
+    setAutoscale(true);
+    redraw();
+  });
+}
+
+void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
+  series_.clear();
+  plot_->clearPlottables();
+  plot_->plotLayout()->clear();
+  panels_.clear();
+  color_cursor_ = 0;
+  auto* margins = new QCPMarginGroup(plot_);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    Panel p;
+    p.spec = panels[i];
+    p.time_axis = p.spec.x == "t";
+    p.rect = new QCPAxisRect(plot_);
+    plot_->plotLayout()->addElement(static_cast<int>(i), 0, p.rect);
+    p.rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    p.rect->axis(QCPAxis::atLeft)->setLabel(axis_label(p.spec));
+    const bool last = i + 1 == panels.size();
+    if (!p.time_axis) {
+      const ColumnInfo* xc = find_column(p.spec.x);
+      p.rect->axis(QCPAxis::atBottom)
+          ->setLabel(xc ? QStringLiteral("%1 [%2]").arg(xc->symbol, xc->unit)
+                        : QString::fromStdString(p.spec.x));
+    } else if (last) {
+      p.rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("t [s]"));
+    }
+    auto* legend = new QCPLegend;
+    p.rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+    legend->setLayer(QStringLiteral("legend"));
+    legend->setVisible(true);
+    legend->setBrush(QColor(255, 255, 255, 200));
+    legend->setFont(QFont(font().family(), 8));
+    legend->setRowSpacing(0);
+    if (p.time_axis) {
+      connect(p.rect->axis(QCPAxis::atBottom),
+              QOverload<const QCPRange&>::of(&QCPAxis::rangeChanged), this,
+              [this, rect = p.rect] { syncTimeAxes(rect); });
+    }
+    panels_.push_back(p);
+  }
+  plot_->replot();
+}
+
+int PlotView::addSeries(const QString& label, SeriesRole role) {
+  Series s;
+  s.role = role;
+  for (Panel& p : panels_) {
+    std::vector<Trace> traces;
+    auto* legend = qobject_cast<QCPLegend*>(p.rect->insetLayout()->elementAt(0));
+    for (const std::string& col : p.spec.y) {
+      const ColumnInfo* yc = find_column(col);
+      const ColumnInfo* xc = find_column(p.spec.x);
+      if (yc == nullptr || xc == nullptr) continue;
+      Trace trace;
+      trace.x = xc->member;
+      trace.y = yc->member;
+      trace.curve = !p.time_axis;
+      QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
+      QCPAxis* ya = p.rect->axis(QCPAxis::atLeft);
+      if (trace.curve) {
+        trace.plottable = new QCPCurve(xa, ya);
+      } else {
+        trace.plottable = plot_->addGraph(xa, ya);
+      }
+      QPen pen;
+      switch (role) {
+        case SeriesRole::kRun:
+          pen = QPen(palette_color(color_cursor_++), 1.5);
+          break;
+        case SeriesRole::kReference:
+          pen = QPen(QColor(40, 40, 40), 1.2, Qt::DashLine);
+          break;
+        case SeriesRole::kGhost:
+          pen = QPen(QColor(150, 150, 150, 110), 2.5);
+          break;
+      }
+      trace.plottable->setPen(pen);
+      const QString name =
+          label.isEmpty() ? yc->symbol : QStringLiteral("%1 %2").arg(yc->symbol, label);
+      trace.plottable->setName(role == SeriesRole::kReference ? name + tr(" (ref)") : name);
+      if (legend != nullptr && role != SeriesRole::kGhost) trace.plottable->addToLegend(legend);
+      traces.push_back(trace);
+    }
+    s.traces.push_back(std::move(traces));
+  }
+  series_.push_back(std::move(s));
+  return static_cast<int>(series_.size()) - 1;
+}
+
+void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
+  for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
+    for (Trace& trace : panel) {
+      if (trace.curve) {
+        static_cast<QCPCurve*>(trace.plottable)->data()->clear();
+      } else {
+        static_cast<QCPGraph*>(trace.plottable)->data()->clear();
+      }
+    }
+  }
+  appendSeriesData(series, samples);
+}
+
+void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
+  if (samples.empty()) return;
+  QVector<double> xs(static_cast<int>(samples.size())), ys(static_cast<int>(samples.size()));
+  for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
+    for (Trace& trace : panel) {
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        xs[static_cast<int>(i)] = samples[i].*trace.x;
+        ys[static_cast<int>(i)] = samples[i].*trace.y;
+      }
+      if (trace.curve) {
+        static_cast<QCPCurve*>(trace.plottable)->addData(xs, ys);
+      } else {
+        static_cast<QCPGraph*>(trace.plottable)->addData(xs, ys, true);
+      }
+    }
+  }
+}
+
+void PlotView::removeSeries(SeriesRole role) {
+  for (auto it = series_.begin(); it != series_.end();) {
+    if (it->role != role) {
+      ++it;
+      continue;
+    }
+    for (auto& panel : it->traces) {
+      for (Trace& trace : panel) plot_->removePlottable(trace.plottable);
+    }
+    it = series_.erase(it);
+  }
+}
+
+void PlotView::clearSeries() {
+  plot_->clearPlottables();
+  series_.clear();
+  color_cursor_ = 0;
+}
+
+int PlotView::pointCount(int series, int panel, int column) const {
+  const Trace& trace = series_.at(static_cast<std::size_t>(series))
+                           .traces.at(static_cast<std::size_t>(panel))
+                           .at(static_cast<std::size_t>(column));
+  return trace.curve ? static_cast<QCPCurve*>(trace.plottable)->dataCount()
+                     : static_cast<QCPGraph*>(trace.plottable)->dataCount();
+}
+
+void PlotView::setTimeRange(double t0, double t1) {
+  for (Panel& p : panels_) {
+    if (p.time_axis) p.rect->axis(QCPAxis::atBottom)->setRange(t0, t1);
+  }
+}
+
+std::pair<double, double> PlotView::timeRange() const {
+  for (const Panel& p : panels_) {
+    if (p.time_axis) {
+      const QCPRange r = p.rect->axis(QCPAxis::atBottom)->range();
+      return {r.lower, r.upper};
+    }
+  }
+  return {0.0, 0.0};
+}
+
+void PlotView::setAutoscale(bool on) {
+  autoscale_ = on;
+}
+
+void PlotView::syncTimeAxes(QCPAxisRect* source) {
+  if (syncing_) return;
+  syncing_ = true;
+  const QCPRange r = source->axis(QCPAxis::atBottom)->range();
+  for (Panel& p : panels_) {
+    if (p.time_axis && p.rect != source) p.rect->axis(QCPAxis::atBottom)->setRange(r);
+  }
+  syncing_ = false;
+}
+
+void PlotView::fitValues() {
+  for (std::size_t pi = 0; pi < panels_.size(); ++pi) {
+    Panel& p = panels_[pi];
+    QCPAxis* ya = p.rect->axis(QCPAxis::atLeft);
+    QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
+    bool first = true;
+    QCPRange yr, xr;
+    for (const Series& s : series_) {
+      for (const Trace& trace : s.traces[pi]) {
+        bool found = false;
+        const QCPRange r = p.time_axis
+                               ? trace.plottable->getValueRange(found, QCP::sdBoth, xa->range())
+                               : trace.plottable->getValueRange(found);
+        if (!found) continue;
+        bool kfound = false;
+        const QCPRange k = trace.plottable->getKeyRange(kfound);
+        if (first) {
+          yr = r;
+          xr = k;
+          first = false;
+        } else {
+          yr.expand(r);
+          xr.expand(k);
+        }
+      }
+    }
+    if (first) continue;
+    const double pad = std::max(yr.size() * 0.06, 1e-9 + std::abs(yr.center()) * 1e-3);
+    ya->setRange(yr.lower - pad, yr.upper + pad);
+    if (!p.time_axis) xa->setRange(xr.lower, xr.upper);
+  }
+}
+
+void PlotView::redraw() {
+  if (autoscale_) fitValues();
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool PlotView::exportImage(const QString& path, QString* error, int width, int height) {
+  const int w = width > 0 ? width : std::max(plot_->width(), 800);
+  const int h = height > 0 ? height : std::max(plot_->height(), 600);
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (autoscale_) fitValues();
+  bool ok = false;
+  if (suffix == QStringLiteral("png")) {
+    ok = plot_->savePng(path, w, h);
+  } else if (suffix == QStringLiteral("pdf")) {
+    ok = plot_->savePdf(path, w, h);
+  } else if (suffix == QStringLiteral("svg")) {
+    QSvgGenerator svg;
+    svg.setFileName(path);
+    svg.setSize(QSize(w, h));
+    svg.setViewBox(QRect(0, 0, w, h));
+    svg.setTitle(QStringLiteral("VSA Workbench plot"));
+    QCPPainter painter;
+    ok = painter.begin(&svg);
+    if (ok) {
+      plot_->toPainter(&painter, w, h);
+      ok = painter.end();
+    }
+  } else {
+    if (error != nullptr)
+      *error = tr("unknown image format \"%1\" (use .png, .svg or .pdf)").arg(suffix);
+    return false;
+  }
+  if (!ok && error != nullptr) *error = tr("could not write %1").arg(path);
+  return ok;
+}
+
+}  // namespace vsa::widgets

@@ -1,0 +1,115 @@
+#include "vsa/widgets/stiffness_panel.hpp"
+
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QVBoxLayout>
+
+#include "vsa/widgets/param_slider.hpp"
+
+namespace vsa::widgets {
+
+StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  mode_ = new QComboBox(this);
+  mode_->addItem(tr("Constant K0"), static_cast<int>(StiffnessMode::kConstant));
+  mode_->addItem(tr("Sine K0 + A·sin(2πft)"), static_cast<int>(StiffnessMode::kSine));
+  mode_->addItem(tr("Cam mechanism K(θ) (Eq. 2)"), static_cast<int>(StiffnessMode::kMechanism));
+  mode_->addItem(tr("Table (from the scenario file)"), static_cast<int>(StiffnessMode::kTable));
+  mode_->setToolTip(tr("How the stiffness K of the variable stiffness mechanism varies"));
+  layout->addWidget(mode_);
+  K0_ = new ParamSlider(
+      {QStringLiteral("K0"), QStringLiteral("N·m/rad"),
+       tr("Stiffness of the mechanism, T_vs = ∫K dθ (Eq. 1)"), 0.0, 500.0, false, 1},
+      this);
+  amplitude_ = new ParamSlider({QStringLiteral("A_K"), QStringLiteral("N·m/rad"),
+                                tr("Amplitude of the stiffness sine"), 0.0, 250.0, false, 1},
+                               this);
+  frequency_ = new ParamSlider({QStringLiteral("f_K"), QStringLiteral("Hz"),
+                                tr("Frequency of the stiffness sine"), 0.01, 20.0, true, 3},
+                               this);
+  for (ParamSlider* p : {K0_, amplitude_, frequency_}) {
+    layout->addWidget(p);
+    connect(p, &ParamSlider::valueChanged, this, [this, p](double v) {
+      emitProfile(QStringLiteral("%1 = %2").arg(p->spec().symbol).arg(v, 0, 'g', 4));
+    });
+  }
+  connect(mode_, &QComboBox::activated, this, [this] {
+    updateEnabled();
+    emitProfile(tr("stiffness: %1").arg(mode_->currentText()));
+  });
+
+  preview_ = new QCustomPlot(this);
+  preview_->setMinimumHeight(110);
+  preview_->addGraph();
+  preview_->graph(0)->setPen(QPen(QColor(44, 160, 44), 1.5));
+  preview_->yAxis->setLabel(QStringLiteral("K [N·m/rad]"));
+  preview_->setToolTip(tr("Preview of the stiffness profile"));
+  layout->addWidget(preview_, 1);
+}
+
+void StiffnessPanel::setScenario(const Scenario& s) {
+  loaded_ = s.stiffness;
+  duration_ = s.sim.duration;
+  mode_->setCurrentIndex(mode_->findData(static_cast<int>(s.stiffness.mode())));
+  K0_->setValue(s.stiffness.K0());
+  amplitude_->setValue(s.stiffness.amplitude());
+  if (s.stiffness.frequency_hz() > 0.0) frequency_->setValue(s.stiffness.frequency_hz());
+  updateEnabled();
+  updatePreview();
+}
+
+StiffnessProfile StiffnessPanel::profileFromControls() const {
+  switch (static_cast<StiffnessMode>(mode_->currentData().toInt())) {
+    case StiffnessMode::kConstant:
+      return StiffnessProfile::constant(K0_->value());
+    case StiffnessMode::kSine:
+      return StiffnessProfile::sine(K0_->value(), amplitude_->value(), frequency_->value(),
+                                    loaded_.phase_rad());
+    case StiffnessMode::kMechanism:
+      return loaded_.mode() == StiffnessMode::kMechanism
+                 ? loaded_
+                 : StiffnessProfile::mechanism(MechanismGeometry{}, StiffnessDrive::kLoadAngle);
+    case StiffnessMode::kTable:
+      break;
+  }
+  return loaded_;
+}
+
+void StiffnessPanel::emitProfile(const QString& what) {
+  const StiffnessProfile p = profileFromControls();
+  loaded_ = p;
+  updatePreview();
+  emit edited({what, [p](Scenario& s) { s.stiffness = p; }, false});
+}
+
+void StiffnessPanel::updateEnabled() {
+  const auto m = static_cast<StiffnessMode>(mode_->currentData().toInt());
+  K0_->setEnabled(m == StiffnessMode::kConstant || m == StiffnessMode::kSine);
+  amplitude_->setEnabled(m == StiffnessMode::kSine);
+  frequency_->setEnabled(m == StiffnessMode::kSine);
+  // A table needs its data points: only offered when the scenario brought one.
+  auto* model = qobject_cast<QStandardItemModel*>(mode_->model());
+  if (model != nullptr) {
+    model->item(mode_->findData(static_cast<int>(StiffnessMode::kTable)))
+        ->setEnabled(loaded_.mode() == StiffnessMode::kTable);
+  }
+}
+
+void StiffnessPanel::updatePreview() {
+  constexpr int n = 200;
+  QVector<double> x(n), k(n);
+  const bool over_angle = loaded_.angle_dependent();
+  const double span = over_angle ? 1.0 : duration_;  // rad or s
+  for (int i = 0; i < n; ++i) {
+    x[i] = over_angle ? -span + 2.0 * span * i / (n - 1) : span * i / (n - 1);
+    k[i] = over_angle ? loaded_.stiffness(0.0, x[i], x[i]) : loaded_.stiffness(x[i], 0.0, 0.0);
+  }
+  preview_->graph(0)->setData(x, k, true);
+  preview_->xAxis->setLabel(over_angle ? QStringLiteral("θ [rad]") : QStringLiteral("t [s]"));
+  preview_->rescaleAxes();
+  const QCPRange r = preview_->yAxis->range();
+  preview_->yAxis->setRange(std::min(0.0, r.lower), std::max(r.upper * 1.1, 1.0));
+  preview_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace vsa::widgets
