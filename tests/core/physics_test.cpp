@@ -75,6 +75,7 @@ TEST(Physics, ConstantTorqueSettlesAtTheStaticDeflections) {
   s.friction.enabled = false;
   s.gravity = false;
   s.input = Signal{Signal::Type::kConstant, 10.0};
+  s.plant.C = 1.0;  // settles in ~1 s; the static deflections do not depend on damping
   s.sim.duration = 6.0;
   s.sim.dt = 1e-5;
   s.sim.output_dt = 1e-2;
@@ -118,13 +119,13 @@ TEST(Physics, TorqueBelowStaticFrictionGivesBoundedPresliding) {
   s.gravity = false;
   s.stiffness = StiffnessProfile::constant(0.0);
   s.sim.dt = 1e-6;
-  s.sim.duration = 0.5;
+  s.sim.duration = 1.0;
   s.sim.output_dt = 1e-3;
   s.input = Signal{Signal::Type::kConstant, 0.2};  // < T_c = 0.28 < T_s = 0.34
   const std::vector<Sample> below = run(s);
   const double bound = 10.0 * s.friction.T_s / s.friction.delta0;  // 1.3 mrad
   for (const Sample& x : below) ASSERT_LT(std::abs(x.theta), bound) << "t = " << x.t;
-  EXPECT_NEAR(below.back().theta, below[250].theta, 1e-6);  // stuck after 0.25 s
+  EXPECT_NEAR(below.back().theta, below[500].theta, 1e-6);  // stuck after 0.5 s
   EXPECT_LT(std::abs(below.back().omega), 1e-5);
   s.input.amplitude = 0.5;  // > T_s
   const std::vector<Sample> above = run(s);

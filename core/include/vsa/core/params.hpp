@@ -7,12 +7,12 @@ namespace vsa {
 
 struct PlantParams {
   // Load side (lower leg).
-  double J =
-      6.636e-3;     // kg·m², load inertia (not in the paper: 0.2212 kg rod, 0.3 m, about its end)
-  double C = 5e-3;  // N·m·s/rad, load damping (not in the paper)
+  // kg·m², load inertia (not in the paper: a 0.2212 kg rod of 0.5 m about its end; docs/model.md)
+  double J = 1.8433e-2;
+  double C = 5e-3;    // N·m·s/rad, load damping (not in the paper)
   double m = 0.2212;  // kg, mass of the lower leg (Table 1)
   double g = 9.81;    // m/s²
-  double L1 = 0.15;   // m, axis to centre of mass (not in the paper: half the 0.3 m rod)
+  double L1 = 0.25;   // m, axis to centre of mass (not in the paper: half the 0.5 m rod)
   // Position-motor chain.
   double J_pm = 5.2736e-5;  // kg·m² (Table 1)
   double C_pm = 4.5e-2;     // N·m·s/rad (Table 1)
