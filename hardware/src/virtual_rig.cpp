@@ -55,6 +55,12 @@ struct VirtualRig::Impl {
     timer.expires_at(next_tick);
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
+      if (opt.lockstep && awaiting_command && !silent_ &&
+          Clock::now() - telemetry_sent_at < std::chrono::duration<double>(opt.watchdog_s)) {
+        next_tick = Clock::now() + std::chrono::microseconds(50);
+        arm_timer();
+        return;
+      }
       tick();
       next_tick += period;
       const auto now = Clock::now();
@@ -103,6 +109,8 @@ struct VirtualRig::Impl {
   void on_command(const proto::Command& c) {
     ++commands;
     ticks_since_command = 0;
+    awaiting_command = false;
+    last_command_time = t;
     last_cmd_seq = c.seq;
     const bool want = (c.flags & proto::kCmdEnable) != 0;
     if (!want) {
@@ -132,7 +140,10 @@ struct VirtualRig::Impl {
     T_pm = 0.0;
     T_sm = 0.0;
     faults = static_cast<std::uint8_t>(faults | bit);
-    if (bit == proto::kFaultWatchdog && was) ++watchdog_trips;
+    if (bit == proto::kFaultWatchdog && was) {
+      ++watchdog_trips;
+      last_trip_time = t;
+    }
     proto::Fault f;
     f.code = static_cast<std::uint8_t>(code);
     f.faults = faults;
@@ -220,6 +231,8 @@ struct VirtualRig::Impl {
           (stiffness_active && enabled ? proto::kStatusStiffnessActive : 0));
       tm.faults = faults;
       const long delay_ticks = std::lround(std::ceil(opt.latency_s * rate_hz - 1e-9));
+      awaiting_command = true;
+      telemetry_sent_at = Clock::now();
       if (delay_ticks <= 0) {
         send(proto::make_message(tm));
       } else {
@@ -262,6 +275,8 @@ struct VirtualRig::Impl {
     st.commands = commands;
     st.telemetry_sent = telemetry_sent;
     st.watchdog_trips = watchdog_trips;
+    st.last_command_time = last_command_time;
+    st.last_trip_time = last_trip_time;
     st.overruns = overruns;
     st.max_step_compute_s = max_compute;
     st.link = transport->counters();
@@ -274,7 +289,8 @@ struct VirtualRig::Impl {
   std::atomic<bool>& silent_;
   boost::asio::io_context io;
   boost::asio::steady_timer timer;
-  Clock::time_point next_tick{};
+  Clock::time_point next_tick{}, telemetry_sent_at{};
+  bool awaiting_command = false;
   std::chrono::nanoseconds period{1'000'000};
   unsigned rate_hz = 1000;
   long steps_per_tick = 1000;
@@ -288,7 +304,7 @@ struct VirtualRig::Impl {
   std::uint16_t tlm_seq = 0, last_cmd_seq = 0;
   std::uint64_t commands = 0, telemetry_sent = 0, watchdog_trips = 0, overruns = 0;
   std::uint64_t tick_count = 0, ticks_since_command = 0;
-  double max_compute = 0.0;
+  double max_compute = 0.0, last_command_time = 0.0, last_trip_time = 0.0;
   std::mt19937 rng{1};
   struct Delayed {
     std::uint64_t due;

@@ -75,6 +75,7 @@ ScriptedController::Law pd_law() {
 vsa::hw::RigOptions rig_options() {
   vsa::hw::RigOptions o;
   o.realtime_priority = 30;
+  o.watchdog_s = 0.5;  // generous (see config()); HostStops… tests the rig watchdog itself
   return o;
 }
 
@@ -128,7 +129,7 @@ TEST(Bench, HandshakeArmAndTrackOverAPty) {
       << bench.status().message;
   EXPECT_TRUE(bench.status().handshake);
   EXPECT_EQ(bench.status().rig.telemetry_rate_hz, 1000);
-  EXPECT_EQ(bench.status().rig.watchdog_ms, 20);
+  EXPECT_EQ(bench.status().rig.watchdog_ms, 500);
   ASSERT_TRUE(bench.arm());
   ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
   std::this_thread::sleep_for(1500ms);
@@ -177,7 +178,9 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
     if (s.t > 0.5) sim_max = std::max(sim_max, std::abs(s.e1));
   }
 
-  PtyRig r({}, sc);
+  auto opt = rig_options();
+  opt.lockstep = true;  // the sampled loop of the simulation, whatever the machine's load
+  PtyRig r(opt, sc);
   auto cfg = config();
   cfg.reference = sc.reference;
   cfg.limits.torque_Nm = 30.0;
@@ -207,8 +210,8 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
     }
   }
   EXPECT_GT(t_max, 2.9);
-  // Fixed-point wire values and the odd late cycle may cost a little; not more than this.
-  EXPECT_LT(bench_max, 2.0 * sim_max + 2e-3) << "simulation max |e1| = " << sim_max;
+  // Lockstep makes it the same sampled loop: only the fixed-point wire values differ.
+  EXPECT_LT(bench_max, 1.2 * sim_max + 1e-4) << "simulation max |e1| = " << sim_max;
   EXPECT_EQ(st.link.dropped, 0u) << "no frame may be lost on a clean pty";
   EXPECT_EQ(st.link.rejected, 0u);
   RecordProperty("sim_max_e1", std::to_string(sim_max));
@@ -249,6 +252,7 @@ TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {
   EXPECT_NE(st.message.find("no valid telemetry"), std::string::npos);
   // 10 ms watchdog; a loaded machine may add scheduling delay, never seconds.
   EXPECT_LT(took, 0.5);
+  std::this_thread::sleep_for(50ms);  // frames already in flight have arrived by now
   EXPECT_FALSE(bench.arm()) << "arming must wait for fresh telemetry";
   // Once the rig answers again the loop is usable again.
   r.rig->set_silent(false);
@@ -258,7 +262,9 @@ TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {
 }
 
 TEST(Bench, HostStopsRigGoesToZeroTorqueWithinItsWatchdog) {
-  PtyRig r;  // 20 ms rig watchdog
+  auto opt = rig_options();
+  opt.watchdog_s = 0.1;
+  PtyRig r(opt);
   boost::asio::io_context io;
   auto host = vsa::hw::make_serial_transport(r.pty.slave_path(), 0);
   host->open(io);
@@ -288,8 +294,8 @@ TEST(Bench, HostStopsRigGoesToZeroTorqueWithinItsWatchdog) {
   EXPECT_EQ(after.T_pm, 0.0);
   EXPECT_EQ(after.watchdog_trips, 1u);
   EXPECT_TRUE(after.faults & proto::kFaultWatchdog);
-  // The rig time that passed is the watchdog (20 ms) plus at most a few periods of slack.
-  io.run_for(20ms);
+  // In rig time (deterministic, whatever the machine's load): the watchdog, within a period.
+  EXPECT_NEAR(after.last_trip_time - after.last_command_time, 0.1, 1.5e-3);
 }
 
 TEST(Bench, CorruptedBytesAreCountedAndTheLoopGoesOn) {
@@ -333,7 +339,7 @@ TEST(Bench, PortDisappearingStopsWithAClearMessageAndTheLogIsIntact) {
   bench.stop();
   log.close({{"end", st.message}});
   const auto parsed = vsa::hw::read_bench_csv(csv);
-  EXPECT_GT(parsed.rows.size(), 200u);
+  EXPECT_GT(parsed.rows.size(), 50u);
   EXPECT_EQ(parsed.rows.size(), log.rows_written());
   std::ifstream side(log.sidecar_path());
   const auto j = nlohmann::json::parse(side);

@@ -27,6 +27,10 @@ struct RigOptions {
   Impairments impairments{};          // applied to telemetry
   bool stream_before_hello = false;   // firmware that streams from power-up
   int realtime_priority = 0;          // SCHED_FIFO priority of the rig thread; 0 = normal
+  // Hardware-in-the-loop lockstep: after each telemetry frame the plant waits (up to watchdog_s
+  // of wall time) for the host's command before it integrates the next period. The loop is then
+  // exactly the simulation's sampled loop however loaded the machine is; off for a real-time rig.
+  bool lockstep = false;
 };
 
 struct RigStatus {
@@ -40,6 +44,8 @@ struct RigStatus {
   std::uint64_t commands = 0;  // valid commands received
   std::uint64_t telemetry_sent = 0;
   std::uint64_t watchdog_trips = 0;
+  double last_command_time = 0.0;   // rig time of the last valid command
+  double last_trip_time = 0.0;      // rig time of the last watchdog trip
   std::uint64_t overruns = 0;       // ticks that started late by more than one period
   double max_step_compute_s = 0.0;  // slowest tick's integration time
   std::string error;                // set when the port failed
