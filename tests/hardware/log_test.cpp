@@ -1,0 +1,196 @@
+// CSV logging: rows and sidecar, throughput, crash safety under SIGKILL, .mat export.
+#include "vsa/hardware/log.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#ifdef VSA_HAVE_MATIO
+#include <matio.h>
+#endif
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+}
+
+vsa::hw::BenchSample sample(std::uint64_t i) {
+  vsa::hw::BenchSample s;
+  s.host_time = static_cast<double>(i) * 1e-3;
+  s.rig_time = s.host_time + 0.5;
+  s.seq = static_cast<std::uint16_t>(i);
+  s.theta = 0.1 + 1e-7 * static_cast<double>(i);
+  s.T_cmd = -1.25;
+  s.armed = (i % 2) == 0;
+  s.status = 5;
+  s.period_us = 1000.5;
+  return s;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(Log, RowsAndSidecarRoundTrip) {
+  const fs::path csv = temp("vsa_log_rt.csv");
+  {
+    vsa::hw::CsvLogger log(csv, {{"scenario", {{"name", "x"}}}, {"gains", {{"kp1", 1500}}}});
+    // The sidecar exists from the start (a crash still leaves it), marked incomplete.
+    const auto early = read_json(log.sidecar_path());
+    EXPECT_FALSE(early.at("complete").get<bool>());
+    EXPECT_EQ(early.at("protocol_version").get<int>(), vsa::proto::kProtocolVersion);
+    EXPECT_EQ(early.at("scenario").at("name"), "x");
+    for (std::uint64_t i = 0; i < 1000; ++i) ASSERT_TRUE(log.push(sample(i)));
+    log.close({{"link", {{"dropped", 0}}}});
+    EXPECT_EQ(log.rows_written(), 1000u);
+  }
+  const auto parsed = vsa::hw::read_bench_csv(csv);
+  ASSERT_EQ(parsed.columns.size(), vsa::hw::bench_columns().size());
+  EXPECT_EQ(parsed.columns[0], "host_time");
+  ASSERT_EQ(parsed.rows.size(), 1000u);
+  for (std::size_t i = 0; i < parsed.rows.size(); ++i) {
+    ASSERT_EQ(parsed.rows[i][3], static_cast<double>(i));  // seq
+    ASSERT_DOUBLE_EQ(parsed.rows[i][4], 0.1 + 1e-7 * static_cast<double>(i));
+  }
+  const auto j = read_json(fs::path(csv.string() + ".json"));
+  EXPECT_TRUE(j.at("complete").get<bool>());
+  EXPECT_EQ(j.at("rows").get<int>(), 1000);
+  EXPECT_EQ(j.at("link").at("dropped").get<int>(), 0);
+  EXPECT_EQ(j.at("columns").size(), vsa::hw::bench_columns().size());
+  EXPECT_TRUE(j.contains("start_time_utc"));
+  EXPECT_TRUE(j.contains("app_version"));
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
+TEST(Log, ReaderRejectsMalformedRowsAndIgnoresAnUnfinishedLastLine) {
+  const fs::path csv = temp("vsa_log_bad.csv");
+  {
+    std::ofstream out(csv);
+    out << "a,b\n1,2\n3,4\n5,";
+  }
+  const auto ok = vsa::hw::read_bench_csv(csv);
+  EXPECT_EQ(ok.rows.size(), 2u);
+  {
+    std::ofstream out(csv);
+    out << "a,b\n1,2\n3\n";
+  }
+  EXPECT_THROW(vsa::hw::read_bench_csv(csv), std::runtime_error);
+  {
+    std::ofstream out(csv);
+    out << "a,b\n1,x\n";
+  }
+  EXPECT_THROW(vsa::hw::read_bench_csv(csv), std::runtime_error);
+  fs::remove(csv);
+}
+
+TEST(Log, KeepsUpWithFiveKilohertzWithoutDroppingRows) {
+  // 5 kHz × 22 channels for 2 s of samples, pushed in real-time-sized bursts.
+  const fs::path csv = temp("vsa_log_5k.csv");
+  vsa::hw::CsvLogger log(csv, {});
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::uint64_t i = 0; i < 10000; ++i) {
+    ASSERT_TRUE(log.push(sample(i)));
+    if (i % 500 == 499) std::this_thread::sleep_for(1ms);
+  }
+  log.close();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(log.rows_dropped(), 0u);
+  EXPECT_EQ(vsa::hw::read_bench_csv(csv).rows.size(), 10000u);
+  RecordProperty("seconds_for_10000_rows", std::to_string(s));
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
+TEST(Log, KillMinusNineLosesAtMostTheLast100MsAndNoRowIsTorn) {
+  const fs::path csv = temp("vsa_log_kill.csv");
+  // Shared with the child: how many rows it has pushed.
+  auto* pushed = static_cast<std::atomic<std::uint64_t>*>(
+      ::mmap(nullptr, sizeof(std::atomic<std::uint64_t>), PROT_READ | PROT_WRITE,
+             MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+  ASSERT_NE(pushed, MAP_FAILED);
+  new (pushed) std::atomic<std::uint64_t>(0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // Child: a bench run at 1 kHz that never ends on its own.
+    vsa::hw::CsvLogger log(csv, {{"child", true}});
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::uint64_t i = 0;; ++i) {
+      log.push(sample(i));
+      pushed->store(i + 1);
+      std::this_thread::sleep_until(t0 + std::chrono::microseconds(1000 * (i + 1)));
+    }
+  }
+  // Parent: let it run, note how far it got 100 ms before the kill, kill it.
+  while (pushed->load() < 400) std::this_thread::sleep_for(1ms);
+  std::this_thread::sleep_for(137ms);
+  const std::uint64_t before = pushed->load();
+  std::this_thread::sleep_for(100ms);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const std::uint64_t at_kill = pushed->load();
+
+  // Every line ends with '\n' (nothing torn), parses, and is the row it should be.
+  std::ifstream in(csv, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "torn last row";
+  const auto parsed = vsa::hw::read_bench_csv(csv);
+  for (std::size_t i = 0; i < parsed.rows.size(); ++i) {
+    ASSERT_EQ(parsed.rows[i][3], static_cast<double>(i % 65536)) << "row " << i;
+  }
+  // Rows pushed 100 ms or more before the kill are all on disk.
+  EXPECT_GE(parsed.rows.size(), before) << "pushed " << at_kill << " by the kill";
+  EXPECT_LE(parsed.rows.size(), at_kill);
+  // The sidecar written at start survives, marked incomplete.
+  EXPECT_FALSE(read_json(fs::path(csv.string() + ".json")).at("complete").get<bool>());
+  RecordProperty("rows_lost", std::to_string(at_kill - parsed.rows.size()));
+  ::munmap(pushed, sizeof(std::atomic<std::uint64_t>));
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
+TEST(Log, FlushIntervalAbove100MsIsRefused) {
+  vsa::hw::LogOptions o;
+  o.flush_interval = 250ms;
+  EXPECT_THROW(vsa::hw::CsvLogger(temp("vsa_log_slow.csv"), {}, o), std::invalid_argument);
+}
+
+#ifdef VSA_HAVE_MATIO
+TEST(Log, ExportsEveryColumnToMat) {
+  vsa::hw::BenchLog log;
+  log.columns = {"t", "theta"};
+  log.rows = {{0.0, 1.5}, {0.001, 2.5}, {0.002, -3.5}};
+  const fs::path mat = temp("vsa_log.mat");
+  vsa::hw::export_mat(log, mat);
+  mat_t* f = Mat_Open(mat.c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(f, nullptr);
+  matvar_t* v = Mat_VarRead(f, "theta");
+  ASSERT_NE(v, nullptr);
+  ASSERT_EQ(v->dims[0], 3u);
+  const auto* d = static_cast<const double*>(v->data);
+  EXPECT_EQ(d[0], 1.5);
+  EXPECT_EQ(d[2], -3.5);
+  Mat_VarFree(v);
+  Mat_Close(f);
+  fs::remove(mat);
+}
+#endif
