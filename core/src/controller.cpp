@@ -1,6 +1,7 @@
 #include "vsa/core/controller.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,7 +57,8 @@ void validate_gains(const ControllerGains& g) {
   if (g.X < range.lo || g.X > range.hi) {
     std::ostringstream msg;
     msg << "controller.X = " << g.X << " is LMI-infeasible for xi = " << g.xi
-        << ", Omega = " << g.Omega << ": Eq. 18 needs " << range.lo << " <= X <= " << range.hi;
+        << ", Omega = " << g.Omega << ": Eq. 18 needs " << std::fixed << std::setprecision(4)
+        << range.lo << " <= X <= " << range.hi;
     throw std::invalid_argument(msg.str());
   }
 }

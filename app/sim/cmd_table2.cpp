@@ -1,0 +1,54 @@
+// vsa-sim table2: the paper's Table 2 beside the same step responses measured on this model.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "vsa/core/report.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/core/simulation.hpp"
+
+namespace vsa::cli {
+
+namespace {
+
+struct PaperRow {
+  double response_time_s, stationary_error_pct, overshoot_pct;
+};
+// Table 2 of the paper, in the order of the study's variants.
+constexpr PaperRow kPaper[] = {
+    {0.00415, 0.06, 1.55}, {0.00415, 0.07, 1.6}, {0.00415, 0.065, 1.55}, {0.00415, 0.08, 1.6}};
+
+void table2_command(const std::string& file) {
+  const Study study = load_study(file);
+  if (study.variants.size() != std::size(kPaper)) {
+    throw std::runtime_error(file + ": Table 2 needs exactly four variants");
+  }
+  std::printf("%-34s | %-28s | %-28s\n", "", "paper", "this model");
+  std::printf("%-34s | %8s %9s %9s | %8s %9s %9s\n", "condition, controller", "resp. s", "stat. %",
+              "overs. %", "resp. s", "stat. %", "overs. %");
+  for (std::size_t i = 0; i < study.variants.size(); ++i) {
+    const Variant& v = study.variants[i];
+    const std::vector<Sample> samples = run(v.scenario);
+    const nlohmann::json step = summarize(v.scenario, samples).at("step");
+    std::printf("%-34s | %8.5f %9.3f %9.2f | %8.5f %9.4f %9.4f\n", v.label.c_str(),
+                kPaper[i].response_time_s, kPaper[i].stationary_error_pct, kPaper[i].overshoot_pct,
+                step.at("response_time_s").get<double>(),
+                step.at("stationary_error_pct").get<double>(),
+                step.at("overshoot_pct").get<double>());
+  }
+  std::printf(
+      "response time: 2 %% band; stationary error: mean of the last 10 %% of the run; "
+      "both in %% of the step (docs/model.md)\n");
+}
+
+}  // namespace
+
+void register_table2(CLI::App& app) {
+  auto file = std::make_shared<std::string>(
+      (resource_dir() / "studies" / "table2_step_response.json").string());
+  CLI::App* cmd = app.add_subcommand("table2", "the paper's Table 2 beside this model's");
+  cmd->add_option("--study", *file, "the Table 2 study")->check(CLI::ExistingFile);
+  cmd->callback([file] { table2_command(*file); });
+}
+
+}  // namespace vsa::cli
