@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vsa::cli::register_run(app);
   vsa::cli::register_bench(app);
+  vsa::cli::register_lmi(app);
+  vsa::cli::register_table2(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

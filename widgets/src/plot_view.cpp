@@ -49,8 +49,7 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(thi
 }
 
 void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
-  series_.clear();
-  plot_->clearPlottables();
+  clearSeries();
   plot_->plotLayout()->clear();
   panels_.clear();
   color_cursor_ = 0;
@@ -172,15 +171,29 @@ void PlotView::removeSeries(SeriesRole role) {
       ++it;
       continue;
     }
-    for (auto& panel : it->traces) {
-      for (Trace& trace : panel) plot_->removePlottable(trace.plottable);
-    }
+    dropTraces(*it);
     it = series_.erase(it);
   }
 }
 
+void PlotView::dropTraces(Series& series) {
+  // QCustomPlot only cleans its default legend when a plottable goes; these legends are ours.
+  for (std::size_t pi = 0; pi < series.traces.size(); ++pi) {
+    auto* legend = qobject_cast<QCPLegend*>(panels_[pi].rect->insetLayout()->elementAt(0));
+    for (Trace& trace : series.traces[pi]) {
+      if (legend != nullptr) {
+        if (QCPPlottableLegendItem* item = legend->itemWithPlottable(trace.plottable)) {
+          legend->removeItem(item);
+        }
+      }
+      plot_->removePlottable(trace.plottable);
+    }
+  }
+  series.traces.clear();
+}
+
 void PlotView::clearSeries() {
-  plot_->clearPlottables();
+  for (Series& s : series_) dropTraces(s);
   series_.clear();
   color_cursor_ = 0;
 }

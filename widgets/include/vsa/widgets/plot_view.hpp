@@ -72,6 +72,7 @@ class PlotView : public QWidget {
   };
 
   void fitValues();
+  void dropTraces(Series& series);
   void syncTimeAxes(QCPAxisRect* source);
 
   QCustomPlot* plot_ = nullptr;

@@ -1,0 +1,197 @@
+// The workbench window driven like a user: live tuning, invalid input, divergence, studies.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <cmath>
+
+#include "test_support.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/widgets/controller_panel.hpp"
+#include "vsa/widgets/main_window.hpp"
+#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/plant_panel.hpp"
+#include "vsa/widgets/plot_view.hpp"
+#include "vsa/widgets/stiffness_panel.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+// Shortens the live run and every study variant through the same path a panel uses.
+void shorten(MainWindow& w, double duration) {
+  ASSERT_TRUE(w.applyEdit(
+      {QStringLiteral("duration"), [duration](Scenario& s) { s.sim.duration = duration; }, true}));
+}
+
+bool results_done(const MainWindow& w, double duration) {
+  const auto& r = w.studyResults();
+  if (r.size() != w.study().variants.size()) return false;
+  for (const RunResult& x : r) {
+    if (!x.error.isEmpty() || x.samples.empty() || std::abs(x.samples.back().t - duration) > 1e-9) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(MainWindow, StartsOnTheFigure7StudyOrTheClosedLoopDefault) {
+  MainWindow w;
+  w.openDefault();
+  ASSERT_FALSE(w.study().variants.empty());
+  EXPECT_TRUE(w.scenario().closed_loop());
+  EXPECT_GT(w.livePlot()->panelCount(), 3u);
+  if (std::filesystem::exists(resource_dir() / "studies" / "fig7_tracking_constant_k.json")) {
+    EXPECT_TRUE(w.studyPath().endsWith(QStringLiteral("fig7_tracking_constant_k.json")));
+  }
+  EXPECT_FALSE(w.running());  // loaded and ready, not started
+}
+
+TEST(MainWindow, StiffnessSliderReachesTheRunningSimulation) {
+  MainWindow w;
+  w.openDefault();
+  w.runPause();
+  ASSERT_TRUE(test::wait_until([&] { return w.liveSamples().size() > 20; }));
+  ParamSlider* k0 = w.stiffnessPanel()->K0();
+  const double before = w.liveSamples().back().K;
+  k0->setSliderPosition(k0->sliderPosition() / 2);
+  const double wanted = k0->value();
+  ASSERT_NE(wanted, before);
+  EXPECT_EQ(w.scenario().stiffness.K0(), wanted);
+  ASSERT_TRUE(test::wait_until([&] { return std::abs(w.liveSamples().back().K - wanted) < 1e-9; }));
+  // The same run continued (no restart): time went on from where it was.
+  EXPECT_EQ(w.liveSamples().front().t, 0.0);
+  EXPECT_EQ(w.liveSamples().front().K, before);
+  EXPECT_TRUE(w.running());
+}
+
+TEST(MainWindow, GainSliderChangesTheLiveScenarioAndEveryVariant) {
+  MainWindow w;
+  w.openDefault();
+  ParamSlider* eta = w.controllerPanel()->eta1();
+  eta->setSliderPosition(ParamSlider::kSteps / 4);
+  EXPECT_EQ(w.scenario().controller.eta1, eta->value());
+  for (const Variant& v : w.study().variants) EXPECT_EQ(v.scenario.controller.eta1, eta->value());
+}
+
+TEST(MainWindow, InfeasibleObserverGainShowsAMessageAndKeepsTheGuiResponsive) {
+  MainWindow w;
+  w.openDefault();
+  const double X = w.scenario().controller.X;
+  ParamSlider* slider = w.controllerPanel()->X();
+  ASSERT_TRUE(slider->band().has_value());
+  slider->setSliderPosition(ParamSlider::kSteps);  // X = 100, far above the LMI range
+  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("X"))) << w.lastMessage().toStdString();
+  EXPECT_EQ(w.scenario().controller.X, X);
+  // The event loop keeps running: the panel shows the value in effect again, timers fire.
+  ASSERT_TRUE(test::wait_until([&] { return slider->value() == X; }, 1000));
+  const long long frames = w.framesDrawn();
+  w.runPause();
+  EXPECT_TRUE(test::wait_until([&] { return w.framesDrawn() > frames + 3; }));
+}
+
+TEST(MainWindow, TextInThePlantTableShowsAMessage) {
+  MainWindow w;
+  w.openDefault();
+  const double J = w.scenario().plant.J;
+  w.plantPanel()->table()->item(0, 0)->setText(QStringLiteral("heavy"));
+  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("plant.J"))) << w.lastMessage().toStdString();
+  EXPECT_EQ(w.scenario().plant.J, J);
+}
+
+TEST(MainWindow, DivergenceShowsAMessageAndStopsTheRun) {
+  MainWindow w;
+  w.openDefault();
+  // h = 1 ms is far too coarse for the stiff transmission (K_a/J_pm): the run diverges at once.
+  ASSERT_TRUE(w.applyEdit({QStringLiteral("h"),
+                           [](Scenario& s) {
+                             s.sim.dt = 1e-3;
+                             s.sim.output_dt = 1e-3;
+                           },
+                           true}));
+  w.setSpeed(0.0);
+  w.runPause();
+  ASSERT_TRUE(test::wait_until([&] {
+    return w.lastMessage().contains(QStringLiteral("diverged"));
+  })) << w.lastMessage().toStdString();
+  EXPECT_TRUE(test::wait_until([&] { return !w.running(); }));
+  const long long frames = w.framesDrawn();
+  w.resetRun();
+  EXPECT_TRUE(w.liveSamples().empty());
+  EXPECT_GE(w.framesDrawn(), frames);
+}
+
+TEST(MainWindow, EveryShippedStudyOpensAndRuns) {
+  const auto dir = resource_dir() / "studies";
+  int opened = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    MainWindow w;
+    ASSERT_TRUE(w.openStudy(QString::fromStdString(entry.path().string())))
+        << w.lastMessage().toStdString();
+    shorten(w, 0.02);
+    w.setSpeed(0.0);
+    w.runPause();
+    EXPECT_TRUE(test::wait_until([&] { return w.worker().finished(); }, 10000));
+    EXPECT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
+    EXPECT_NEAR(w.liveSamples().back().t, 0.02, 1e-9);
+    EXPECT_GT(w.studyPlot()->seriesCount(), 0);
+    ++opened;
+  }
+  EXPECT_GE(opened, 4);
+}
+
+TEST(MainWindow, StudiesMenuOpensEachStudyInOneClick) {
+  MainWindow w;
+  w.openDefault();
+  const auto actions = w.studiesMenu()->actions();
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(resource_dir() / "studies")) {
+    count += e.path().extension() == ".json" ? 1 : 0;
+  }
+  ASSERT_EQ(actions.size(), count);
+  for (QAction* a : actions) {
+    if (!a->text().startsWith(QStringLiteral("fig2"))) continue;
+    a->trigger();
+    EXPECT_TRUE(w.studyPath().endsWith(QStringLiteral("fig2_friction_constant_k.json")));
+    EXPECT_EQ(w.study().variants.size(), 2u);
+  }
+}
+
+TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
+  MainWindow w;
+  ASSERT_TRUE(w.openStudy(QString::fromStdString(
+      (resource_dir() / "studies" / "fig2_friction_constant_k.json").string())));
+  shorten(w, 0.02);
+  ASSERT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
+  const double theta_before = w.studyResults().front().samples.back().theta;
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  w.stiffnessPanel()->K0()->setValue(30.0);
+  ASSERT_TRUE(w.applyEdit(
+      {QStringLiteral("K0"), [](Scenario& s) { s.stiffness = StiffnessProfile::constant(30.0); }}));
+  ASSERT_TRUE(spy.wait(10000));
+  ASSERT_EQ(w.ghostResults().size(), 2u);
+  EXPECT_EQ(w.ghostResults().front().samples.back().theta, theta_before);
+  EXPECT_NE(w.studyResults().front().samples.back().theta, theta_before);
+  EXPECT_EQ(w.studyResults().front().samples.back().K, 30.0);
+}
+
+TEST(MainWindow, PinnedRunStaysAsReferenceAcrossAReset) {
+  MainWindow w;
+  w.openDefault();
+  shorten(w, 0.01);
+  w.setSpeed(0.0);
+  w.runPause();
+  ASSERT_TRUE(test::wait_until([&] { return w.worker().finished() && !w.liveSamples().empty(); }));
+  test::wait_until([&] { return w.liveSamples().back().t >= 0.01 - 1e-12; });
+  w.pinReference();
+  EXPECT_TRUE(w.hasReference());
+  w.resetRun();
+  EXPECT_EQ(w.livePlot()->seriesCount(), 2);  // the live run and the reference
+  EXPECT_GT(w.livePlot()->pointCount(1, 0, 0), 5);
+}
+
+}  // namespace
+}  // namespace vsa::widgets
