@@ -1,4 +1,5 @@
 add_subdirectory(sim)
+add_subdirectory(rig-sim)
 if(VSA_BUILD_GUI)
   add_subdirectory(workbench)
 endif()

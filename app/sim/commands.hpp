@@ -8,5 +8,6 @@ void register_run(CLI::App& app);    // vsa-sim run FILE.json …
 void register_bench(CLI::App& app);   // vsa-sim bench
 void register_lmi(CLI::App& app);     // vsa-sim lmi --xi --omega
 void register_table2(CLI::App& app);  // vsa-sim table2
+void register_rig(CLI::App& app);     // vsa-sim rig --port … --study … (bench mode)
 
 }  // namespace vsa::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   vsa::cli::register_bench(app);
   vsa::cli::register_lmi(app);
   vsa::cli::register_table2(app);
+  vsa::cli::register_rig(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -218,6 +218,9 @@ struct BenchLoop::Impl {
           handshake = true;
           rig = m.rig_info;
           set_nominal_rate(rig.telemetry_rate_hz);
+          if (!(config.limits.torque_Nm > 0)) {
+            config.limits.torque_Nm = rig.torque_limit_cNm > 0 ? rig.torque_limit_cNm * 0.01 : 10.0;
+          }
           handshake_timer.cancel();
           set_state(BenchState::kDisarmed);
           arm_watchdog();

@@ -95,8 +95,8 @@ struct VirtualRig::Impl {
     proto::RigInfo r;
     r.telemetry_rate_hz = static_cast<std::uint16_t>(rate_hz);
     r.encoder_bits = static_cast<std::uint8_t>(std::clamp(opt.encoder_bits, 0, 31));
-    r.torque_limit_mNm =
-        static_cast<std::uint16_t>(std::clamp(opt.torque_limit_Nm * 1e3, 0.0, 65535.0));
+    r.torque_limit_cNm =
+        static_cast<std::uint16_t>(std::clamp(opt.torque_limit_Nm * 1e2, 0.0, 65535.0));
     r.watchdog_ms =
         static_cast<std::uint16_t>(std::clamp(std::lround(opt.watchdog_s * 1e3), 1L, 65535L));
     r.angle_limit_mrad =

@@ -56,7 +56,7 @@ class ScriptedController : public vsa::Controller {
   Law law_;
 };
 
-// Low stiffness so that the paper's reference needs a few N·m (the wire carries ±32.767 N·m).
+// Low stiffness: the paper's reference then needs a few N·m and PD tracks it at 1 kHz.
 vsa::Scenario rig_scenario() {
   vsa::Scenario s;
   s.name = "bench-test";
@@ -282,7 +282,7 @@ TEST(Bench, HostStopsRigGoesToZeroTorqueWithinItsWatchdog) {
     proto::Command c;
     c.seq = k;
     c.flags = proto::kCmdEnable;
-    c.torque_pm = 2000;
+    c.torque_pm = 500;  // 2 N·m
     host->write(proto::make_message(c));
     io.run_for(1ms);
   }

@@ -47,7 +47,7 @@ std::vector<Message> every_message() {
   proto::RigInfo r;
   r.telemetry_rate_hz = 1000;
   r.encoder_bits = 17;
-  r.torque_limit_mNm = 5000;
+  r.torque_limit_cNm = 5000;
   r.watchdog_ms = 20;
   r.angle_limit_mrad = 3142;
   r.velocity_limit_cradps = 5000;
@@ -278,10 +278,10 @@ TEST(ProtocolFrame, GarbageBetweenFramesIsCountedAndFramesSurvive) {
 }
 
 TEST(ProtocolFixed, ConversionsSaturateInsteadOfWrapping) {
-  EXPECT_EQ(proto::to_fixed16(100.0, proto::kTorqueScale), 32767);
-  EXPECT_EQ(proto::to_fixed16(-100.0, proto::kTorqueScale), -32768);
-  EXPECT_EQ(proto::to_fixed16(1.2345, proto::kTorqueScale), 1235);
-  EXPECT_EQ(proto::to_fixed16(-1.2345, proto::kTorqueScale), -1235);
+  EXPECT_EQ(proto::to_fixed16(200.0, proto::kTorqueScale), 32767);
+  EXPECT_EQ(proto::to_fixed16(-200.0, proto::kTorqueScale), -32768);
+  EXPECT_EQ(proto::to_fixed16(1.2345, proto::kTorqueScale), 309);
+  EXPECT_EQ(proto::to_fixed16(-1.2345, proto::kTorqueScale), -309);
   EXPECT_EQ(proto::to_fixed32(1e9, proto::kAngleScale), 2147483647);
   EXPECT_EQ(proto::to_fixed32(std::nan(""), proto::kAngleScale), 0);
   EXPECT_EQ(proto::to_fixed32(0.5, proto::kAngleScale), 500000);

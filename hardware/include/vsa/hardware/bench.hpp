@@ -44,7 +44,7 @@ std::string to_string(BenchState s);
 std::string to_string(DisarmReason r);
 
 struct BenchLimits {
-  double torque_Nm = 10.0;        // |T_pm| commanded is clamped to this
+  double torque_Nm = 10.0;        // |T_pm| commanded is clamped to this; 0 = the rig's (or 10 N·m)
   double angle_rad = 3.5;         // |θ| beyond → disarm
   double velocity_rad_s = 100.0;  // |θ̇| beyond → disarm
 };

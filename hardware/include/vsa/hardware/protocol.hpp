@@ -58,14 +58,14 @@ inline constexpr std::uint8_t kMaxFaultCode = 5;
 // Fixed-point scales (value on the wire = round(SI value / scale)).
 inline constexpr double kAngleScale = 1e-6;     // rad per count (int32: ±2147 rad)
 inline constexpr double kVelocityScale = 1e-6;  // rad/s per count (int32: ±2147 rad/s)
-inline constexpr double kTorqueScale = 1e-3;    // N·m per count (int16: ±32.767 N·m)
+inline constexpr double kTorqueScale = 4e-3;    // N·m per count (int16: ±131 N·m, 4 mN·m steps)
 inline constexpr double kTimeScale = 1e-6;      // s per count (uint32 µs, wraps after 71 min)
 
 struct Command {               // 7 bytes
   std::uint16_t seq = 0;       // increments by one per command
   std::uint8_t flags = 0;      // kCmd*
-  std::int16_t torque_pm = 0;  // position-motor torque setpoint, mN·m
-  std::int16_t torque_sm = 0;  // stiffness-motor torque setpoint, mN·m
+  std::int16_t torque_pm = 0;  // position-motor torque setpoint, 4 mN·m units
+  std::int16_t torque_sm = 0;  // stiffness-motor torque setpoint, 4 mN·m units
 };
 struct Telemetry {                // 28 bytes
   std::uint16_t seq = 0;          // increments by one per telemetry frame
@@ -75,7 +75,7 @@ struct Telemetry {                // 28 bytes
   std::int32_t omega = 0;         // load velocity, µrad/s
   std::int32_t theta_pm = 0;      // position-motor angle, µrad
   std::int32_t omega_pm = 0;      // position-motor velocity, µrad/s
-  std::int16_t torque_pm = 0;     // measured (applied) motor torque, mN·m
+  std::int16_t torque_pm = 0;     // measured (applied) motor torque, 4 mN·m units
   std::uint8_t status = 0;        // kStatus*
   std::uint8_t faults = 0;        // kFault*
 };
@@ -94,7 +94,7 @@ struct RigInfo {  // 12 bytes
   std::uint8_t version = kProtocolVersion;
   std::uint16_t telemetry_rate_hz = 1000;  // actual rate, 1…20000
   std::uint8_t encoder_bits = 0;           // counts per revolution = 2^bits; 0 = ideal, else 8…31
-  std::uint16_t torque_limit_mNm = 0;      // |T_pm| the drive will apply; 0 = none
+  std::uint16_t torque_limit_cNm = 0;      // |T_pm| the drive will apply, 0.01 N·m; 0 = none
   std::uint16_t watchdog_ms = 0;           // rig command watchdog; 1…65535
   std::uint16_t angle_limit_mrad = 0;      // |θ| beyond which the rig faults; 0 = none
   std::uint16_t velocity_limit_cradps = 0;  // |θ̇| limit in 0.01 rad/s; 0 = none
@@ -387,7 +387,7 @@ inline std::size_t encode_body(const Message& m, std::uint8_t* out) {
       put_u8(p, m.rig_info.version);
       put_u16(p, m.rig_info.telemetry_rate_hz);
       put_u8(p, m.rig_info.encoder_bits);
-      put_u16(p, m.rig_info.torque_limit_mNm);
+      put_u16(p, m.rig_info.torque_limit_cNm);
       put_u16(p, m.rig_info.watchdog_ms);
       put_u16(p, m.rig_info.angle_limit_mrad);
       put_u16(p, m.rig_info.velocity_limit_cradps);
@@ -452,7 +452,7 @@ inline DecodeError decode_body(std::uint8_t type, const std::uint8_t* body, std:
       m.rig_info.version = get_u8(p);
       m.rig_info.telemetry_rate_hz = get_u16(p);
       m.rig_info.encoder_bits = get_u8(p);
-      m.rig_info.torque_limit_mNm = get_u16(p);
+      m.rig_info.torque_limit_cNm = get_u16(p);
       m.rig_info.watchdog_ms = get_u16(p);
       m.rig_info.angle_limit_mrad = get_u16(p);
       m.rig_info.velocity_limit_cradps = get_u16(p);

@@ -21,7 +21,7 @@ struct RigOptions {
   double noise_rad = -1.0;            // angle noise σ; < 0 → the scenario's loop.noise_rad
   double noise_rad_s = -1.0;          // velocity noise σ; < 0 → the scenario's loop.noise_rad_s
   int encoder_bits = -1;              // < 0 → the scenario's loop.encoder_bits (0 = ideal)
-  double torque_limit_Nm = 30.0;      // the drive never applies more; 0 = none
+  double torque_limit_Nm = 100.0;     // the drive never applies more; 0 = none
   double angle_limit_rad = 0.0;       // |θ| beyond → fault, zero torque; 0 = none
   double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → fault, zero torque; 0 = none
   Impairments impairments{};          // applied to telemetry

@@ -1,0 +1,268 @@
+// vsa-sim rig: a headless bench experiment. Connects to the rig (serial, SLCAN, SocketCAN or an
+// in-process virtual rig), arms, runs the scenario's controller against the rig for --duration
+// seconds, logs every cycle, and leaves the rig disarmed with zero torque — also on Ctrl+C.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "vsa/core/scenario.hpp"
+#include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/log.hpp"
+#include "vsa/hardware/pty.hpp"
+#include "vsa/hardware/virtual_rig.hpp"
+
+namespace vsa::cli {
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_sigint(int) {
+  g_interrupted = 1;
+}
+
+struct RigCliOptions {
+  std::string port;
+  unsigned baud = 3000000;
+  bool slcan = false;
+  unsigned can_bitrate = 1000000;
+  std::string can;
+  bool virtual_rig = false;
+  std::string study;
+  std::size_t variant = 0;
+  std::vector<std::string> overrides;
+  double duration = 4.0;
+  std::string log;
+  std::string mat;
+  unsigned rate = 1000;
+  int watchdog_periods = 10;
+  double torque_limit = 0.0;
+  double angle_limit = 3.5;
+  double velocity_limit = 100.0;
+  int rt_priority = 50;
+  bool no_arm = false;
+  bool lockstep = false;
+};
+
+nlohmann::json stats_json(const hw::BenchStatus& st) {
+  const hw::LinkStats& l = st.link;
+  auto pct = [](const hw::Percentiles& p) {
+    return nlohmann::json{{"p50_us", p.p50}, {"p99_us", p.p99}, {"max_us", p.max}, {"n", p.count}};
+  };
+  return {{"telemetry", l.telemetry},
+          {"commands", l.commands},
+          {"dropped", l.dropped},
+          {"out_of_order", l.out_of_order},
+          {"crc_errors", l.crc_errors},
+          {"rejected", l.rejected},
+          {"tx_dropped", l.tx_dropped},
+          {"missed_cycles", l.missed_cycles},
+          {"loop_rate_hz", l.loop_rate_hz},
+          {"period", pct(l.period)},
+          {"jitter", pct(l.jitter)},
+          {"latency", pct(l.latency)},
+          {"rtt", pct(l.rtt)},
+          {"realtime", st.realtime}};
+}
+
+int rig_command(const RigCliOptions& o) {
+  const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
+  if (kinds != 1) throw std::runtime_error("give exactly one of --port, --can, --virtual");
+  const Study study = load_study(o.study, o.overrides);
+  if (o.variant >= study.variants.size()) throw std::runtime_error("--variant out of range");
+  const Scenario sc = study.variants[o.variant].scenario;
+  if (!sc.closed_loop()) {
+    throw std::runtime_error(o.study + ": the scenario has no controller (controller.type)");
+  }
+
+  // The in-process virtual rig, if asked for, on its own pty.
+  std::unique_ptr<hw::PtyPair> pty;
+  std::unique_ptr<hw::VirtualRig> vrig;
+  std::string port = o.port;
+  if (o.virtual_rig) {
+    pty = std::make_unique<hw::PtyPair>();
+    hw::RigOptions ro;
+    ro.telemetry_rate_hz = o.rate;
+    ro.realtime_priority = o.rt_priority;
+    ro.lockstep = o.lockstep;
+    auto t = o.slcan ? hw::make_slcan_fd_transport(pty->release_master(), "virtual-rig",
+                                                   hw::SlcanRole::kAdapter)
+                     : hw::make_fd_transport(pty->release_master(), "virtual-rig");
+    vrig = std::make_unique<hw::VirtualRig>(sc, std::move(t), ro);
+    vrig->start();
+    port = pty->slave_path();
+    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", port.c_str());
+  }
+  std::unique_ptr<hw::Transport> transport;
+  if (!o.can.empty()) {
+    transport = hw::make_socketcan_transport(o.can);
+  } else if (o.slcan) {
+    transport = hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+  } else {
+    transport = hw::make_serial_transport(port, o.baud);
+  }
+
+  hw::BenchConfig cfg;
+  cfg.telemetry_rate_hz = o.rate;
+  cfg.watchdog_periods = o.watchdog_periods;
+  cfg.reference = sc.reference;
+  cfg.model = controller_model(sc);
+  // --torque-limit, else the scenario's, else what the rig reports in the handshake.
+  cfg.limits.torque_Nm = o.torque_limit > 0 ? o.torque_limit : sc.controller.torque_limit_Nm;
+  cfg.limits.angle_rad = o.angle_limit;
+  cfg.limits.velocity_rad_s = o.velocity_limit;
+  cfg.realtime_priority = o.rt_priority;
+  const std::string where = transport->describe();
+  hw::BenchLoop bench(std::move(transport), make_controller(sc.controller, cfg.model), cfg);
+
+  std::unique_ptr<hw::CsvLogger> log;
+  if (!o.log.empty()) {
+    nlohmann::json meta = {{"scenario", to_json(sc)},
+                           {"study", o.study},
+                           {"variant", study.variants[o.variant].label},
+                           {"port", where},
+                           {"duration_s", o.duration},
+                           {"limits",
+                            {{"torque_Nm", cfg.limits.torque_Nm},
+                             {"angle_rad", cfg.limits.angle_rad},
+                             {"velocity_rad_s", cfg.limits.velocity_rad_s}}},
+                           {"watchdog_periods", cfg.watchdog_periods}};
+    log = std::make_unique<hw::CsvLogger>(o.log, meta);
+    bench.set_sink(log.get());
+  }
+
+  g_interrupted = 0;
+  auto old_handler = std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+  bench.start();
+  int rc = 0;
+  std::string outcome = "completed";
+  double max_e1 = 0.0, t_run = 0.0;
+  const auto st0 = bench.wait_for({hw::BenchState::kDisarmed, hw::BenchState::kError}, 5.0);
+  if (st0 != hw::BenchState::kDisarmed) {
+    outcome = "no connection: " + bench.status().message;
+    rc = 1;
+  } else {
+    const auto info = bench.status().rig;
+    std::fprintf(stderr,
+                 "vsa-sim rig: connected to %s — protocol %u, %u Hz, encoder %u bits, rig "
+                 "watchdog %u ms\n",
+                 where.c_str(), info.version, info.telemetry_rate_hz, info.encoder_bits,
+                 info.watchdog_ms);
+    if (!o.no_arm && !bench.arm()) {
+      outcome = "could not arm";
+      rc = 2;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    bool armed_seen = false;
+    hw::BenchSample s;
+    for (;;) {
+      if (g_interrupted != 0) {
+        bench.estop();
+        bench.wait_for({hw::BenchState::kEStopped, hw::BenchState::kError}, 1.0);
+        outcome = "interrupted (Ctrl+C): e-stop, rig disarmed";
+        rc = 130;
+        break;
+      }
+      while (bench.pop_sample(s)) {
+        if (!s.armed) continue;
+        t_run = s.t;
+        if (s.t > 0.5) max_e1 = std::max(max_e1, std::abs(s.e1));
+      }
+      const auto state = bench.state();
+      if (state == hw::BenchState::kArmed) armed_seen = true;
+      if (rc == 0 &&
+          (state == hw::BenchState::kError || (armed_seen && state != hw::BenchState::kArmed))) {
+        const auto st = bench.status();
+        outcome = to_string(st.reason) + ": " + st.message;
+        rc = 2;
+        break;
+      }
+      if (o.no_arm || rc != 0) {
+        if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(o.duration)) {
+          break;
+        }
+      } else if (t_run >= o.duration) {
+        break;
+      }
+      // A rig that never starts counting rig time still ends in bounded wall time.
+      if (std::chrono::steady_clock::now() - t0 >
+          std::chrono::duration<double>(o.duration * 3 + 5)) {
+        outcome = "timed out waiting for rig time to reach --duration";
+        rc = 2;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  bench.stop();
+  std::signal(SIGINT, old_handler);
+  const hw::BenchStatus st = bench.status();
+  if (vrig) vrig->stop();
+  const nlohmann::json stats = stats_json(st);
+  if (log) {
+    log->close({{"outcome", outcome},
+                {"link", stats},
+                {"rig",
+                 {{"protocol_version", st.rig.version},
+                  {"telemetry_rate_hz", st.rig.telemetry_rate_hz},
+                  {"encoder_bits", st.rig.encoder_bits},
+                  {"watchdog_ms", st.rig.watchdog_ms}}},
+                {"max_abs_e1_after_0_5s", max_e1}});
+    if (!o.mat.empty()) hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+  }
+  std::printf("%s\n", nlohmann::json{{"outcome", outcome},
+                                     {"port", where},
+                                     {"rig_time_s", t_run},
+                                     {"max_abs_e1_after_0_5s", max_e1},
+                                     {"cycles", st.cycles},
+                                     {"link", stats},
+                                     {"log", o.log},
+                                     {"log_rows", log ? log->rows_written() : 0}}
+                          .dump(2)
+                          .c_str());
+  return rc;
+}
+
+}  // namespace
+
+void register_rig(CLI::App& app) {
+  auto opts = std::make_shared<RigCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "rig", "bench mode: run the scenario's controller against the rig (or the virtual rig)");
+  cmd->add_option("--port", opts->port, "serial device of the rig (or of the SLCAN adapter)");
+  cmd->add_option("--baud", opts->baud, "serial baud rate (any up to 3000000)");
+  cmd->add_flag("--slcan", opts->slcan, "the port is an SLCAN (Lawicel) USB–CAN adapter");
+  cmd->add_option("--can-bitrate", opts->can_bitrate, "CAN bit rate for --slcan");
+  cmd->add_option("--can", opts->can, "SocketCAN interface (can0, vcan0)");
+  cmd->add_flag("--virtual", opts->virtual_rig, "start an in-process virtual rig on a pty");
+  cmd->add_option("--study", opts->study, "study or scenario JSON with a controller")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--variant", opts->variant, "variant of the study (index)");
+  cmd->add_option("--set", opts->overrides, "scenario override key=value (repeatable)");
+  cmd->add_option("--duration", opts->duration, "seconds of rig time to run armed");
+  cmd->add_option("--log", opts->log, "CSV log of every cycle (+ .json sidecar)");
+  cmd->add_option("--mat", opts->mat, "also export the log to this MATLAB .mat file");
+  cmd->add_option("--rate", opts->rate, "telemetry rate to ask the rig for, Hz");
+  cmd->add_option("--watchdog-periods", opts->watchdog_periods,
+                  "disarm after this many periods without valid telemetry");
+  cmd->add_option("--torque-limit", opts->torque_limit, "|T_pm| limit in N·m");
+  cmd->add_option("--angle-limit", opts->angle_limit, "disarm above this |theta| in rad");
+  cmd->add_option("--velocity-limit", opts->velocity_limit, "disarm above this |omega| in rad/s");
+  cmd->add_option("--rt-priority", opts->rt_priority, "SCHED_FIFO priority of the loop (0 = off)");
+  cmd->add_flag("--no-arm", opts->no_arm, "connect and log without arming (zero torque)");
+  cmd->add_flag("--lockstep", opts->lockstep,
+                "with --virtual: the rig waits for each command (a deterministic sampled loop)");
+  cmd->callback([opts] {
+    const int rc = rig_command(*opts);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace vsa::cli
