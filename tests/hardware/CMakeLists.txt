@@ -3,8 +3,20 @@
 file(GLOB VSA_HW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(vsa_hardware_tests ${VSA_HW_TEST_SOURCES})
 target_link_libraries(vsa_hardware_tests PRIVATE vsa::hardware GTest::gtest_main vsa_warnings)
+target_compile_definitions(vsa_hardware_tests PRIVATE VSA_RIG_SIM_PATH="$<TARGET_FILE:vsa-rig-sim>")
+add_dependencies(vsa_hardware_tests vsa-rig-sim)
 gtest_discover_tests(vsa_hardware_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_include_directories(vsa_hardware_tests SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})
   target_link_libraries(vsa_hardware_tests PRIVATE ${VSA_MATIO_LIB})
 endif()
+
+# The command line end to end: vsa-sim rig against its in-process virtual rig (lockstep, so the
+# outcome does not depend on the machine's load), with the CSV log and the .mat export.
+add_test(NAME vsa_sim_rig_virtual
+         COMMAND vsa-sim rig --virtual --lockstep --study
+                 ${VSA_RESOURCE_DIR}/studies/fig12_experiment.json --variant 1 --rate 2000
+                 --watchdog-periods 400 --duration 1 --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.csv
+                 --mat ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.mat)
+set_tests_properties(vsa_sim_rig_virtual PROPERTIES LABELS hardware TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "\"outcome\": \"completed\"")

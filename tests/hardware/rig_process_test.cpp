@@ -1,0 +1,90 @@
+// The virtual rig as its own process (vsa-rig-sim), as a user runs it: the bench loop connects
+// to the pty it prints, runs, and sees a clear error when the rig process goes away.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "vsa/hardware/bench.hpp"
+
+#ifndef VSA_RIG_SIM_PATH
+#error "VSA_RIG_SIM_PATH must name the vsa-rig-sim executable"
+#endif
+
+using namespace std::chrono_literals;
+using vsa::hw::BenchState;
+
+namespace {
+
+class PdLaw : public vsa::Controller {
+ public:
+  vsa::Command update(const vsa::Measurement& y, const vsa::ReferenceSample& r, double) override {
+    vsa::Command c;
+    c.T_pm = 40.0 * (r.theta_d - y.theta) + 1.5 * (r.dtheta_d - y.omega) + 5.0 * y.theta +
+             0.2212 * 9.81 * 0.15 * std::sin(y.theta);
+    c.terms.e1 = y.theta - r.theta_d;
+    return c;
+  }
+  void reset() override {}
+  void set_gains(const vsa::ControllerGains&) override {}
+  void set_model(const vsa::ControllerModel&) override {}
+};
+
+// Starts vsa-rig-sim with a pipe on its stdout; returns its pid and the pty path it printed.
+pid_t spawn_rig(std::string& path) {
+  int out[2];
+  if (::pipe(out) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    ::close(out[0]);
+    ::close(out[1]);
+    ::execl(VSA_RIG_SIM_PATH, VSA_RIG_SIM_PATH, "--set", "stiffness.K0=5", "--watchdog-ms", "500",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  FILE* f = ::fdopen(out[0], "r");
+  char line[256] = {};
+  if (f == nullptr || std::fgets(line, sizeof line, f) == nullptr) return -1;
+  path = line;
+  while (!path.empty() && (path.back() == '\n' || path.back() == '\r')) path.pop_back();
+  std::fclose(f);
+  return pid;
+}
+
+}  // namespace
+
+TEST(RigProcess, BenchAgainstVsaRigSimAndTheRigProcessDying) {
+  std::string path;
+  const pid_t pid = spawn_rig(path);
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
+  vsa::hw::BenchConfig cfg;
+  cfg.watchdog_periods = 400;
+  cfg.realtime_priority = 30;
+  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(path, 0), std::make_unique<PdLaw>(), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+      << bench.status().message;
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(bench.state(), BenchState::kArmed) << bench.status().message;
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);  // the rig (or its USB adapter) vanishes
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_EQ(bench.wait_for({BenchState::kError}, 3), BenchState::kError);
+  const auto st = bench.status();
+  EXPECT_EQ(st.reason, vsa::hw::DisarmReason::kLinkError);
+  EXPECT_NE(st.message.find(path), std::string::npos) << st.message;
+  EXPECT_GT(st.link.telemetry, 100u);
+  EXPECT_EQ(st.link.dropped, 0u);
+  bench.stop();
+}
