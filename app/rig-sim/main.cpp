@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_option("--variant", variant, "variant of the study (index)");
   app.add_option("--set", overrides, "scenario override key=value (repeatable)");
   app.add_flag("--slcan", slcan, "speak SLCAN (a USB–CAN adapter with the rig on its bus)");
+  std::string can;
+  app.add_option("--can", can,
+                 "be a rig on this SocketCAN interface (e.g. vcan0) instead of a pty");
   app.add_option("--link", link, "also make this path a symlink to the pty (stable name)");
   app.add_option("--rate", o.telemetry_rate_hz, "telemetry rate in Hz (the host may ask another)");
   app.add_option("--watchdog-ms", watchdog_ms, "rig command watchdog in ms of rig time");
@@ -73,15 +76,21 @@ int main(int argc, char** argv) {
       sc = vsa::parse_scenario(vsa::to_json(sc), "defaults", overrides);
     }
     vsa::hw::PtyPair pty;
-    const std::string path = pty.slave_path();
-    auto transport = slcan ? vsa::hw::make_slcan_fd_transport(pty.release_master(), "virtual-rig",
-                                                              vsa::hw::SlcanRole::kAdapter)
-                           : vsa::hw::make_fd_transport(pty.release_master(), "virtual-rig");
+    const std::string path = can.empty() ? pty.slave_path() : "can:" + can;
+    std::unique_ptr<vsa::hw::Transport> transport;
+    if (!can.empty()) {
+      transport = vsa::hw::make_socketcan_transport(can);
+    } else if (slcan) {
+      transport = vsa::hw::make_slcan_fd_transport(pty.release_master(), "virtual-rig",
+                                                   vsa::hw::SlcanRole::kAdapter);
+    } else {
+      transport = vsa::hw::make_fd_transport(pty.release_master(), "virtual-rig");
+    }
     vsa::hw::VirtualRig rig(sc, std::move(transport), o);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     rig.start();
-    if (!link.empty()) {
+    if (!link.empty() && can.empty()) {
       std::error_code ec;
       std::filesystem::remove(link, ec);
       std::filesystem::create_symlink(path, link);
@@ -89,8 +98,10 @@ int main(int argc, char** argv) {
     std::printf("%s\n", path.c_str());
     std::fflush(stdout);
     std::fprintf(stderr, "vsa-rig-sim: %s rig on %s (%u Hz, watchdog %.0f ms)%s\n",
-                 slcan ? "SLCAN" : "serial", path.c_str(), o.telemetry_rate_hz, watchdog_ms,
-                 o.lockstep ? ", lockstep" : "");
+                 !can.empty() ? "SocketCAN"
+                 : slcan      ? "SLCAN"
+                              : "serial",
+                 path.c_str(), o.telemetry_rate_hz, watchdog_ms, o.lockstep ? ", lockstep" : "");
     const auto t0 = std::chrono::steady_clock::now();
     auto last_print = t0;
     while (g_stop == 0) {
