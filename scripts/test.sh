@@ -8,3 +8,5 @@ bash scripts/build.sh default
 QT_QPA_PLATFORM=offscreen ctest --preset default -j "$(nproc)"
 bash scripts/build.sh sanitize
 ctest --preset sanitize -j "$(nproc)"
+# The wire decoder under libFuzzer + ASan/UBSan for a short while (hardware/, issue 5).
+bash scripts/fuzz.sh 20
