@@ -364,7 +364,9 @@ struct BenchLoop::Impl {
     Reference ref;
     if (reference_box.take(ref)) reference = ref;
 
-    if (arm_req.exchange(false) && state_ == BenchState::kDisarmed && !stale) {
+    // An arm request waits (a few cycles) until the rig has cleared latched faults: the disable
+    // commands sent while disarmed clear them.
+    if (tm.faults == 0 && arm_req.exchange(false) && state_ == BenchState::kDisarmed && !stale) {
       controller->reset();
       t_arm = rig_time;
       rig_enabled_seen = false;

@@ -30,6 +30,14 @@ struct VirtualRig::Impl {
     set_rate(opt.telemetry_rate_hz);
   }
 
+  // The transport's descriptor is registered with io: it must go first.
+  ~Impl() {
+    timer.cancel();
+    transport.reset();
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
   void set_rate(unsigned hz) {
     rate_hz = std::clamp(hz, 1u, 20000u);
     period = std::chrono::nanoseconds(1'000'000'000LL / rate_hz);
