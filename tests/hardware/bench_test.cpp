@@ -16,6 +16,7 @@
 
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
+#include "vsa/hardware/overlay.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
@@ -186,6 +187,9 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   cfg.limits.torque_Nm = 30.0;
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
+  const auto csv = std::filesystem::temp_directory_path() / "vsa_bench_dob_smc.csv";
+  vsa::hw::CsvLogger log(csv, {{"scenario", vsa::to_json(sc)}});
+  bench.set_sink(&log);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());
@@ -214,6 +218,13 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   EXPECT_LT(bench_max, 1.2 * sim_max + 1e-4) << "simulation max |e1| = " << sim_max;
   EXPECT_EQ(st.link.dropped, 0u) << "no frame may be lost on a clean pty";
   EXPECT_EQ(st.link.rejected, 0u);
+  // Theory against experiment (Figure 12) from the log: the simulation of the same reference
+  // and gains lies on the rig's trace.
+  log.close();
+  const auto overlay = vsa::hw::overlay_simulation(vsa::hw::read_bench_csv(csv), sc);
+  EXPECT_GT(overlay.t.size(), 2900u);
+  EXPECT_LT(overlay.max_abs, 1e-4) << "rms " << overlay.rms;
+  RecordProperty("overlay_max_residual_rad", std::to_string(overlay.max_abs));
   RecordProperty("sim_max_e1", std::to_string(sim_max));
   RecordProperty("bench_max_e1", std::to_string(bench_max));
   RecordProperty("jitter_p99_us", std::to_string(st.link.jitter.p99));
