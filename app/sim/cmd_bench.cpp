@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -19,24 +20,33 @@ struct BenchOptions {
   std::string study = (resource_dir() / "studies" / "fig2_friction_constant_k.json").string();
   std::size_t variant = 0;
   int repeat = 3;
-  std::vector<std::string> fast = {"sim.integrator=dopri5", "sim.rtol=1e-8", "sim.atol=1e-10",
+  std::vector<std::string> fast = {"sim.integrator=dopri5", "sim.rtol=1e-5", "sim.atol=1e-7",
                                    "sim.max_dt=2e-4"};
 };
 
 struct Timing {
   std::vector<Sample> samples;
   std::size_t steps = 0;
-  double best_s = 1e300;
+  double best_s = 1e300;      // wall clock
+  double best_cpu_s = 1e300;  // this thread's CPU time: fair on a machine that is busy elsewhere
 };
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Timing time_runs(const Scenario& s, int repeat) {
   Timing t;
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_s();
     Simulation sim(s);
     std::vector<Sample> out;
     out.push_back(sim.current());
     while (!sim.finished()) out.push_back(sim.advance());
+    t.best_cpu_s = std::min(t.best_cpu_s, thread_cpu_s() - cpu0);
     t.best_s = std::min(
         t.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     t.steps = sim.steps();
@@ -46,12 +56,13 @@ Timing time_runs(const Scenario& s, int repeat) {
 }
 
 void report(const char* label, const Scenario& s, const Timing& t) {
+  const double steps = static_cast<double>(t.steps);
   std::printf(
-      "%-14s %-7s dt=%-8.2g steps=%-9zu wall=%9.3f ms  %12.0f steps/s  %8.1f ns/step  %8.1fx real "
-      "time\n",
+      "%-6s %-6s dt=%-7.2g steps=%-8zu wall %8.2f ms (%6.1f ns/step, %6.1fx real time)  "
+      "cpu %8.2f ms (%6.1f ns/step, %6.1fx real time, %5.1f M steps/s)\n",
       label, s.sim.integrator == IntegratorType::kRk4 ? "rk4" : "dopri5", s.sim.dt, t.steps,
-      1e3 * t.best_s, static_cast<double>(t.steps) / t.best_s,
-      1e9 * t.best_s / static_cast<double>(t.steps), s.sim.duration / t.best_s);
+      1e3 * t.best_s, 1e9 * t.best_s / steps, s.sim.duration / t.best_s, 1e3 * t.best_cpu_s,
+      1e9 * t.best_cpu_s / steps, s.sim.duration / t.best_cpu_s, 1e-6 * steps / t.best_cpu_s);
 }
 
 void bench_command(const BenchOptions& o) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -67,6 +68,8 @@ struct Simulation::Impl {
   double h_try = 0.0;
   StateVector f_start{};
   bool f_start_valid = false;
+  double t_prev = 0.0;  // start of the last accepted step, for output interpolation
+  StateVector x_prev{}, f_prev{};
 
   explicit Impl(const Scenario& s) : sc(s) {
     validate(sc, sc.name);
@@ -96,6 +99,7 @@ struct Simulation::Impl {
     controller = sc.closed_loop() ? make_controller(sc.controller, controller_model(sc)) : nullptr;
     h_try = sc.sim.dt;
     f_start_valid = false;
+    t_prev = 0.0;
     anchor_steps = 0;
     if (controller) control();
   }
@@ -160,33 +164,36 @@ struct Simulation::Impl {
     auto f = [&](Rk4Stage stage, double time, const StateVector& s) {
       return plant_derivative(time, s, u[static_cast<int>(stage)], model, nullptr, &anchor);
     };
-    const StateVector next = rk4_step_staged(f, t, x, h);
+    const StateVector next = model.chain.enabled ? rk4_step_staged(f, t, x, h)
+                                                 : rk4_step_staged<kLoadChainSize>(f, t, x, h);
     anchor = anchor.moved_to(next[kTheta]);
-    check(next, t + h);
+    // A NaN or a runaway persists, so looking every 64 steps (64 µs at the paper's step) is enough.
+    if (steps % 64 == 0) check(next, t + h);
     x = next;
     ++steps;
     t = static_cast<double>(steps) * h;
   }
 
-  // Error-controlled steps up to `t_end`, landing exactly on control instants.
-  void integrate_dopri5(double t_end) {
-    const double eps = 1e-12 * std::max(1.0, t_end);
-    while (t < t_end - eps) {
-      double limit = t_end;
-      if (controller) {
-        const double next_control = static_cast<double>(controls) * control_period;
-        if (next_control <= t + eps) {
-          control();
-          continue;
-        }
-        limit = std::min(limit, next_control);
+  // One accepted error-controlled step, landing exactly on the next control instant if closer.
+  // Keeps the step's start (t_prev, x_prev, f_prev) for output interpolation.
+  void step_dopri5() {
+    const double eps = 1e-12 * std::max(1.0, t);
+    double limit = std::numeric_limits<double>::infinity();
+    if (controller) {
+      const double next_control = static_cast<double>(controls) * control_period;
+      if (next_control <= t + eps) {
+        control();
+        return;
       }
-      if (!f_start_valid) {
-        f_start = derivative(t, x);
-        f_start_valid = true;
-      }
+      limit = next_control;
+    }
+    if (!f_start_valid) {
+      f_start = derivative(t, x);
+      f_start_valid = true;
+    }
+    auto f = [this](double time, const StateVector& s) { return derivative(time, s); };
+    for (;;) {
       const double h = std::min({h_try, limit - t, sc.sim.max_dt});
-      auto f = [this](double time, const StateVector& s) { return derivative(time, s); };
       const Dopri5Result r = dopri5_step(f, t, x, f_start, h, sc.sim.rtol, sc.sim.atol);
       if (!std::isfinite(r.error) || r.error > 1.0) {
         h_try = h * (std::isfinite(r.error) ? dopri5_factor(r.error) : 0.2);
@@ -194,26 +201,37 @@ struct Simulation::Impl {
         continue;
       }
       check(r.x, t + h);
+      t_prev = t;
+      x_prev = x;
+      f_prev = f_start;
       x = r.x;
       t = (limit - (t + h) <= eps) ? limit : t + h;
       f_start = r.f_end;
       ++steps;
       const double grown = h * dopri5_factor(r.error);
       h_try = h < h_try ? std::max(h_try, grown) : grown;  // a step cut short says little
+      return;
     }
-    t = t_end;
   }
 
-  Sample sample() const {
-    const PlantInput u = input_at(t);
-    const PlantTorques q = plant_torques(t, x, u, model);
+  // The state at `when` ∈ [t_prev, t] by interpolation inside the last step.
+  StateVector state_at(double when) const {
+    if (when >= t || t <= t_prev) return x;
+    return hermite(x_prev, f_prev, x, f_start, t - t_prev, (when - t_prev) / (t - t_prev));
+  }
+
+  Sample sample() const { return sample_at(t, x); }
+
+  Sample sample_at(double time, const StateVector& state) const {
+    const PlantInput u = input_at(time);
+    const PlantTorques q = plant_torques(time, state, u, model);
     Sample s;
-    s.t = t;
-    s.theta = x[kTheta];
-    s.omega = x[kOmega];
-    s.theta_pm = x[kThetaPm];
-    s.omega_pm = x[kOmegaPm];
-    s.theta1 = x[kTheta1];
+    s.t = time;
+    s.theta = state[kTheta];
+    s.omega = state[kOmega];
+    s.theta_pm = state[kThetaPm];
+    s.omega_pm = state[kOmegaPm];
+    s.theta1 = state[kTheta1];
     s.K = q.K;
     s.T_pm = u.T_pm;
     s.T_a = q.T_a;
@@ -237,10 +255,12 @@ struct Simulation::Impl {
     if (sc.sim.integrator == IntegratorType::kRk4) {
       const std::size_t target = outputs * steps_per_output;
       while (steps < target) step_rk4();
-    } else {
-      integrate_dopri5(static_cast<double>(outputs) * sc.sim.output_dt);
+      check(x, t);
+      return sample();
     }
-    return sample();
+    const double when = static_cast<double>(outputs) * sc.sim.output_dt;
+    while (t < when - 1e-12 * std::max(1.0, when)) step_dopri5();
+    return sample_at(when, state_at(when));
   }
 };
 

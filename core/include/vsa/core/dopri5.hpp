@@ -57,6 +57,20 @@ inline Dopri5Result dopri5_step(F&& f, double t, const StateVector& x, const Sta
   return r;
 }
 
+// Cubic Hermite interpolation inside an accepted step [t0, t0 + h] from its end states and
+// derivatives (FSAL gives f1 for free): third-order accurate, used for output instants only.
+inline StateVector hermite(const StateVector& x0, const StateVector& f0, const StateVector& x1,
+                           const StateVector& f1, double h, double s /* (t − t0)/h in [0, 1] */) {
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+               h11 = s3 - s2;
+  StateVector r;
+  for (std::size_t i = 0; i < kStateSize; ++i) {
+    r[i] = h00 * x0[i] + h10 * h * f0[i] + h01 * x1[i] + h11 * h * f1[i];
+  }
+  return r;
+}
+
 // Step-size factor for the next trial after an error of `error` (order-5 controller, safety 0.9).
 inline double dopri5_factor(double error) {
   if (error == 0.0) return 5.0;

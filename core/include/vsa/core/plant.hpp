@@ -46,10 +46,12 @@ struct PlantTorques {
 };
 
 // sin θ near an angle whose sine and cosine are known. Every RK4 stage state lies within
-// |δ| = |θ − θ_n| ≪ 1 of the step's start θ_n; for |δ| < 1e-3 the angle-addition formula with the
-// Taylor series of sin δ and cos δ to 5th order equals std::sin(θ) to rounding (the first dropped
-// term is below 1e-22); beyond that it falls back to std::sin. docs/model.md, "Speed".
+// |δ| = |θ − θ_n| of the step's start θ_n, and at the paper's step |δ| ≤ |θ̇|·h is a few µrad. For
+// |δ| < 1e-5 the angle-addition formula with sin δ ≈ δ − δ³/6 and cos δ ≈ 1 − δ²/2 equals
+// std::sin(θ) to rounding (the first dropped terms are below 1e-25 and 5e-22); beyond that it falls
+// back to std::sin. docs/model.md, "Speed".
 struct SineAnchor {
+  static constexpr double kReach = 1e-5;  // rad
   double theta = 0.0;
   double sin_theta = 0.0;
   double cos_theta = 1.0;
@@ -57,26 +59,17 @@ struct SineAnchor {
   static SineAnchor at(double angle) { return {angle, std::sin(angle), std::cos(angle)}; }
   double sin(double angle) const {
     const double d = angle - theta;
-    if (!(std::abs(d) < 1e-3)) return std::sin(angle);
-    double sd, cd;
-    series(d, sd, cd);
-    return sin_theta * cd + cos_theta * sd;
+    if (!(std::abs(d) < kReach)) return std::sin(angle);
+    const double d2 = d * d;
+    return sin_theta * (1.0 - 0.5 * d2) + cos_theta * d * (1.0 - d2 * (1.0 / 6.0));
   }
-  // The anchor moved to `angle` by angle addition (exact sincos when |δ| ≥ 1e-3).
+  // The anchor moved to `angle` by angle addition (exact sin and cos beyond kReach).
   SineAnchor moved_to(double angle) const {
     const double d = angle - theta;
-    if (!(std::abs(d) < 1e-3)) return at(angle);
-    double sd, cd;
-    series(d, sd, cd);
-    return {angle, sin_theta * cd + cos_theta * sd, cos_theta * cd - sin_theta * sd};
-  }
-
- private:
-  static void series(double d, double& sin_d, double& cos_d) {
-    constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k12 = 1.0 / 12.0;
+    if (!(std::abs(d) < kReach)) return at(angle);
     const double d2 = d * d;
-    sin_d = d * (1.0 - d2 * k6 * (1.0 - d2 * k20));
-    cos_d = 1.0 - 0.5 * d2 * (1.0 - d2 * k12);
+    const double cd = 1.0 - 0.5 * d2, sd = d * (1.0 - d2 * (1.0 / 6.0));
+    return {angle, sin_theta * cd + cos_theta * sd, cos_theta * cd - sin_theta * sd};
   }
 };
 

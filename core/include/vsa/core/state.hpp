@@ -20,4 +20,8 @@ enum StateIndex : std::size_t {
 
 using StateVector = std::array<double, kStateSize>;
 
+// The load and position-motor chain with the LuGre state: all that moves when the stiffness-motor
+// chain is off.
+inline constexpr std::size_t kLoadChainSize = kZ + 1;
+
 }  // namespace vsa
