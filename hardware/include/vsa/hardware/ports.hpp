@@ -1,0 +1,21 @@
+#pragma once
+// The ports a user can pick in Bench mode: USB/serial ttys and SocketCAN interfaces.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vsa::hw {
+
+struct PortInfo {
+  enum class Kind { kSerial, kCan };
+  Kind kind = Kind::kSerial;
+  std::string path;         // /dev/ttyUSB0, or the interface name (can0)
+  std::string description;  // /dev/serial/by-id name or driver, if known
+};
+
+// Serial: /dev/ttyUSB*, /dev/ttyACM* and /dev/ttyS* that have a driver (sysfs device link), with
+// their /dev/serial/by-id names; CAN: interfaces of type 280 (ARPHRD_CAN) in /sys/class/net.
+// `root` is "/" except in tests. Never throws; missing directories give an empty list.
+std::vector<PortInfo> list_ports(const std::filesystem::path& root = "/");
+
+}  // namespace vsa::hw
