@@ -1,0 +1,80 @@
+// The error-controlled integrator against the paper's fixed step, and live parameter updates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_util.hpp"
+#include "vsa/core/dopri5.hpp"
+#include "vsa/core/simulation.hpp"
+
+namespace vsa {
+namespace {
+
+// The fast setting that `vsa-sim bench` reports: DOPRI5, rtol 1e-5, atol 1e-7, steps ≤ 0.2 ms.
+Scenario fast(Scenario s) {
+  s.sim.integrator = IntegratorType::kDopri5;
+  s.sim.rtol = 1e-5;
+  s.sim.atol = 1e-7;
+  s.sim.max_dt = 2e-4;
+  return s;
+}
+
+TEST(Integrators, FastSettingStaysWithinOneMicroradianOfThePaperSetting) {
+  const Study st = load_study(test::study_path("fig2_friction_constant_k.json"));
+  for (const Variant& v : st.variants) {
+    const std::vector<Sample> ref = run(v.scenario);
+    Simulation quick(fast(v.scenario));
+    std::vector<Sample> out{quick.current()};
+    while (!quick.finished()) out.push_back(quick.advance());
+    ASSERT_EQ(out.size(), ref.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      worst = std::max(worst, std::abs(out[i].theta - ref[i].theta));
+    }
+    EXPECT_LT(worst, 1e-6) << v.label;
+    EXPECT_LT(quick.steps(), 40000u) << "steps are not tied to the output grid";
+  }
+}
+
+TEST(Integrators, HermiteInterpolationIsThirdOrder) {
+  // x(t) = sin t, ẋ = cos t on a step of size h: the midpoint error falls ~16× per halving.
+  auto err = [](double h) {
+    StateVector x0{}, f0{}, x1{}, f1{};
+    x0[0] = std::sin(1.0);
+    f0[0] = std::cos(1.0);
+    x1[0] = std::sin(1.0 + h);
+    f1[0] = std::cos(1.0 + h);
+    return std::abs(hermite(x0, f0, x1, f1, h, 0.5)[0] - std::sin(1.0 + 0.5 * h));
+  };
+  EXPECT_NEAR(std::log2(err(0.1) / err(0.05)), 4.0, 0.1);
+}
+
+TEST(Integrators, ClosedLoopNeedsASamplePeriodWithDopri5) {
+  Scenario s = fast(Scenario{});
+  s.controller.type = ControllerType::kDobSmc;
+  EXPECT_THROW(Simulation{s}, ScenarioError);
+  s.loop.sample_period = 1e-4;
+  s.sim.duration = 0.05;
+  EXPECT_NO_THROW(run(s));
+}
+
+TEST(Simulation, LiveUpdateTogglesFrictionMidRun) {
+  Scenario s;
+  s.sim.duration = 2.0;
+  s.sim.dt = 1e-5;
+  s.sim.output_dt = 1e-3;
+  Simulation sim(s);
+  while (sim.time() < 0.999) sim.advance();
+  Scenario frictionless = s;
+  frictionless.friction.enabled = false;
+  sim.update_scenario(frictionless);
+  double T_f = 0.0;
+  while (!sim.finished()) T_f = std::max(T_f, std::abs(sim.advance().T_f));
+  EXPECT_EQ(T_f, 0.0);
+  EXPECT_NEAR(sim.time(), 2.0, 1e-9);  // time went on, nothing restarted
+  sim.reset();
+  EXPECT_EQ(sim.time(), 0.0);
+}
+
+}  // namespace
+}  // namespace vsa
