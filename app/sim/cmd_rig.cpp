@@ -81,21 +81,15 @@ int rig_command(const RigCliOptions& o) {
   }
 
   // The in-process virtual rig, if asked for, on its own pty.
-  std::unique_ptr<hw::PtyPair> pty;
-  std::unique_ptr<hw::VirtualRig> vrig;
+  std::unique_ptr<hw::VirtualRigOnPty> vrig;
   std::string port = o.port;
   if (o.virtual_rig) {
-    pty = std::make_unique<hw::PtyPair>();
     hw::RigOptions ro;
     ro.telemetry_rate_hz = o.rate;
     ro.realtime_priority = o.rt_priority;
     ro.lockstep = o.lockstep;
-    auto t = o.slcan ? hw::make_slcan_fd_transport(pty->release_master(), "virtual-rig",
-                                                   hw::SlcanRole::kAdapter)
-                     : hw::make_fd_transport(pty->release_master(), "virtual-rig");
-    vrig = std::make_unique<hw::VirtualRig>(sc, std::move(t), ro);
-    vrig->start();
-    port = pty->slave_path();
+    vrig = std::make_unique<hw::VirtualRigOnPty>(sc, ro, o.slcan);
+    port = vrig->port();
     std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", port.c_str());
   }
   std::unique_ptr<hw::Transport> transport;

@@ -368,4 +368,13 @@ void VirtualRig::close_port() {
   });
 }
 
+VirtualRigOnPty::VirtualRigOnPty(const Scenario& scenario, RigOptions options, bool slcan)
+    : port_(pty_.slave_path()) {
+  auto t = slcan
+               ? make_slcan_fd_transport(pty_.release_master(), "virtual-rig", SlcanRole::kAdapter)
+               : make_fd_transport(pty_.release_master(), "virtual-rig");
+  rig_ = std::make_unique<VirtualRig>(scenario, std::move(t), options);
+  rig_->start();
+}
+
 }  // namespace vsa::hw

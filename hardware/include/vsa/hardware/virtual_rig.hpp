@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "vsa/core/scenario.hpp"
+#include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/transport.hpp"
 
 namespace vsa::hw {
@@ -74,6 +75,21 @@ class VirtualRig {
   std::unique_ptr<Impl> impl_;
   std::atomic<bool> silent_{false};
   std::thread thread_;
+};
+
+// The virtual rig on its own pseudo-terminal, running: what the GUI's "virtual rig" entry and
+// `vsa-sim rig --virtual` use. Connect a bench loop to port() (serial framing, or SLCAN).
+class VirtualRigOnPty {
+ public:
+  VirtualRigOnPty(const Scenario& scenario, RigOptions options, bool slcan = false);
+  const std::string& port() const { return port_; }
+  VirtualRig& rig() { return *rig_; }
+  void stop() { rig_->stop(); }
+
+ private:
+  PtyPair pty_;
+  std::string port_;
+  std::unique_ptr<VirtualRig> rig_;
 };
 
 }  // namespace vsa::hw
