@@ -1,0 +1,53 @@
+// Google Benchmark: the core's throughput at the paper setting and the fast settings.
+// Run: build/tests/bench/vsa_core_benchmarks  (not part of CTest: speed is not a unit test).
+#include <benchmark/benchmark.h>
+
+#include "vsa/core/resources.hpp"
+#include "vsa/core/simulation.hpp"
+
+namespace {
+
+vsa::Scenario study_variant(const char* file, std::size_t variant,
+                            const std::vector<std::string>& sets = {}) {
+  return vsa::load_study(vsa::resource_dir() / "studies" / file, sets)
+      .variants.at(variant)
+      .scenario;
+}
+
+// Integrates `duration` simulated seconds per iteration; reports integration steps per second.
+void run_scenario(benchmark::State& state, const vsa::Scenario& s) {
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    vsa::Simulation sim(s);
+    while (!sim.finished()) benchmark::DoNotOptimize(sim.advance());
+    steps += sim.steps();
+  }
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["sim_s/s"] = benchmark::Counter(
+      s.sim.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Fig2PaperSetting(benchmark::State& state) {
+  run_scenario(state, study_variant("fig2_friction_constant_k.json", 0, {"sim.duration=0.5"}));
+}
+void BM_Fig2FastSetting(benchmark::State& state) {
+  run_scenario(state, study_variant("fig2_friction_constant_k.json", 0,
+                                    {"sim.integrator=dopri5", "sim.rtol=1e-5", "sim.atol=1e-7",
+                                     "sim.max_dt=2e-4"}));
+}
+void BM_Fig7ClosedLoopPaperSetting(benchmark::State& state) {
+  run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.duration=0.5"}));
+}
+void BM_Fig7ClosedLoopFastSetting(benchmark::State& state) {
+  run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.dt=1e-5"}));
+}
+
+BENCHMARK(BM_Fig2PaperSetting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig2FastSetting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig7ClosedLoopPaperSetting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig7ClosedLoopFastSetting)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
