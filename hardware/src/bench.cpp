@@ -146,7 +146,8 @@ struct BenchLoop::Impl {
         ring(std::max<std::size_t>(cfg.sample_ring, 16)),
         watchdog_timer(io),
         handshake_timer(io),
-        stats_timer(io) {
+        stats_timer(io),
+        control_timer(io) {
     if (!controller) throw std::invalid_argument("BenchLoop needs a controller");
     if (config.watchdog_periods < 1) throw std::invalid_argument("watchdog_periods must be ≥ 1");
     set_nominal_rate(config.telemetry_rate_hz);
@@ -224,6 +225,7 @@ struct BenchLoop::Impl {
           handshake_timer.cancel();
           set_state(BenchState::kDisarmed);
           arm_watchdog();
+          if (config.pacing == BenchPacing::kHostTimer) start_control_timer();
           std::lock_guard<std::mutex> lock(mu);
           status_.handshake = true;
           status_.rig = rig;
@@ -277,6 +279,7 @@ struct BenchLoop::Impl {
     watchdog_timer.cancel();
     handshake_timer.cancel();
     stats_timer.cancel();
+    control_timer.cancel();
     publish_stats();
     io.stop();
   }
@@ -344,6 +347,44 @@ struct BenchLoop::Impl {
     }
     last_echo = tm.cmd_seq;
 
+    if (config.pacing == BenchPacing::kHostTimer) {
+      pending_tm = tm;  // the newest wins; the control timer uses it
+      pending_sample = s;
+      pending_dt = dt;
+      have_pending = true;
+      return;
+    }
+    control(tm, s, dt, now);
+  }
+
+  // Host-timer pacing: one command per period from a steady timer, with the newest telemetry.
+  void start_control_timer() {
+    next_control = Clock::now() + period();
+    arm_control_timer();
+  }
+  Clock::duration period() const {
+    return std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / nominal_hz));
+  }
+  void arm_control_timer() {
+    control_timer.expires_at(next_control);
+    control_timer.async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      if (have_pending) {
+        have_pending = false;
+        control(pending_tm, pending_sample, pending_dt, Clock::now());
+      } else if (have_seq) {
+        ++stats.missed_cycles;  // no fresh telemetry this period: hold the last command
+        send_command(state_ == BenchState::kArmed, state_ == BenchState::kArmed ? last_T : 0.0);
+      }
+      next_control += period();
+      const auto now = Clock::now();
+      if (now > next_control + period()) next_control = now + period();
+      arm_control_timer();
+    });
+  }
+
+  void control(const proto::Telemetry& tm, BenchSample s, double dt, Clock::time_point now) {
     Measurement y;
     y.t = rig_time;
     y.theta = tm.theta * proto::kAngleScale;
@@ -410,6 +451,7 @@ struct BenchLoop::Impl {
     }
     const bool armed = state_ == BenchState::kArmed;
     if (!armed) T = 0.0;
+    last_T = T;
     send_command(armed, T);
     const auto done = Clock::now();
     s.latency_us = us_between(now, done);
@@ -510,7 +552,12 @@ struct BenchLoop::Impl {
   std::atomic<BenchState>& state_;
   boost::lockfree::spsc_queue<BenchSample> ring;
   SampleSink* sink = nullptr;
-  boost::asio::steady_timer watchdog_timer, handshake_timer, stats_timer;
+  boost::asio::steady_timer watchdog_timer, handshake_timer, stats_timer, control_timer;
+  Clock::time_point next_control{};
+  proto::Telemetry pending_tm{};
+  BenchSample pending_sample{};
+  double pending_dt = 0.0, last_T = 0.0;
+  bool have_pending = false;
   Clock::time_point t_start{}, handshake_deadline{}, last_rx{}, first_rx{};
 
   Mailbox<ControllerGains> gains_box;

@@ -487,3 +487,38 @@ TEST(Bench, SocketCanThroughASocketPairEndToEnd) {
   EXPECT_EQ(st.link.dropped, 0u);
   EXPECT_EQ(st.link.rejected, 0u);
 }
+
+TEST(Bench, HostTimerPacingKeepsCommandingWhenTelemetryPauses) {
+  auto opt = rig_options();
+  opt.watchdog_s = 2.0;
+  PtyRig r(opt);
+  auto cfg = config();
+  cfg.pacing = vsa::hw::BenchPacing::kHostTimer;
+  cfg.watchdog_periods = 3000;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  std::this_thread::sleep_for(300ms);
+  r.rig->set_silent(true);
+  std::this_thread::sleep_for(300ms);  // > one statistics snapshot (250 ms) after the pause
+  const auto a = bench.status();
+  std::this_thread::sleep_for(300ms);
+  const auto b = bench.status();
+  EXPECT_EQ(b.link.telemetry, a.link.telemetry) << "the rig is silent";
+  EXPECT_GT(b.link.commands, a.link.commands + 50) << "the host timer keeps commanding";
+  EXPECT_GT(b.link.missed_cycles, a.link.missed_cycles + 50);
+  r.rig->set_silent(false);
+  std::this_thread::sleep_for(300ms);
+  const auto c = bench.status();
+  bench.stop();
+  EXPECT_EQ(c.state, BenchState::kArmed) << c.message;
+  EXPECT_GT(c.link.telemetry, b.link.telemetry + 50);
+  double max_e = 0.0;
+  for (const auto& s : drain(bench)) {
+    if (s.armed && s.t > 0.3 && s.t < 0.55) max_e = std::max(max_e, std::abs(s.e1));
+  }
+  EXPECT_LT(max_e, 0.05);
+}

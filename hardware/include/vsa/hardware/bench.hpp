@@ -49,7 +49,13 @@ struct BenchLimits {
   double velocity_rad_s = 100.0;  // |θ̇| beyond → disarm
 };
 
+enum class BenchPacing : std::uint8_t {
+  kTelemetry,  // one command per telemetry frame (default: the rig sets the rate)
+  kHostTimer,  // one command per period of a host timer, with the newest telemetry
+};
+
 struct BenchConfig {
+  BenchPacing pacing = BenchPacing::kTelemetry;
   unsigned telemetry_rate_hz = 1000;  // asked for in the handshake
   int watchdog_periods = 10;          // host watchdog: no valid telemetry for this many periods
   double handshake_timeout_s = 2.0;
