@@ -390,7 +390,7 @@ TEST(Bench, TorqueIsClampedAndTheAngleLimitDisarms) {
   PtyRig r;
   auto cfg = config();
   cfg.limits.torque_Nm = 1.5;
-  cfg.limits.angle_rad = 0.3;
+  cfg.limits.angle_rad = 0.15;  // 1.5 N·m holds the load near 0.27 rad: it must cross this
   // A runaway law: far more torque than allowed, always the same way.
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
                   std::make_unique<ScriptedController>(
@@ -401,7 +401,10 @@ TEST(Bench, TorqueIsClampedAndTheAngleLimitDisarms) {
   ASSERT_TRUE(bench.arm());
   ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
-  EXPECT_EQ(bench.status().reason, DisarmReason::kAngleLimit) << bench.status().message;
+  EXPECT_EQ(bench.status().reason, DisarmReason::kAngleLimit)
+      << bench.status().message << "; rig sent " << r.rig->status().telemetry_sent << ", overruns "
+      << r.rig->status().overruns << ", rig time " << r.rig->status().rig_time << ", tx dropped "
+      << r.rig->status().link.tx_dropped << ", host got " << bench.status().link.telemetry;
   bench.stop();
   double max_cmd = 0.0, max_meas = 0.0;
   bool saturated = false;
