@@ -2,6 +2,8 @@
 // paper's Figure 7 study loaded (or the study / session given on the command line).
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTabWidget>
+#include <algorithm>
 
 #include "vsa/widgets/main_window.hpp"
 
@@ -22,7 +24,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption session(
       QStringLiteral("session"), QStringLiteral("Open this session file."), QStringLiteral("FILE"));
   const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start the run at once."));
-  cli.addOptions({study, session, run});
+  const QCommandLineOption tab(QStringLiteral("tab"),
+                               QStringLiteral("Show this plot tab: live, study or xy."),
+                               QStringLiteral("TAB"), QStringLiteral("live"));
+  cli.addOptions({study, session, run, tab});
   cli.process(app);
 
   vsa::widgets::MainWindow window;
@@ -33,6 +38,8 @@ int main(int argc, char** argv) {
   } else {
     window.openDefault();
   }
+  const QStringList tabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy")};
+  window.tabs()->setCurrentIndex(std::max(0, static_cast<int>(tabs.indexOf(cli.value(tab)))));
   window.show();
   if (cli.isSet(run)) window.runPause();
   return QApplication::exec();

@@ -9,9 +9,9 @@ const std::array<ColumnInfo, 18>& table() {
   static const std::array<ColumnInfo, 18> columns = {{
       {"t", &Sample::t, QStringLiteral("t"), QStringLiteral("s")},
       {"theta", &Sample::theta, QStringLiteral("θ"), QStringLiteral("rad")},
-      {"omega", &Sample::omega, QStringLiteral("θ̇"), QStringLiteral("rad/s")},
+      {"omega", &Sample::omega, QStringLiteral("dθ/dt"), QStringLiteral("rad/s")},
       {"theta_pm", &Sample::theta_pm, QStringLiteral("θ_pm"), QStringLiteral("rad")},
-      {"omega_pm", &Sample::omega_pm, QStringLiteral("θ̇_pm"), QStringLiteral("rad/s")},
+      {"omega_pm", &Sample::omega_pm, QStringLiteral("dθ_pm/dt"), QStringLiteral("rad/s")},
       {"K", &Sample::K, QStringLiteral("K"), QStringLiteral("N·m/rad")},
       {"T_pm", &Sample::T_pm, QStringLiteral("T_pm"), QStringLiteral("N·m")},
       {"T_a", &Sample::T_a, QStringLiteral("T_a"), QStringLiteral("N·m")},
@@ -22,7 +22,7 @@ const std::array<ColumnInfo, 18>& table() {
       {"theta_d", &Sample::theta_d, QStringLiteral("θd"), QStringLiteral("rad")},
       {"e1", &Sample::e1, QStringLiteral("e1"), QStringLiteral("rad")},
       {"s1", &Sample::s1, QStringLiteral("s1"), QStringLiteral("rad/s")},
-      {"T_d_hat", &Sample::T_d_hat, QStringLiteral("T̂d"), QStringLiteral("N·m")},
+      {"T_d_hat", &Sample::T_d_hat, QStringLiteral("T_d est."), QStringLiteral("N·m")},
       {"T_a_star", &Sample::T_a_star, QStringLiteral("T_a*"), QStringLiteral("N·m")},
       {"theta1", &Sample::theta1, QStringLiteral("θ_1"), QStringLiteral("rad")},
   }};

@@ -73,8 +73,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(&drain_timer_, &QTimer::timeout, this, &MainWindow::drain);
   drain_timer_.start(kDrainIntervalMs);
-  rerun_timer_.setSingleShot(true);
-  connect(&rerun_timer_, &QTimer::timeout, this, &MainWindow::rerunStudy);
   connect(&runner_, &StudyRunner::finished, this, &MainWindow::onStudyResults);
 
   try {

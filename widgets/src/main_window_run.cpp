@@ -25,7 +25,6 @@ namespace vsa::widgets {
 namespace {
 
 constexpr const char* kDefaultStudy = "fig7_tracking_constant_k.json";
-constexpr int kRerunDelayMs = 120;  // coalesces a slider drag into few whole-study runs
 
 std::vector<PlotSpec> live_panels(const Scenario& s) {
   if (s.closed_loop()) {
@@ -173,7 +172,7 @@ bool MainWindow::applyEdit(const ScenarioEdit& edit) {
   }
   plant_->setScenario(scenario_);  // the reset button changes the whole table
   showMessage(edit.what, false);
-  rerun_timer_.start(kRerunDelayMs);
+  rerunStudy();  // the runner cancels a run in flight, so a drag costs at most one stale run
   updateRunState();
   return true;
 }

@@ -109,16 +109,18 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
       } else {
         trace.plottable = plot_->addGraph(xa, ya);
       }
+      // Width 1 only: Qt's raster engine draws wider antialiased polylines over 100× slower,
+      // which would cap the live redraw of dense (chattering) traces at a frame per second.
       QPen pen;
       switch (role) {
         case SeriesRole::kRun:
-          pen = QPen(palette_color(color_cursor_++), 1.5);
+          pen = QPen(palette_color(color_cursor_++), 1.0);
           break;
         case SeriesRole::kReference:
-          pen = QPen(QColor(40, 40, 40), 1.2, Qt::DashLine);
+          pen = QPen(QColor(40, 40, 40), 1.0, Qt::DashLine);
           break;
         case SeriesRole::kGhost:
-          pen = QPen(QColor(150, 150, 150, 110), 2.5);
+          pen = QPen(QColor(150, 150, 150, 140), 1.0);
           break;
       }
       trace.plottable->setPen(pen);

@@ -2,6 +2,8 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -36,6 +38,26 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
                  [i](Scenario& s) { s.sim.integrator = i; }, true});
   });
 
+  auto* presets = new QHBoxLayout;
+  auto* paper = new QPushButton(tr("Paper setting"), this);
+  paper->setToolTip(tr("RK4 with h = 10⁻⁶ s, as in the paper (Section 3)"));
+  auto* fast = new QPushButton(tr("Fast setting"), this);
+  fast->setToolTip(
+      tr("DOPRI5 with rtol 10⁻⁵, atol 10⁻⁷, max step 2·10⁻⁴ s: the same curves "
+         "(max |Δθ| ≈ 10⁻⁷ rad on Figure 2) in a fraction of the time (docs/model.md)"));
+  presets->addWidget(paper);
+  presets->addWidget(fast);
+  layout->addLayout(presets);
+  connect(paper, &QPushButton::clicked, this, [this] {
+    emit edited({tr("paper setting"),
+                 [](Scenario& s) {
+                   s.sim.integrator = IntegratorType::kRk4;
+                   s.sim.dt = 1e-6;
+                 },
+                 true});
+  });
+  connect(fast, &QPushButton::clicked, this, [this] { emit edited(fastSetting()); });
+
   dt_ = new ParamSlider(
       {QStringLiteral("h"), QStringLiteral("s"),
        tr("Integration step (initial step for DOPRI5); restarts the run"), 1e-7, 1e-3, true, 8},
@@ -62,6 +84,17 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
             });
   }
   layout->addStretch(1);
+}
+
+ScenarioEdit SimPanel::fastSetting() {
+  return {tr("fast setting"),
+          [](Scenario& s) {
+            s.sim.integrator = IntegratorType::kDopri5;
+            s.sim.rtol = 1e-5;
+            s.sim.atol = 1e-7;
+            s.sim.max_dt = 2e-4;
+          },
+          true};
 }
 
 void SimPanel::setScenario(const Scenario& s) {

@@ -125,7 +125,6 @@ class MainWindow : public QMainWindow {
   bool was_finished_ = false;
 
   QTimer drain_timer_;
-  QTimer rerun_timer_;
   QTabWidget* tabs_ = nullptr;
   PlotView* live_ = nullptr;
   PlotView* xy_ = nullptr;

@@ -20,6 +20,8 @@ class SimPanel : public QWidget {
   void setScenario(const Scenario& s);
   void setSpeed(double realtime_factor);
   double speed() const;
+  // DOPRI5 with the tolerances of docs/model.md's fast setting.
+  static ScenarioEdit fastSetting();
   QComboBox* speedBox() const { return speed_; }
   ParamSlider* duration() const { return duration_; }
 

@@ -1,0 +1,102 @@
+// Benchmarks of the workbench (issue 4, "Performance"): live redraw of 8 traces × 20 000 points,
+// slider to a redrawn whole study in the fast setting, start-up to the first frame.
+// Run: QT_QPA_PLATFORM=offscreen build/tests/widgets/bench/vsa_widgets_bench
+#include <benchmark/benchmark.h>
+
+#include <qcustomplot.h>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <cmath>
+#include <vector>
+
+#include "vsa/core/resources.hpp"
+#include "vsa/widgets/main_window.hpp"
+#include "vsa/widgets/plot_view.hpp"
+#include "vsa/widgets/sim_panel.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+// A chattering-like signal: the worst case for the line renderer.
+std::vector<Sample> dense_run(int n) {
+  std::vector<Sample> s(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = i * 2e-4;
+    Sample& x = s[static_cast<std::size_t>(i)];
+    x.t = t;
+    x.theta = std::sin(6.283 * t);
+    x.theta_pm = x.theta + 0.01 * std::sin(1e4 * t);
+    x.theta_d = std::sin(6.283 * t - 0.01);
+    x.omega = std::cos(6.283 * t);
+    x.T_pm = 0.5 * ((i % 2) != 0 ? 1.0 : -1.0) + std::sin(6.283 * t);
+    x.T_a = std::sin(6.283 * t);
+    x.e1 = 1e-3 * std::sin(50.0 * t);
+    x.s1 = (i % 3) - 1.0;
+  }
+  return s;
+}
+
+void BM_LiveRedraw8Traces20000Points(benchmark::State& state) {
+  PlotView view;
+  view.resize(1100, 800);
+  view.show();
+  view.setPanels({PlotSpec{"Angles", {"theta", "theta_pm", "theta_d"}, "t"},
+                  PlotSpec{"Torques", {"T_pm", "T_a"}, "t"}, PlotSpec{"Velocity", {"omega"}, "t"},
+                  PlotSpec{"Errors", {"e1", "s1"}, "t"}});
+  view.addSeries(QString(), SeriesRole::kRun);
+  view.setSeriesData(0, dense_run(20000));
+  view.setTimeRange(0.0, 4.0);
+  for (auto _ : state) {
+    view.redraw();  // autoscale on: fits the values like the live view does every frame
+    view.customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LiveRedraw8Traces20000Points)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  w.openStudy(QString::fromStdString(
+      (resource_dir() / "studies" / "fig2_friction_constant_k.json").string()));
+  w.applyEdit(SimPanel::fastSetting());
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  spy.wait(30000);
+  double K0 = 100.0;
+  for (auto _ : state) {
+    K0 = K0 == 100.0 ? 90.0 : 100.0;
+    const double k = K0;
+    spy.clear();
+    w.applyEdit(
+        {QStringLiteral("K0"), [k](Scenario& s) { s.stiffness = StiffnessProfile::constant(k); }});
+    spy.wait(30000);
+    w.studyPlot()->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  }
+}
+BENCHMARK(BM_SliderToRedrawnStudyFastSetting)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StartupToFirstFrame(benchmark::State& state) {
+  for (auto _ : state) {
+    MainWindow w;
+    w.openDefault();
+    w.show();
+    w.livePlot()->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+    QApplication::processEvents();
+  }
+}
+BENCHMARK(BM_StartupToFirstFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+}  // namespace
+}  // namespace vsa::widgets
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
