@@ -597,6 +597,8 @@ void BenchLoop::set_sink(SampleSink* sink) {
 
 void BenchLoop::start() {
   if (thread_.joinable()) return;
+  if (started_) throw std::logic_error("BenchLoop::start: a bench loop runs once; make a new one");
+  started_ = true;
   impl_->begin();
   thread_ = std::thread([this] {
     if (set_realtime_priority(impl_->config.realtime_priority)) {

@@ -241,6 +241,7 @@ TEST(Bench, ArmIsRefusedBeforeTheHandshakeAndWhenNoRigAnswers) {
   ASSERT_EQ(bench.wait_for({BenchState::kError}, 5), BenchState::kError);
   EXPECT_NE(bench.status().message.find("handshake"), std::string::npos) << bench.status().message;
   bench.stop();
+  EXPECT_THROW(bench.start(), std::logic_error) << "a bench loop runs once";
 }
 
 TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {

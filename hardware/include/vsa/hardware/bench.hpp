@@ -139,6 +139,7 @@ class BenchLoop {
 
   void set_sink(SampleSink* sink);  // before start()
   // Opens the transport (throws TransportError) and starts the control thread and the handshake.
+  // A BenchLoop runs once: to reconnect, make a new one (a second start() throws logic_error).
   void start();
   // Zero torque and disable to the rig, closes the port, joins. Idempotent.
   void stop();
@@ -165,6 +166,7 @@ class BenchLoop {
   std::unique_ptr<Impl> impl_;
   std::atomic<BenchState> state_{BenchState::kStopped};
   std::thread thread_;
+  bool started_ = false;
 };
 
 }  // namespace vsa::hw
