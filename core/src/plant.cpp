@@ -1,6 +1,5 @@
 #include "vsa/core/plant.hpp"
 
-#include <numbers>
 #include <stdexcept>
 
 namespace vsa {
@@ -22,7 +21,7 @@ PlantModel PlantModel::make(const PlantParams& plant, const FrictionParams& fric
   m.inv_J_sm = 1.0 / plant.J_sm;
   m.inv_J_1 = 1.0 / plant.J_1;
   m.mgL = plant.m * plant.g * plant.L1;
-  m.friction_cutoff_x2 = lugre_cutoff_x2(friction);
+  m.lugre = LuGre::make(friction);
   return m;
 }
 

@@ -89,25 +89,31 @@ TEST(Physics, ConstantTorqueSettlesAtTheStaticDeflections) {
 // LuGre in steady sliding: ż = 0 ⇒ z = g(v)/δ0·sgn v, so T_f = g(v)·sgn v + δ2·v (Stribeck curve).
 TEST(Physics, LuGreAtConstantVelocityFollowsTheStribeckCurve) {
   const FrictionParams f;
-  const double cut = lugre_cutoff_x2(f);
+  const LuGre lugre = LuGre::make(f);
   for (double v : {-0.05, -0.002, -0.0005, 0.0002, 0.001, 0.003, 0.01, 0.5, 2.0}) {
     double z = 0.0;
     const double rate = f.delta0 * std::abs(v) / f.T_c;  // 1/s, fastest decay of z
     const double h = 0.01 / rate;
-    for (int i = 0; i < 5000; ++i) z += h * lugre_rate(f, v, z, cut).dz;  // ≥ 40 time constants
+    for (int i = 0; i < 5000; ++i) z += h * lugre.rate(v, z).dz;  // ≥ 40 time constants
     const double g = f.T_c + (f.T_s - f.T_c) * std::exp(-(v / f.v_s) * (v / f.v_s));
     const double expected = std::copysign(g, v) + f.delta2 * v;
-    EXPECT_NEAR(lugre_rate(f, v, z, cut).torque_Nm, expected, 1e-6) << "v = " << v;
+    EXPECT_NEAR(lugre.rate(v, z).torque_Nm, expected, 1e-6) << "v = " << v;
   }
 }
 
+// Skipping the exponential beyond the cut-off changes nothing: the Stribeck level is the very
+// double the full formula gives, and ż matches Eq. 3 as printed to rounding.
 TEST(Physics, LuGreCutoffReturnsTheSameDouble) {
   const FrictionParams f;
-  const double cut = lugre_cutoff_x2(f);
-  for (double v = 0.0; v < 0.05; v += 1e-6) {
-    const double x = v / f.v_s;
-    const double exact = f.T_c + (f.T_s - f.T_c) * std::exp(-x * x);
-    ASSERT_EQ(lugre_stribeck(f, v, cut), exact) << "v = " << v;
+  const LuGre lugre = LuGre::make(f);
+  EXPECT_GT(lugre.cutoff_x2, 30.0);
+  for (double v = -0.05; v < 0.05; v += 1e-6) {
+    const double x = v * lugre.inv_v_s;
+    const double full = f.T_c + (f.T_s - f.T_c) * std::exp(-x * x);
+    ASSERT_EQ(lugre.stribeck(v), full) << "v = " << v;
+    const double z = 1e-4;
+    const double dz = v - f.delta0 * std::abs(v) * z / full;
+    ASSERT_NEAR(lugre.rate(v, z).dz, dz, 1e-15 * std::max(1.0, std::abs(v))) << "v = " << v;
   }
 }
 

@@ -21,7 +21,7 @@ struct PlantModel {
   // Derived.
   double inv_J = 0.0, inv_J_pm = 0.0, inv_J_sm = 0.0, inv_J_1 = 0.0;
   double mgL = 0.0;  // N·m, m·g·L1
-  double friction_cutoff_x2 = 0.0;
+  LuGre lugre{};
 
   static PlantModel make(const PlantParams& plant, const FrictionParams& friction, bool gravity,
                          const StiffnessProfile& stiffness, const StiffnessChainParams& chain);
@@ -90,17 +90,19 @@ inline StateVector plant_derivative(double t, const StateVector& x, const PlantI
   const double T_vs = m.stiffness.elastic_torque(t, theta, x[kTheta1]);
   const double T_g =
       m.gravity ? m.mgL * (anchor != nullptr ? anchor->sin(theta) : std::sin(theta)) : 0.0;
+  // The friction torque arrives last (its ż depends on a Stribeck test): it is added last, so the
+  // rest of the load's balance is computed while it is under way.
+  const double rest = T_a - p.C * omega - T_g - T_vs - u.T_dd;
   double dz = 0.0, T_f = 0.0;
   if (m.friction.enabled) {
-    const LuGreRate f = lugre_rate(m.friction, omega, x[kZ], m.friction_cutoff_x2);
+    const LuGreRate f = m.lugre.rate(omega, x[kZ]);
     dz = f.dz;
     T_f = f.torque_Nm;
   }
-  const double T_d = u.T_dd + T_f;
 
   StateVector dx{};
   dx[kTheta] = omega;
-  dx[kOmega] = (T_a - p.C * omega - T_g - T_d - T_vs) * m.inv_J;
+  dx[kOmega] = (rest - T_f) * m.inv_J;
   dx[kThetaPm] = x[kOmegaPm];
   dx[kOmegaPm] = (u.T_pm - p.C_pm * x[kOmegaPm] - T_a) * m.inv_J_pm;
   dx[kZ] = dz;
@@ -114,8 +116,8 @@ inline StateVector plant_derivative(double t, const StateVector& x, const PlantI
   }
   if constexpr (kWantTorques) {
     if (out != nullptr) {
-      *out =
-          PlantTorques{m.stiffness.stiffness(t, theta, x[kTheta1]), T_a, T_vs, T_f, T_g, T_d, T_a1};
+      *out = PlantTorques{
+          m.stiffness.stiffness(t, theta, x[kTheta1]), T_a, T_vs, T_f, T_g, u.T_dd + T_f, T_a1};
     }
   }
   return dx;
