@@ -255,7 +255,7 @@ struct BenchLoop::Impl {
     } else {
       set_message(text);
     }
-    send_command(false, 0.0);
+    send_zero_and_record();
   }
 
   void on_link_error(const std::string& e) {
@@ -469,9 +469,29 @@ struct BenchLoop::Impl {
     s.armed = armed;
     s.status = tm.status;
     s.faults = tm.faults;
+    emit(s);
+    ++cycles;
+  }
+
+  void emit(const BenchSample& s) {
+    last_sample = s;
+    have_sample = true;
     if (!ring.push(s)) ++samples_dropped;
     if (sink != nullptr) sink->push(s);
-    ++cycles;
+  }
+
+  // A zero-torque command sent outside a cycle (e-stop, watchdog, stop) gets its own row, so the
+  // log and the plots always end with what the rig was last told.
+  void send_zero_and_record() {
+    send_command(false, 0.0);
+    if (!have_sample) return;
+    BenchSample s = last_sample;
+    s.host_time = std::chrono::duration<double>(Clock::now() - t_start).count();
+    s.armed = false;
+    s.saturated = false;
+    s.T_cmd = 0.0;
+    s.period_us = s.latency_us = s.rtt_us = 0.0;
+    emit(s);
   }
 
   void send_command(bool enable, double T) {
@@ -537,7 +557,7 @@ struct BenchLoop::Impl {
   void finish() {
     if (state_ == BenchState::kArmed) set_reason(DisarmReason::kStopped, "stopped while armed");
     if (transport->is_open()) {
-      send_command(false, 0.0);
+      send_zero_and_record();
       send_command(false, 0.0);
     }
     if (state_ != BenchState::kError) set_state(BenchState::kStopped);
@@ -557,7 +577,8 @@ struct BenchLoop::Impl {
   proto::Telemetry pending_tm{};
   BenchSample pending_sample{};
   double pending_dt = 0.0, last_T = 0.0;
-  bool have_pending = false;
+  bool have_pending = false, have_sample = false;
+  BenchSample last_sample{};
   Clock::time_point t_start{}, handshake_deadline{}, last_rx{}, first_rx{};
 
   Mailbox<ControllerGains> gains_box;
@@ -635,7 +656,7 @@ void BenchLoop::estop() {
   // Do not wait for the next telemetry (it may never come): act on the control thread now.
   boost::asio::post(impl_->io, [this] {
     impl_->handle_requests();
-    impl_->send_command(false, 0.0);
+    impl_->send_zero_and_record();
   });
 }
 

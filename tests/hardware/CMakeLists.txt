@@ -3,8 +3,11 @@
 file(GLOB VSA_HW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(vsa_hardware_tests ${VSA_HW_TEST_SOURCES})
 target_link_libraries(vsa_hardware_tests PRIVATE vsa::hardware GTest::gtest_main vsa_warnings)
-target_compile_definitions(vsa_hardware_tests PRIVATE VSA_RIG_SIM_PATH="$<TARGET_FILE:vsa-rig-sim>")
-add_dependencies(vsa_hardware_tests vsa-rig-sim)
+target_compile_definitions(
+  vsa_hardware_tests PRIVATE VSA_RIG_SIM_PATH="$<TARGET_FILE:vsa-rig-sim>"
+  VSA_SIM_PATH="$<TARGET_FILE:vsa-sim>"
+  VSA_FIG12_STUDY="${VSA_RESOURCE_DIR}/studies/fig12_experiment.json")
+add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
 gtest_discover_tests(vsa_hardware_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_include_directories(vsa_hardware_tests SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})

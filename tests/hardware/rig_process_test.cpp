@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/log.hpp"
 
 #ifndef VSA_RIG_SIM_PATH
 #error "VSA_RIG_SIM_PATH must name the vsa-rig-sim executable"
@@ -87,4 +89,59 @@ TEST(RigProcess, BenchAgainstVsaRigSimAndTheRigProcessDying) {
   EXPECT_GT(st.link.telemetry, 100u);
   EXPECT_EQ(st.link.dropped, 0u);
   bench.stop();
+}
+
+TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
+  const std::string csv = "/tmp/vsa_ctrl_c_" + std::to_string(::getpid()) + ".csv";
+  int out[2];
+  ASSERT_EQ(::pipe(out), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    ::close(out[0]);
+    ::close(out[1]);
+    ::execl(VSA_SIM_PATH, VSA_SIM_PATH, "rig", "--virtual", "--study", VSA_FIG12_STUDY, "--variant",
+            "1", "--rate", "2000", "--watchdog-periods", "2000", "--duration", "60", "--log",
+            csv.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  // Wait until it is running armed (the log grows), then Ctrl+C.
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  bool running = false;
+  while (std::chrono::steady_clock::now() < end && !running) {
+    std::this_thread::sleep_for(50ms);
+    try {
+      running = vsa::hw::read_bench_csv(csv).rows.size() > 400;
+    } catch (const std::exception&) {
+    }
+  }
+  ASSERT_TRUE(running);
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(out[0], buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<std::size_t>(n));
+  ::close(out[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(text.find("interrupted (Ctrl+C)"), std::string::npos) << text;
+  // The log is complete, and it ends disarmed with zero torque commanded.
+  const auto log = vsa::hw::read_bench_csv(csv);
+  ASSERT_GT(log.rows.size(), 400u);
+  const auto& cols = log.columns;
+  const auto col = [&](const char* n) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
+  };
+  const auto& last = log.rows.back();
+  EXPECT_EQ(last[col("armed")], 0.0);
+  EXPECT_EQ(last[col("T_cmd")], 0.0);
+  bool was_armed = false;
+  for (const auto& r : log.rows) was_armed = was_armed || r[col("armed")] == 1.0;
+  EXPECT_TRUE(was_armed);
+  std::remove(csv.c_str());
+  std::remove((csv + ".json").c_str());
 }
