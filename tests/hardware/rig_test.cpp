@@ -1,0 +1,121 @@
+// The virtual rig's injected imperfections, seen from the bench loop: latency, noise, lost
+// frames, encoder resolution.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/virtual_rig.hpp"
+
+using namespace std::chrono_literals;
+using vsa::hw::BenchState;
+
+namespace {
+
+class ZeroController : public vsa::Controller {
+ public:
+  vsa::Command update(const vsa::Measurement&, const vsa::ReferenceSample&, double) override {
+    return {};
+  }
+  void reset() override {}
+  void set_gains(const vsa::ControllerGains&) override {}
+  void set_model(const vsa::ControllerModel&) override {}
+};
+
+struct RigRun {
+  vsa::hw::BenchStatus status;
+  std::vector<vsa::hw::BenchSample> samples;
+};
+
+// Connects a disarmed bench loop to a virtual rig with `opt` for `duration` (commands still
+// flow: zero torque, enable clear).
+RigRun run_disarmed(vsa::hw::RigOptions opt, std::chrono::milliseconds duration,
+                    vsa::Scenario sc = {}) {
+  opt.realtime_priority = 30;
+  opt.watchdog_s = 0.5;
+  sc.stiffness = vsa::StiffnessProfile::constant(5.0);
+  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  vsa::hw::BenchConfig cfg;
+  cfg.realtime_priority = 30;
+  cfg.watchdog_periods = 400;
+  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
+                           std::make_unique<ZeroController>(), cfg);
+  bench.start();
+  EXPECT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  RigRun r;
+  const auto end = std::chrono::steady_clock::now() + duration;
+  vsa::hw::BenchSample s;
+  while (std::chrono::steady_clock::now() < end) {
+    while (bench.pop_sample(s)) r.samples.push_back(s);
+    std::this_thread::sleep_for(10ms);
+  }
+  bench.stop();
+  rig.stop();
+  while (bench.pop_sample(s)) r.samples.push_back(s);
+  r.status = bench.status();
+  return r;
+}
+
+}  // namespace
+
+TEST(VirtualRig, InjectedLatencyShowsInTheRoundTripTime) {
+  vsa::hw::RigOptions opt;
+  opt.latency_s = 0.005;
+  const RigRun r = run_disarmed(opt, 600ms);
+  ASSERT_GT(r.status.link.rtt.count, 100u);
+  EXPECT_GE(r.status.link.rtt.p50, 5000.0);
+  EXPECT_LT(r.status.link.rtt.p50, 50000.0);
+  const RigRun base = run_disarmed({}, 300ms);
+  EXPECT_LT(base.status.link.rtt.p50, r.status.link.rtt.p50 - 3000.0);
+}
+
+TEST(VirtualRig, InjectedNoiseHasTheRequestedSpread) {
+  vsa::hw::RigOptions opt;
+  opt.noise_rad = 1e-3;
+  const RigRun r = run_disarmed(opt, 500ms);
+  ASSERT_GT(r.samples.size(), 100u);
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& s : r.samples) {
+    sum += s.theta;
+    sum2 += s.theta * s.theta;
+  }
+  const double n = static_cast<double>(r.samples.size());
+  const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  EXPECT_GT(sd, 0.7e-3);
+  EXPECT_LT(sd, 1.3e-3);
+}
+
+TEST(VirtualRig, DroppedFramesAreCountedAsSequenceGaps) {
+  vsa::hw::RigOptions opt;
+  opt.impairments.drop_probability = 0.1;
+  const RigRun r = run_disarmed(opt, 800ms);
+  const double got = static_cast<double>(r.status.link.telemetry);
+  const double lost = static_cast<double>(r.status.link.dropped);
+  ASSERT_GT(got, 200.0);
+  EXPECT_GT(lost / (got + lost), 0.05);
+  EXPECT_LT(lost / (got + lost), 0.15);
+  EXPECT_EQ(r.status.link.rejected, 0u) << "lost, not damaged";
+}
+
+TEST(VirtualRig, EncoderResolutionQuantisesTheAngles) {
+  vsa::hw::RigOptions opt;
+  opt.encoder_bits = 10;
+  vsa::Scenario sc;
+  sc.initial[vsa::kTheta] = 0.1234;  // released from here: the load swings through many counts
+  sc.initial[vsa::kThetaPm] = 0.1234;
+  const RigRun r = run_disarmed(opt, 400ms, sc);
+  ASSERT_GT(r.samples.size(), 100u);
+  const double q = 2.0 * 3.14159265358979323846 / 1024.0;
+  std::size_t distinct = 0;
+  double last = 1e9;
+  for (const auto& s : r.samples) {
+    const double k = s.theta / q;
+    ASSERT_NEAR(k, std::round(k), 1e-3) << s.theta;
+    if (s.theta != last) ++distinct;
+    last = s.theta;
+  }
+  EXPECT_GT(distinct, 3u);
+}
