@@ -119,3 +119,61 @@ TEST(VirtualRig, EncoderResolutionQuantisesTheAngles) {
   }
   EXPECT_GT(distinct, 3u);
 }
+
+namespace {
+class ConstantController : public vsa::Controller {
+ public:
+  explicit ConstantController(double T) : T_(T) {}
+  vsa::Command update(const vsa::Measurement&, const vsa::ReferenceSample&, double) override {
+    vsa::Command c;
+    c.T_pm = T_;
+    return c;
+  }
+  void reset() override {}
+  void set_gains(const vsa::ControllerGains&) override {}
+  void set_model(const vsa::ControllerModel&) override {}
+
+ private:
+  double T_;
+};
+}  // namespace
+
+TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
+  vsa::hw::RigOptions opt;
+  opt.realtime_priority = 30;
+  opt.watchdog_s = 0.5;
+  opt.torque_limit_Nm = 1.0;  // the drive's own limit, below the host's
+  opt.angle_limit_rad = 0.1;  // the firmware's own angle fault
+  vsa::Scenario sc;
+  sc.stiffness = vsa::StiffnessProfile::constant(5.0);
+  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  vsa::hw::BenchConfig cfg;
+  cfg.realtime_priority = 30;
+  cfg.watchdog_periods = 400;
+  cfg.limits.torque_Nm = 10.0;
+  cfg.limits.angle_rad = 3.0;
+  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
+                           std::make_unique<ConstantController>(5.0), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  EXPECT_EQ(bench.status().rig.torque_limit_cNm, 100);
+  EXPECT_EQ(bench.status().rig.angle_limit_mrad, 100);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  const auto st = bench.status();
+  EXPECT_EQ(st.reason, vsa::hw::DisarmReason::kRigFault) << st.message;
+  bench.stop();
+  rig.stop();
+  double max_meas = 0.0;
+  bool limited = false, angle_fault = false;
+  vsa::hw::BenchSample s;
+  while (bench.pop_sample(s)) {
+    max_meas = std::max(max_meas, std::abs(s.T_meas));
+    limited = limited || (s.status & vsa::proto::kStatusTorqueLimited) != 0;
+    angle_fault = angle_fault || (s.faults & vsa::proto::kFaultAngleLimit) != 0;
+  }
+  EXPECT_NEAR(max_meas, 1.0, 4e-3) << "the host asked for 5 N·m; the drive applies its limit";
+  EXPECT_TRUE(limited);
+  EXPECT_TRUE(angle_fault);
+}
