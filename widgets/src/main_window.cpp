@@ -69,7 +69,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   status_message_ = new QLabel(this);
   status_message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   statusBar()->addWidget(status_message_, 1);
+  status_readout_ = new QLabel(this);
+  statusBar()->addPermanentWidget(status_readout_);
   statusBar()->addPermanentWidget(status_time_);
+  for (PlotView* v : {live_, study_view_}) {
+    connect(v, &PlotView::readout, status_readout_, &QLabel::setText);
+  }
 
   connect(&drain_timer_, &QTimer::timeout, this, &MainWindow::drain);
   drain_timer_.start(kDrainIntervalMs);

@@ -6,6 +6,7 @@
 #include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "vsa/widgets/columns.hpp"
 
@@ -46,10 +47,93 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(thi
     setAutoscale(true);
     redraw();
   });
+  connect(plot_, &QCustomPlot::mouseMove, this, &PlotView::onMouseMove);
+  applyPalette();
+}
+
+void PlotView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::PaletteChange) applyPalette();
+  QWidget::changeEvent(event);
+}
+
+void PlotView::applyPalette() {
+  // Follow the system light/dark palette: background, axes, grid and legends.
+  const QPalette pal = palette();
+  const QColor base = pal.color(QPalette::Base), text = pal.color(QPalette::Text);
+  QColor grid = pal.color(QPalette::Mid);
+  grid.setAlpha(110);
+  plot_->setBackground(base);
+  for (const Panel& p : panels_) {
+    p.rect->setBackground(base);
+    for (QCPAxis* a : p.rect->axes()) {
+      a->setBasePen(QPen(text, 0));
+      a->setTickPen(QPen(text, 0));
+      a->setSubTickPen(QPen(text, 0));
+      a->setTickLabelColor(text);
+      a->setLabelColor(text);
+      a->grid()->setPen(QPen(grid, 0, Qt::DotLine));
+      a->grid()->setZeroLinePen(QPen(grid, 0));
+    }
+    if (auto* legend = qobject_cast<QCPLegend*>(p.rect->insetLayout()->elementAt(0))) {
+      QColor fill = base;
+      fill.setAlpha(210);
+      legend->setBrush(fill);
+      legend->setBorderPen(QPen(text, 0));
+      legend->setTextColor(text);
+    }
+    if (p.cursor != nullptr) p.cursor->setPen(QPen(pal.color(QPalette::Highlight), 0));
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::onMouseMove(QMouseEvent* event) {
+  const QPointF pos = event->position();
+  for (std::size_t i = 0; i < panels_.size(); ++i) {
+    const Panel& p = panels_[i];
+    if (!p.time_axis || !p.rect->rect().contains(pos.toPoint())) continue;
+    const double t = p.rect->axis(QCPAxis::atBottom)->pixelToCoord(pos.x());
+    setCursor(t);
+    emit readout(readoutAt(static_cast<int>(i), t));
+    return;
+  }
+}
+
+void PlotView::setCursor(double t) {
+  for (const Panel& p : panels_) {
+    if (p.cursor == nullptr) continue;
+    p.cursor->setVisible(std::isfinite(t));
+    if (!std::isfinite(t)) continue;
+    p.cursor->point1->setCoords(t, 0.0);
+    p.cursor->point2->setCoords(t, 1.0);
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QString PlotView::readoutAt(int panel, double t) const {
+  const std::size_t pi = static_cast<std::size_t>(panel);
+  if (pi >= panels_.size() || !panels_[pi].time_axis) return {};
+  QStringList parts;
+  for (const Series& s : series_) {
+    if (s.role == SeriesRole::kGhost) continue;
+    for (const Trace& trace : s.traces[pi]) {
+      const auto* graph = static_cast<const QCPGraph*>(trace.plottable);
+      const auto it = graph->data()->findBegin(t, false);
+      if (it == graph->data()->constEnd()) continue;
+      parts << QStringLiteral("%1 = %2").arg(graph->name()).arg(it->value, 0, 'g', 4);
+    }
+  }
+  if (parts.isEmpty()) return {};
+  const ColumnInfo* y =
+      panels_[pi].spec.y.empty() ? nullptr : find_column(panels_[pi].spec.y.front());
+  return QStringLiteral("t = %1 s │ %2%3")
+      .arg(t, 0, 'f', 4)
+      .arg(parts.join(QStringLiteral(", ")))
+      .arg(y != nullptr ? QStringLiteral(" [%1]").arg(y->unit) : QString());
 }
 
 void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
   clearSeries();
+  plot_->clearItems();
   plot_->plotLayout()->clear();
   panels_.clear();
   color_cursor_ = 0;
@@ -75,7 +159,6 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     p.rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
     legend->setLayer(QStringLiteral("legend"));
     legend->setVisible(true);
-    legend->setBrush(QColor(255, 255, 255, 200));
     legend->setFont(QFont(font().family(), 8));
     legend->setRowSpacing(0);
     if (p.time_axis) {
@@ -83,9 +166,18 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
               QOverload<const QCPRange&>::of(&QCPAxis::rangeChanged), this,
               [this, rect = p.rect] { syncTimeAxes(rect); });
     }
+    if (p.time_axis) {
+      p.cursor = new QCPItemStraightLine(plot_);
+      p.cursor->setClipAxisRect(p.rect);
+      for (QCPItemPosition* pos : {p.cursor->point1, p.cursor->point2}) {
+        pos->setAxes(p.rect->axis(QCPAxis::atBottom), p.rect->axis(QCPAxis::atLeft));
+        pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
+      }
+      p.cursor->setVisible(false);
+    }
     panels_.push_back(p);
   }
-  plot_->replot();
+  applyPalette();
 }
 
 int PlotView::addSeries(const QString& label, SeriesRole role) {

@@ -44,7 +44,8 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
   auto* fast = new QPushButton(tr("Fast setting"), this);
   fast->setToolTip(
       tr("DOPRI5 with rtol 10⁻⁵, atol 10⁻⁷, max step 2·10⁻⁴ s: the same curves "
-         "(max |Δθ| ≈ 10⁻⁷ rad on Figure 2) in a fraction of the time (docs/model.md)"));
+         "(max |Δθ| ≈ 10⁻⁷ rad on Figure 2) in a fraction of the time (docs/model.md). In closed "
+         "loop the controller then runs at 10 kHz with zero-order hold."));
   presets->addWidget(paper);
   presets->addWidget(fast);
   layout->addLayout(presets);
@@ -93,6 +94,8 @@ ScenarioEdit SimPanel::fastSetting() {
             s.sim.rtol = 1e-5;
             s.sim.atol = 1e-7;
             s.sim.max_dt = 2e-4;
+            // An error-controlled step needs a controller period: 10 kHz with zero-order hold.
+            if (s.closed_loop() && s.loop.sample_period == 0.0) s.loop.sample_period = 1e-4;
           },
           true};
 }

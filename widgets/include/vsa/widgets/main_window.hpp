@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   LessonsPanel* lessonsPanel() const { return lessons_; }
   MetricsPanel* metricsPanel() const { return metrics_; }
   QMenu* studiesMenu() const { return studies_menu_; }
+  QLabel* readoutLabel() const { return status_readout_; }
+  QMenu* recentMenu() const { return recent_menu_; }
   // Redraws of the live plots since the start and the wall time they took, for the benchmarks.
   long long framesDrawn() const { return frames_; }
 
@@ -139,6 +141,7 @@ class MainWindow : public QMainWindow {
   QComboBox* variant_box_ = nullptr;
   QLabel* status_time_ = nullptr;
   QLabel* status_message_ = nullptr;
+  QLabel* status_readout_ = nullptr;
   QAction* run_action_ = nullptr;
   QMenu* studies_menu_ = nullptr;
   QMenu* recent_menu_ = nullptr;

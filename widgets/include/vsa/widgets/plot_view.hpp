@@ -14,6 +14,8 @@
 class QCustomPlot;
 class QCPAbstractPlottable;
 class QCPAxisRect;
+class QCPItemStraightLine;
+class QMouseEvent;
 
 namespace vsa::widgets {
 
@@ -54,6 +56,19 @@ class PlotView : public QWidget {
 
   QCustomPlot* customPlot() const { return plot_; }
 
+  // The values of the hovered panel's traces at time t, e.g. "t = 1.250 s │ θ = 0.38 rad, …";
+  // empty for an X–Y panel or when no trace has data there.
+  QString readoutAt(int panel, double t) const;
+  // Draws the cursor line at time t in every time panel (NaN hides it).
+  void setCursor(double t);
+
+ signals:
+  // The cursor read-out while the mouse moves over a panel.
+  void readout(const QString& text);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
   struct Trace {
     QCPAbstractPlottable* plottable = nullptr;
@@ -68,10 +83,13 @@ class PlotView : public QWidget {
   struct Panel {
     PlotSpec spec;
     QCPAxisRect* rect = nullptr;
+    QCPItemStraightLine* cursor = nullptr;
     bool time_axis = true;
   };
 
   void fitValues();
+  void applyPalette();
+  void onMouseMove(QMouseEvent* event);
   void dropTraces(Series& series);
   void syncTimeAxes(QCPAxisRect* source);
 
