@@ -4,7 +4,7 @@
 
 namespace vsa::cli {
 
-void register_run(CLI::App& app);    // vsa-sim run FILE.json …
+void register_run(CLI::App& app);     // vsa-sim run FILE.json …
 void register_bench(CLI::App& app);   // vsa-sim bench
 void register_lmi(CLI::App& app);     // vsa-sim lmi --xi --omega
 void register_table2(CLI::App& app);  // vsa-sim table2
