@@ -40,7 +40,7 @@ void BM_Fig7ClosedLoopPaperSetting(benchmark::State& state) {
   run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.duration=0.5"}));
 }
 void BM_Fig7ClosedLoopFastSetting(benchmark::State& state) {
-  run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.dt=1e-5"}));
+  run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.dt=2e-5"}));
 }
 
 BENCHMARK(BM_Fig2PaperSetting)->Unit(benchmark::kMillisecond);

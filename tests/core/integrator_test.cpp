@@ -78,3 +78,43 @@ TEST(Simulation, LiveUpdateTogglesFrictionMidRun) {
 
 }  // namespace
 }  // namespace vsa
+
+namespace vsa {
+namespace {
+
+// The closed-loop fast setting (RK4, h = 2e-5 s, the controller updated every step) that a GUI
+// re-runs while a slider moves: within 1 µrad of the paper setting on Figure 7's observer run.
+TEST(Integrators, ClosedLoopFastSettingStaysWithinOneMicroradian) {
+  const Scenario paper =
+      load_study(test::study_path("fig7_tracking_constant_k.json")).variants[0].scenario;
+  Scenario quick = paper;
+  quick.sim.dt = 2e-5;
+  const std::vector<Sample> a = run(paper), b = run(quick);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i].theta - b[i].theta));
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(Simulation, NoiseIsReproducibleAndQuantisationShowsInTheError) {
+  Scenario s = load_study(test::study_path("fig7_tracking_constant_k.json")).variants[0].scenario;
+  s.sim.duration = 0.5;
+  s.loop.sample_period = 1e-5;
+  s.loop.noise_rad_s = 1e-3;
+  const std::vector<Sample> a = run(s), b = run(s);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].theta, b[i].theta);
+  s.loop.seed = 2;
+  EXPECT_NE(run(s).back().theta, a.back().theta);
+  s.loop.noise_rad_s = 0.0;
+  s.loop.encoder_bits = 12;  // 1.5 mrad per count
+  double worst = 0.0;
+  for (const Sample& x : run(s)) {
+    if (x.t > 0.2) worst = std::max(worst, std::abs(x.e1));
+  }
+  EXPECT_GT(worst, 1e-4);                           // far above the ideal loop's µrad
+  EXPECT_LT(worst, 2.0 * 3.14159265358979 / 4096);  // but within about a count
+}
+
+}  // namespace
+}  // namespace vsa
