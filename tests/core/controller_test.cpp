@@ -159,13 +159,20 @@ TEST(Controllers, BoundaryLayerRemovesTheSwitchingChatter) {
   EXPECT_LT(busy(SwitchingFunction::kSat), 0.5 * busy(SwitchingFunction::kSign));
 }
 
-TEST(Controllers, PdTracksWithTheLargeErrorOfAModelFreeLaw) {
+// PD tracking of the paper's reference for 2 s.
+Scenario pd_scenario() {
   Scenario s;
   s.input = Signal{};
   s.controller.type = ControllerType::kPd;
   s.controller.Kp = 1000;
   s.controller.Kd = 5;
   s.sim.duration = 2.0;
+  s.sim.output_dt = 1e-3;
+  return s;
+}
+
+TEST(Controllers, PdTracksWithTheLargeErrorOfAModelFreeLaw) {
+  const Scenario s = pd_scenario();
   double worst = 0;
   for (const Sample& x : run(s)) {
     if (x.t > 0.5) worst = std::max(worst, std::abs(x.e1));
@@ -175,13 +182,7 @@ TEST(Controllers, PdTracksWithTheLargeErrorOfAModelFreeLaw) {
 }
 
 TEST(Controllers, LiveGainChangeTakesEffectWithoutRestart) {
-  Scenario s;
-  s.input = Signal{};
-  s.controller.type = ControllerType::kPd;
-  s.controller.Kp = 1000;
-  s.controller.Kd = 5;
-  s.sim.duration = 2.0;
-  s.sim.output_dt = 1e-3;
+  const Scenario s = pd_scenario();
   Simulation sim(s);
   while (sim.time() < 0.999) sim.advance();
   Scenario stiffer = s;
