@@ -1,30 +1,33 @@
 #!/usr/bin/env bash
-# Takes docs/screenshots/workbench.png of the running workbench under Xvfb (builds nothing itself:
-# run scripts/build.sh first). Usage: scripts/screenshot.sh [BUILD_DIR] [SECONDS] [-- workbench args]
+# Takes a screenshot of the running workbench under Xvfb; builds nothing (run scripts/build.sh).
+#   scripts/screenshot.sh                        → docs/screenshots/workbench.png (Live tab)
+#   OUT=docs/screenshots/workbench-study.png scripts/screenshot.sh --tab study
+# Environment: BUILD_DIR (default build), WAIT_S (seconds before the shot, default 10), OUT.
+# Arguments are passed to vsa-workbench after --run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-build=${1:-build}
-wait_s=${2:-6}
-shift $(( $# > 2 ? 2 : $# ))
-[ "${1:-}" = "--" ] && shift
+build=${BUILD_DIR:-build}
+wait_s=${WAIT_S:-10}
+out=${OUT:-docs/screenshots/workbench.png}
 app="$build/app/vsa-workbench"
 [ -x "$app" ] || { echo "screenshot: $app not found; build first (scripts/build.sh)" >&2; exit 1; }
-mkdir -p docs/screenshots
+mkdir -p "$(dirname "$out")"
 display=":$(( 90 + RANDOM % 100 ))"
 Xvfb "$display" -screen 0 1500x950x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 app_pid=
+settings=$(mktemp -d)
 cleanup() {
-  [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
+  if [ -n "$app_pid" ]; then kill "$app_pid" 2>/dev/null || true; fi
   kill "$xvfb" 2>/dev/null || true
+  rm -rf "$settings"
 }
 trap cleanup EXIT
 sleep 1
 # A clean settings directory, so a remembered window layout doesn't change the picture.
-export XDG_CONFIG_HOME
-XDG_CONFIG_HOME=$(mktemp -d)
-DISPLAY="$display" QT_QPA_PLATFORM=xcb "$app" --run "$@" &
+DISPLAY="$display" XDG_CONFIG_HOME="$settings" QT_QPA_PLATFORM=xcb "$app" --run "$@" \
+  2> >(grep -v -e OpenGL -e XDG_RUNTIME_DIR >&2) &
 app_pid=$!
 sleep "$wait_s"
-DISPLAY="$display" import -window root docs/screenshots/workbench.png
-echo "screenshot: wrote docs/screenshots/workbench.png"
+DISPLAY="$display" import -window root "$out"
+echo "screenshot: wrote $out"

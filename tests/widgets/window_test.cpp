@@ -178,6 +178,26 @@ TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
   EXPECT_EQ(w.studyResults().front().samples.back().K, 30.0);
 }
 
+TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
+  MainWindow w;
+  w.openDefault();
+  shorten(w, 0.02);
+  EXPECT_EQ(w.runAction()->text(), QStringLiteral("Run"));
+  w.setSpeed(0.01);
+  w.runPause();
+  EXPECT_EQ(w.runAction()->text(), QStringLiteral("Pause"));
+  ASSERT_TRUE(test::wait_until([&] { return w.liveSamples().size() > 2; }));
+  w.runPause();
+  EXPECT_EQ(w.runAction()->text(), QStringLiteral("Resume"));
+  w.setSpeed(0.0);
+  w.runPause();
+  ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
+  EXPECT_TRUE(test::wait_until([&] { return w.runAction()->text() == QStringLiteral("Run"); }));
+  w.runPause();  // a finished run starts again from t = 0
+  EXPECT_TRUE(w.running());
+  EXPECT_LE(w.liveSamples().size(), 1u);
+}
+
 TEST(MainWindow, PinnedRunStaysAsReferenceAcrossAReset) {
   MainWindow w;
   w.openDefault();

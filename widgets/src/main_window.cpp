@@ -31,7 +31,6 @@ namespace vsa::widgets {
 
 namespace {
 constexpr int kMaxRecent = 8;
-constexpr int kDrainIntervalMs = 15;  // ≈ 60 redraws per second
 
 QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString& name,
                        QWidget* content, bool scroll) {

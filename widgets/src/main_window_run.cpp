@@ -1,9 +1,11 @@
 // MainWindow: behaviour — studies, the live run, edits from the panels, sessions and export.
+#include <qcustomplot.h>
 #include <QAction>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QTabWidget>
+#include <algorithm>
 #include <exception>
 
 #include "vsa/core/controller.hpp"
@@ -229,6 +231,10 @@ void MainWindow::drain() {
     live_->redraw();
     xy_->redraw();
     ++frames_;
+    // Back off when a redraw is expensive, so drawing never takes more than about half of the
+    // GUI thread (the event loop stays responsive and the simulation keeps its core).
+    const double cost_ms = live_->customPlot()->replotTime(false);
+    drain_timer_.setInterval(std::clamp(static_cast<int>(2.0 * cost_ms), kDrainIntervalMs, 100));
     status_time_->setText(tr("t = %1 s").arg(t, 0, 'f', 3));
   }
   if (auto error = worker_.take_error())
@@ -246,8 +252,8 @@ void MainWindow::drain() {
 
 void MainWindow::updateRunState() {
   const bool running = worker_.running();
-  run_action_->setText(running ? tr("Pause")
-                               : (live_samples_.size() > 1 ? tr("Resume") : tr("Run")));
+  const bool resumable = live_samples_.size() > 1 && !worker_.finished();
+  run_action_->setText(running ? tr("Pause") : (resumable ? tr("Resume") : tr("Run")));
 }
 
 void MainWindow::rerunStudy() {

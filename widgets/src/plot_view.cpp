@@ -51,6 +51,11 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(thi
   applyPalette();
 }
 
+void PlotView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) redraw();
+}
+
 void PlotView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::PaletteChange) applyPalette();
   QWidget::changeEvent(event);
@@ -364,6 +369,11 @@ void PlotView::fitValues() {
 }
 
 void PlotView::redraw() {
+  if (!isVisible()) {  // a hidden tab: draw once when it is shown
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   if (autoscale_) fitValues();
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }

@@ -37,6 +37,7 @@ class MainWindow : public QMainWindow {
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  static constexpr int kDrainIntervalMs = 15;  // ≈ 60 redraws per second when drawing is cheap
   ~MainWindow() override;
 
   // The Figure 7 study, or the default closed-loop scenario when the file is missing.
@@ -80,6 +81,7 @@ class MainWindow : public QMainWindow {
   MetricsPanel* metricsPanel() const { return metrics_; }
   QMenu* studiesMenu() const { return studies_menu_; }
   QLabel* readoutLabel() const { return status_readout_; }
+  QAction* runAction() const { return run_action_; }
   QMenu* recentMenu() const { return recent_menu_; }
   // Redraws of the live plots since the start and the wall time they took, for the benchmarks.
   long long framesDrawn() const { return frames_; }

@@ -68,6 +68,7 @@ class PlotView : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   struct Trace {
@@ -98,6 +99,7 @@ class PlotView : public QWidget {
   std::vector<Series> series_;
   bool autoscale_ = true;
   bool syncing_ = false;
+  bool stale_ = false;  // data changed while hidden
   int color_cursor_ = 0;
 };
 
