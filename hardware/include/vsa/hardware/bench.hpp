@@ -3,6 +3,21 @@
 // paced by the rig's telemetry. The API is what the GUI needs: start / stop / arm / disarm /
 // estop, live gains through a latest-value mailbox, every cycle out through a lock-free SPSC ring,
 // and status / link-statistics snapshots.
+//
+//   vsa::hw::VirtualRigOnPty rig(scenario, {});                       // or a real port
+//   vsa::hw::BenchConfig cfg;
+//   cfg.reference = scenario.reference;
+//   cfg.model = vsa::controller_model(scenario);
+//   vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 3'000'000),
+//                            vsa::make_controller(scenario.controller, cfg.model), cfg);
+//   vsa::hw::CsvLogger log("run.csv", {{"scenario", vsa::to_json(scenario)}});
+//   bench.set_sink(&log);
+//   bench.start();                       // handshake → kDisarmed
+//   bench.arm();                         // → kArmed at the next telemetry frame
+//   bench.set_gains(g);                  // from a slider, any thread
+//   while (bench.pop_sample(s)) plot(s); // GUI timer
+//   bench.estop();                       // button / key: zero torque now, latched
+//   bench.stop(); log.close({...});
 #include <atomic>
 #include <boost/lockfree/spsc_queue.hpp>
 #include <cstdint>
