@@ -1,0 +1,213 @@
+// Bench mode against the in-process virtual rig: connect, telemetry into the plots, arm and track,
+// E-STOP (button and key) while plots and logging run, a rig that dies, live gains, a disconnect
+// that never blocks the GUI thread.
+#include "vsa/widgets/bench_panel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "test_support.hpp"
+#include "vsa/hardware/log.hpp"
+#include "vsa/widgets/bench_controller.hpp"
+#include "vsa/widgets/bench_text.hpp"
+#include "vsa/widgets/controller_panel.hpp"
+#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/plot_view.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+using hw::BenchState;
+
+// Generous: the machine is loaded (2 cores shared with builds).
+constexpr int kTimeoutMs = 10000;
+
+bool wait_state(BenchPanel& p, std::initializer_list<BenchState> wanted, int ms = kTimeoutMs) {
+  return test::wait_until(
+      [&] { return std::find(wanted.begin(), wanted.end(), p.state()) != wanted.end(); }, ms);
+}
+
+void connect_disarmed(BenchPanel& p) {
+  ASSERT_TRUE(p.connectLink()) << p.bannerText().toStdString();
+  ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
+  ASSERT_EQ(p.state(), BenchState::kDisarmed) << p.lastStatus().message;
+}
+
+void arm_and_wait(BenchPanel& p) {
+  ASSERT_TRUE(p.arm()) << p.bannerText().toStdString();
+  ASSERT_TRUE(wait_state(p, {BenchState::kArmed}));
+}
+
+void disconnect_and_wait(BenchPanel& p) {
+  p.disconnectLink();
+  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
+}
+
+TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
+  BenchPanel p;
+  EXPECT_EQ(p.linkBox()->currentIndex(), 0);  // the virtual rig is the default link
+  connect_disarmed(p);
+  ASSERT_TRUE(test::wait_until([&] { return p.samplesReceived() > 200; }, kTimeoutMs));
+  EXPECT_GT(p.plot()->pointCount(0, 0, 0), 200);  // θ
+  EXPECT_GT(p.plot()->pointCount(0, 2, 1), 200);  // T_meas
+  EXPECT_TRUE(p.lastStatus().handshake);
+  EXPECT_EQ(p.lastStatus().rig.telemetry_rate_hz, 1000);
+  EXPECT_GT(p.lastStatus().link.loop_rate_hz, 100.0);
+  EXPECT_FALSE(p.connectButton()->isEnabled());
+  EXPECT_FALSE(p.lastSample().armed);
+  EXPECT_EQ(p.lastSample().T_cmd, 0.0);  // disarmed: zero torque
+  disconnect_and_wait(p);
+  EXPECT_EQ(p.state(), BenchState::kStopped);
+  EXPECT_TRUE(p.connectButton()->isEnabled());
+}
+
+TEST(BenchPanel, ArmedDobSmcTracksTheReference) {
+  BenchPanel p;
+  connect_disarmed(p);
+  arm_and_wait(p);
+  // 1.5 s of reference time (rig time: the lockstep rig may run slower than the wall clock).
+  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 1.5; }, 20000))
+      << hw::to_string(p.lastStatus().reason) << " " << p.lastStatus().message;
+  ASSERT_EQ(p.state(), BenchState::kArmed);
+  double max_e1 = 0.0, max_T = 0.0;
+  int n = 0;
+  const auto& w = p.plotted();
+  for (auto it = w.rbegin(); it != w.rend() && n < 500; ++it, ++n) {
+    max_e1 = std::max(max_e1, std::abs(it->e1));
+    max_T = std::max(max_T, std::abs(it->T_pm));
+  }
+  EXPECT_EQ(n, 500);
+  EXPECT_LT(max_e1, 0.01) << "DOB-SMC should track within 10 mrad after a second";
+  EXPECT_GT(max_T, 0.1) << "the controller drives the rig";
+  disconnect_and_wait(p);
+}
+
+TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
+  const QTemporaryDir dir;
+  const QString csv = dir.filePath(QStringLiteral("bench.csv"));
+  BenchPanel p;
+  p.logPath()->setText(csv);
+  connect_disarmed(p);
+  ASSERT_TRUE(p.setLogging(true)) << p.bannerText().toStdString();
+  arm_and_wait(p);
+  ASSERT_TRUE(
+      test::wait_until([&] { return p.lastSample().armed && p.lastSample().t > 0.2; }, kTimeoutMs));
+  QTest::mouseClick(p.estopButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_state(p, {BenchState::kEStopped}));
+  EXPECT_EQ(p.lastStatus().reason, hw::DisarmReason::kEStop);
+  const std::uint64_t at_estop = p.lastStatus().cycles;
+  ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > at_estop + 5; }, kTimeoutMs));
+  EXPECT_FALSE(p.lastSample().armed);
+  EXPECT_EQ(p.lastSample().T_cmd, 0.0);
+  auto* rig = p.connection()->virtualRig();
+  ASSERT_NE(rig, nullptr);
+  EXPECT_TRUE(test::wait_until([&] { return rig->rig().status().T_pm == 0.0; }, kTimeoutMs));
+  EXPECT_FALSE(p.arm()) << "latched until Clear E-STOP";
+  disconnect_and_wait(p);
+  // The log is closed intact: every row parses, the sidecar says how it ended.
+  const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
+  EXPECT_GT(log.rows.size(), 200u);
+  EXPECT_TRUE(
+      std::filesystem::exists(csv.toStdString() + ".json") ||
+      std::filesystem::exists(std::filesystem::path(csv.toStdString()).replace_extension(".json")));
+}
+
+TEST(BenchPanel, EscapeKeyIsAnEStop) {
+  BenchPanel p;
+  p.show();
+  connect_disarmed(p);
+  arm_and_wait(p);
+  QTest::keyClick(p.controllerPanel(), Qt::Key_Escape);  // focus anywhere in the window
+  ASSERT_TRUE(wait_state(p, {BenchState::kEStopped}));
+  p.clearEstop();
+  ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed}));
+  QTest::keyClick(&p, Qt::Key_F1);
+  EXPECT_TRUE(wait_state(p, {BenchState::kEStopped}));
+  disconnect_and_wait(p);
+}
+
+TEST(BenchPanel, ARigThatStopsAnsweringIsReportedAndLeavesTheRigDisarmed) {
+  BenchPanel p;
+  p.watchdogPeriods()->setValue(50);  // 50 ms at 1 kHz
+  QString alarm;
+  QObject::connect(&p, &BenchPanel::alarm, [&](const QString& m) { alarm = m; });
+  connect_disarmed(p);
+  arm_and_wait(p);
+  p.connection()->virtualRig()->stop();  // the rig dies
+  ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
+  EXPECT_TRUE(p.lastStatus().reason == hw::DisarmReason::kWatchdog ||
+              p.lastStatus().reason == hw::DisarmReason::kLinkError ||
+              p.lastStatus().reason == hw::DisarmReason::kRigFault)
+      << hw::to_string(p.lastStatus().reason);
+  EXPECT_FALSE(alarm.isEmpty());
+  EXPECT_EQ(p.bannerText(), alarm);
+  EXPECT_TRUE(p.bannerText().contains(bench_reason_text(p.lastStatus().reason)))
+      << p.bannerText().toStdString();
+  EXPECT_FALSE(p.armButton()->isEnabled() && p.state() == BenchState::kArmed);
+  disconnect_and_wait(p);
+}
+
+TEST(BenchPanel, AGainChangedOnThePanelReachesTheLoop) {
+  BenchPanel p;
+  connect_disarmed(p);
+  ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > 10; }, kTimeoutMs));
+  const std::uint64_t before = p.lastStatus().gain_updates;
+  ParamSlider* kp2 = p.controllerPanel()->kp2();
+  kp2->setSliderPosition(kp2->sliderPosition() + 50);  // as a user drags it
+  EXPECT_NE(p.scenario().controller.kp2, BenchPanel::defaultScenario().controller.kp2);
+  EXPECT_TRUE(test::wait_until([&] { return p.lastStatus().gain_updates > before; }, kTimeoutMs));
+  disconnect_and_wait(p);
+}
+
+TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
+  BenchPanel p;
+  connect_disarmed(p);
+  arm_and_wait(p);
+  QElapsedTimer t;
+  t.start();
+  p.disconnectLink();
+  EXPECT_LT(t.elapsed(), 100) << "the joins run on a worker thread";
+  EXPECT_FALSE(p.connected());
+  EXPECT_FALSE(p.connectButton()->isEnabled()) << "until the old link is closed";
+  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
+  EXPECT_TRUE(p.connectButton()->isEnabled());
+}
+
+TEST(BenchPanel, EStopWithoutALinkSaysSo) {
+  BenchPanel p;
+  p.estop();
+  EXPECT_TRUE(p.bannerText().contains(QStringLiteral("no rig")));
+  EXPECT_TRUE(p.estopButton()->isEnabled());
+}
+
+TEST(BenchController, SwitchesTheLawWhenTheTypeChanges) {
+  ControllerGains g = BenchPanel::defaultScenario().controller;
+  BenchController c(g, ControllerModel{});
+  EXPECT_EQ(c.type(), ControllerType::kDobSmc);
+  g.type = ControllerType::kPd;
+  g.Kp = 100.0;
+  g.Kd = 0.0;
+  c.set_gains(g);
+  EXPECT_EQ(c.type(), ControllerType::kPd);
+  Measurement y;
+  ReferenceSample r;
+  r.theta_d = 0.01;
+  const Command cmd = c.update(y, r, 1e-3);
+  EXPECT_NEAR(cmd.T_pm, 100.0 * 0.01, 0.1);  // PD: Kp·e (plus gravity feed-forward, if any)
+  g.type = ControllerType::kNone;
+  EXPECT_THROW(c.set_gains(g), std::invalid_argument);
+  EXPECT_EQ(c.type(), ControllerType::kPd) << "a rejected change keeps the running law";
+}
+
+}  // namespace
+}  // namespace vsa::widgets

@@ -1,0 +1,116 @@
+#include "vsa/widgets/bench_connection.hpp"
+
+#include <stdexcept>
+
+#include "vsa/widgets/bench_controller.hpp"
+
+namespace vsa::widgets {
+
+nlohmann::json bench_stats_json(const hw::BenchStatus& st) {
+  const hw::LinkStats& l = st.link;
+  auto pct = [](const hw::Percentiles& p) {
+    return nlohmann::json{{"p50_us", p.p50}, {"p99_us", p.p99}, {"max_us", p.max}, {"n", p.count}};
+  };
+  return {{"telemetry", l.telemetry},
+          {"commands", l.commands},
+          {"dropped", l.dropped},
+          {"out_of_order", l.out_of_order},
+          {"crc_errors", l.crc_errors},
+          {"rejected", l.rejected},
+          {"tx_dropped", l.tx_dropped},
+          {"missed_cycles", l.missed_cycles},
+          {"loop_rate_hz", l.loop_rate_hz},
+          {"period", pct(l.period)},
+          {"jitter", pct(l.jitter)},
+          {"latency", pct(l.latency)},
+          {"rtt", pct(l.rtt)},
+          {"gain_updates", st.gain_updates},
+          {"cycles", st.cycles},
+          {"state", hw::to_string(st.state)},
+          {"reason", hw::to_string(st.reason)}};
+}
+
+namespace {
+std::unique_ptr<hw::Transport> make_transport(const BenchLinkOptions& o, const std::string& port) {
+  switch (o.kind) {
+    case BenchLinkKind::kVirtualRig:
+    case BenchLinkKind::kSerial:
+      return hw::make_serial_transport(port, o.baud);
+    case BenchLinkKind::kSlcan:
+      return hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+    case BenchLinkKind::kSocketCan:
+      return hw::make_socketcan_transport(port);
+  }
+  throw std::invalid_argument("unknown link kind");
+}
+}  // namespace
+
+BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOptions& options) {
+  auto controller = std::make_unique<BenchController>(scenario.controller, options.config.model);
+  std::string port = options.device;
+  if (options.kind == BenchLinkKind::kVirtualRig) {
+    hw::RigOptions ro;
+    ro.telemetry_rate_hz = options.config.telemetry_rate_hz;
+    ro.lockstep = options.lockstep;
+    ro.watchdog_s = options.rig_watchdog_s;
+    rig_ = std::make_unique<hw::VirtualRigOnPty>(scenario, ro);
+    port = rig_->port();
+  } else if (port.empty()) {
+    throw std::invalid_argument("no port or CAN interface chosen");
+  }
+  auto transport = make_transport(options, port);
+  describe_ =
+      options.kind == BenchLinkKind::kVirtualRig ? "virtual rig on " + port : transport->describe();
+  loop_ =
+      std::make_unique<hw::BenchLoop>(std::move(transport), std::move(controller), options.config);
+  loop_->set_sink(&sink_);
+  try {
+    loop_->start();
+  } catch (...) {
+    if (rig_) rig_->stop();
+    throw;
+  }
+}
+
+BenchConnection::~BenchConnection() {
+  shutdown();
+}
+
+void BenchConnection::startLog(const std::string& csv, const nlohmann::json& meta) {
+  if (logger_) throw std::runtime_error("already logging to " + logPath());
+  nlohmann::json m = meta;
+  m["port"] = describe_;
+  logger_ = std::make_unique<hw::CsvLogger>(csv, m);
+  sink_.attach(logger_.get());
+}
+
+std::string BenchConnection::logPath() const {
+  return logger_ ? logger_->csv_path().string() : std::string();
+}
+
+std::unique_ptr<hw::CsvLogger> BenchConnection::takeLog() {
+  sink_.detach();
+  return std::move(logger_);
+}
+
+void BenchConnection::closeLog(hw::CsvLogger& log, const std::string& outcome) {
+  sink_.quiesce();
+  const hw::BenchStatus st = loop_->status();
+  log.close({{"outcome", outcome},
+             {"link", bench_stats_json(st)},
+             {"rig",
+              {{"protocol_version", st.rig.version},
+               {"telemetry_rate_hz", st.rig.telemetry_rate_hz},
+               {"encoder_bits", st.rig.encoder_bits},
+               {"watchdog_ms", st.rig.watchdog_ms}}}});
+}
+
+void BenchConnection::shutdown(const std::string& outcome) {
+  if (shut_) return;
+  shut_ = true;
+  loop_->stop();
+  if (auto log = takeLog()) closeLog(*log, outcome);
+  if (rig_) rig_->stop();
+}
+
+}  // namespace vsa::widgets
