@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -187,7 +188,8 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   cfg.limits.torque_Nm = 30.0;
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
-  const auto csv = std::filesystem::temp_directory_path() / "vsa_bench_dob_smc.csv";
+  const auto csv = std::filesystem::temp_directory_path() /
+                   ("vsa_bench_dob_smc_" + std::to_string(::getpid()) + ".csv");
   vsa::hw::CsvLogger log(csv, {{"scenario", vsa::to_json(sc)}});
   bench.set_sink(&log);
   bench.start();
@@ -224,6 +226,8 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   const auto overlay = vsa::hw::overlay_simulation(vsa::hw::read_bench_csv(csv), sc);
   EXPECT_GT(overlay.t.size(), 2900u);
   EXPECT_LT(overlay.max_abs, 1e-4) << "rms " << overlay.rms;
+  std::filesystem::remove(csv);
+  std::filesystem::remove(log.sidecar_path());
   RecordProperty("overlay_max_residual_rad", std::to_string(overlay.max_abs));
   RecordProperty("sim_max_e1", std::to_string(sim_max));
   RecordProperty("bench_max_e1", std::to_string(bench_max));
@@ -333,7 +337,8 @@ TEST(Bench, CorruptedBytesAreCountedAndTheLoopGoesOn) {
 
 TEST(Bench, PortDisappearingStopsWithAClearMessageAndTheLogIsIntact) {
   PtyRig r;
-  const auto csv = std::filesystem::temp_directory_path() / "vsa_bench_port_gone.csv";
+  const auto csv = std::filesystem::temp_directory_path() /
+                   ("vsa_bench_port_gone_" + std::to_string(::getpid()) + ".csv");
   vsa::hw::CsvLogger log(csv, {{"test", "port gone"}});
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
                   std::make_unique<ScriptedController>(pd_law()), config());
@@ -357,6 +362,8 @@ TEST(Bench, PortDisappearingStopsWithAClearMessageAndTheLogIsIntact) {
   const auto j = nlohmann::json::parse(side);
   EXPECT_TRUE(j.at("complete").get<bool>());
   EXPECT_NE(j.at("end").get<std::string>().find("disappeared"), std::string::npos);
+  std::filesystem::remove(csv);
+  std::filesystem::remove(log.sidecar_path());
 }
 
 TEST(Bench, EStopLatchesZeroTorqueUntilCleared) {
