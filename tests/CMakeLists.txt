@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(hardware)
 if(VSA_BUILD_GUI)
   add_subdirectory(widgets)
