@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   vsa::cli::register_lmi(app);
   vsa::cli::register_table2(app);
   vsa::cli::register_rig(app);
+#ifdef VSA_SIM_PLOT
+  vsa::cli::register_plot(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

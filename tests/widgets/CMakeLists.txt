@@ -11,3 +11,9 @@ if(VSA_BUILD_BENCHMARKS)
   add_executable(vsa_widgets_bench bench/widgets_bench.cpp)
   target_link_libraries(vsa_widgets_bench PRIVATE vsa::widgets benchmark::benchmark Qt6::Test vsa_warnings)
 endif()
+
+# vsa-sim plot renders a study without a display (the figure itself is checked by study_figure_test).
+add_test(NAME widgets.vsa_sim_plot
+         COMMAND vsa-sim plot ${VSA_RESOURCE_DIR}/studies/fig2_friction_constant_k.json
+                 --set sim.duration=0.02 --out ${CMAKE_CURRENT_BINARY_DIR}/vsa_sim_plot.svg)
+set_tests_properties(widgets.vsa_sim_plot PROPERTIES LABELS widgets ENVIRONMENT QT_QPA_PLATFORM=offscreen)

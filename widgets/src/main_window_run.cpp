@@ -21,27 +21,13 @@
 #include "vsa/widgets/reference_panel.hpp"
 #include "vsa/widgets/sim_panel.hpp"
 #include "vsa/widgets/stiffness_panel.hpp"
+#include "vsa/widgets/study_figure.hpp"
 
 namespace vsa::widgets {
 
 namespace {
 
 constexpr const char* kDefaultStudy = "fig7_tracking_constant_k.json";
-
-std::vector<PlotSpec> live_panels(const Scenario& s) {
-  if (s.closed_loop()) {
-    return {{"Angles", {"theta", "theta_pm", "theta_d"}, "t"},
-            {"Velocity", {"omega"}, "t"},
-            {"Torques", {"T_pm", "T_a", "T_vs", "T_f", "T_d", "T_d_hat"}, "t"},
-            {"Error e1", {"e1"}, "t"},
-            {"Sliding s1", {"s1"}, "t"},
-            {"Stiffness", {"K"}, "t"}};
-  }
-  return {{"Angles", {"theta", "theta_pm"}, "t"},
-          {"Velocity", {"omega", "omega_pm"}, "t"},
-          {"Torques", {"T_pm", "T_a", "T_vs", "T_f", "T_g"}, "t"},
-          {"Stiffness", {"K"}, "t"}};
-}
 
 Study default_study() {
   Study st;
@@ -91,7 +77,7 @@ void MainWindow::loadStudy(Study st, const QString& path, int variant) {
     variant_box_->setCurrentIndex(variant_);
   }
   const Scenario& live = study_.variants[static_cast<std::size_t>(variant_)].scenario;
-  study_view_->setPanels(study_.plots.empty() ? live_panels(live) : study_.plots);
+  show_study(*study_view_, study_, {});
   study_view_->setTimeRange(0.0, live.sim.duration);
   study_view_->redraw();
   setWindowTitle(
@@ -263,16 +249,19 @@ void MainWindow::rerunStudy() {
 void MainWindow::onStudyResults(const std::vector<RunResult>& results) {
   if (!results_.empty()) ghost_ = results_;
   results_ = results;
-  study_view_->clearSeries();
-  for (const RunResult& g : ghost_) {
+  const auto range = study_view_->timeRange();
+  const bool zoomed = !study_view_->autoscale();
+  show_study(*study_view_, study_, results_);
+  for (const RunResult& g : ghost_) {  // the previous result, faint, under the new one
     const int i = study_view_->addSeries(g.label, SeriesRole::kGhost);
     study_view_->setSeriesData(i, g.samples);
   }
+  if (zoomed) {  // keep the user's zoom across re-runs
+    study_view_->setAutoscale(false);
+    study_view_->setTimeRange(range.first, range.second);
+  }
   QStringList errors;
   for (const RunResult& r : results_) {
-    const int i =
-        study_view_->addSeries(results_.size() > 1 ? r.label : QString(), SeriesRole::kRun);
-    study_view_->setSeriesData(i, r.samples);
     if (!r.error.isEmpty()) errors << QStringLiteral("%1: %2").arg(r.label, r.error);
   }
   study_view_->redraw();

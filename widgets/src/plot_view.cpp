@@ -140,6 +140,7 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
   clearSeries();
   plot_->clearItems();
   plot_->plotLayout()->clear();
+  title_ = nullptr;
   panels_.clear();
   color_cursor_ = 0;
   auto* margins = new QCPMarginGroup(plot_);
@@ -185,6 +186,29 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
   applyPalette();
 }
 
+void PlotView::setTitle(const QString& title) {
+  QCPLayoutGrid* layout = plot_->plotLayout();
+  if (title.isEmpty()) {
+    if (title_ != nullptr) {
+      layout->remove(title_);
+      layout->simplify();
+      title_ = nullptr;
+    }
+    return;
+  }
+  if (title_ == nullptr) {
+    layout->insertRow(0);
+    title_ = new QCPTextElement(plot_, title, QFont(font().family(), 11, QFont::Bold));
+    title_->setTextColor(palette().color(QPalette::Text));
+    layout->addElement(0, 0, title_);
+  }
+  title_->setText(title);
+}
+
+QString PlotView::title() const {
+  return title_ != nullptr ? title_->text() : QString();
+}
+
 int PlotView::addSeries(const QString& label, SeriesRole role) {
   Series s;
   s.role = role;
@@ -221,6 +245,8 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
           break;
       }
       trace.plottable->setPen(pen);
+      if (role == SeriesRole::kGhost)
+        trace.plottable->setLayer(QStringLiteral("grid"));  // under the runs
       const QString name =
           label.isEmpty() ? yc->symbol : QStringLiteral("%1 %2").arg(yc->symbol, label);
       trace.plottable->setName(role == SeriesRole::kReference ? name + tr(" (ref)") : name);

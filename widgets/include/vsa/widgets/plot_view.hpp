@@ -15,6 +15,7 @@ class QCustomPlot;
 class QCPAbstractPlottable;
 class QCPAxisRect;
 class QCPItemStraightLine;
+class QCPTextElement;
 class QMouseEvent;
 
 namespace vsa::widgets {
@@ -30,6 +31,9 @@ class PlotView : public QWidget {
   // Replaces every panel (and every series).
   void setPanels(const std::vector<PlotSpec>& panels);
   std::size_t panelCount() const { return panels_.size(); }
+  // A title row above the panels (empty removes it).
+  void setTitle(const QString& title);
+  QString title() const;
 
   // A new series drawn in every panel; returns its index. An empty label names traces by column.
   int addSeries(const QString& label, SeriesRole role);
@@ -95,6 +99,7 @@ class PlotView : public QWidget {
   void syncTimeAxes(QCPAxisRect* source);
 
   QCustomPlot* plot_ = nullptr;
+  QCPTextElement* title_ = nullptr;
   std::vector<Panel> panels_;
   std::vector<Series> series_;
   bool autoscale_ = true;
