@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -37,7 +38,7 @@ namespace {
 
 void put(std::string& out, double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip
   out.append(buf, r.ptr);
 }
 void put(std::string& out, std::uint64_t v) {
@@ -260,6 +261,52 @@ BenchLog read_bench_csv(const std::filesystem::path& csv) {
   }
   if (log.columns.empty()) throw std::runtime_error(csv.string() + ": no header");
   return log;
+}
+
+std::vector<BenchSample> samples_from_log(const BenchLog& log) {
+  auto index = [&](const char* name) -> long {
+    const auto it = std::find(log.columns.begin(), log.columns.end(), name);
+    return it == log.columns.end() ? -1 : static_cast<long>(it - log.columns.begin());
+  };
+  struct Field {
+    long col;
+    double BenchSample::*member;
+  };
+  const Field doubles[] = {{index("host_time"), &BenchSample::host_time},
+                           {index("rig_time"), &BenchSample::rig_time},
+                           {index("t"), &BenchSample::t},
+                           {index("theta"), &BenchSample::theta},
+                           {index("omega"), &BenchSample::omega},
+                           {index("theta_pm"), &BenchSample::theta_pm},
+                           {index("omega_pm"), &BenchSample::omega_pm},
+                           {index("theta_d"), &BenchSample::theta_d},
+                           {index("e1"), &BenchSample::e1},
+                           {index("s1"), &BenchSample::s1},
+                           {index("T_cmd"), &BenchSample::T_cmd},
+                           {index("T_meas"), &BenchSample::T_meas},
+                           {index("T_d_hat"), &BenchSample::T_d_hat},
+                           {index("K"), &BenchSample::K},
+                           {index("period_us"), &BenchSample::period_us},
+                           {index("latency_us"), &BenchSample::latency_us},
+                           {index("rtt_us"), &BenchSample::rtt_us}};
+  const long cseq = index("seq"), carmed = index("armed"), csat = index("saturated"),
+             cstatus = index("status"), cfaults = index("faults");
+  std::vector<BenchSample> out;
+  out.reserve(log.rows.size());
+  for (const auto& row : log.rows) {
+    BenchSample s;
+    for (const Field& f : doubles) {
+      if (f.col >= 0) s.*f.member = row[static_cast<std::size_t>(f.col)];
+    }
+    auto get = [&](long c) { return c >= 0 ? row[static_cast<std::size_t>(c)] : 0.0; };
+    s.seq = static_cast<std::uint16_t>(get(cseq));
+    s.armed = get(carmed) != 0.0;
+    s.saturated = get(csat) != 0.0;
+    s.status = static_cast<std::uint8_t>(get(cstatus));
+    s.faults = static_cast<std::uint8_t>(get(cfaults));
+    out.push_back(s);
+  }
+  return out;
 }
 
 void export_mat(const BenchLog& log, const std::filesystem::path& mat) {

@@ -78,6 +78,39 @@ TEST(Log, RowsAndSidecarRoundTrip) {
   fs::remove(fs::path(csv.string() + ".json"));
 }
 
+TEST(Log, ReplayGivesBackTheSamples) {
+  const fs::path csv = temp("vsa_log_replay.csv");
+  {
+    vsa::hw::CsvLogger log(csv, {});
+    for (std::uint64_t i = 0; i < 50; ++i) {
+      auto s = sample(i);
+      s.T_d_hat = 0.125 * static_cast<double>(i);
+      s.faults = static_cast<std::uint8_t>(i % 4);
+      s.saturated = i == 7;
+      log.push(s);
+    }
+    log.close();
+  }
+  const auto back = vsa::hw::samples_from_log(vsa::hw::read_bench_csv(csv));
+  ASSERT_EQ(back.size(), 50u);
+  for (std::uint64_t i = 0; i < 50; ++i) {
+    const auto want = sample(i);
+    const auto& got = back[i];
+    EXPECT_EQ(got.seq, want.seq);
+    EXPECT_DOUBLE_EQ(got.host_time, want.host_time);
+    EXPECT_DOUBLE_EQ(got.theta, want.theta);
+    EXPECT_DOUBLE_EQ(got.T_cmd, want.T_cmd);
+    EXPECT_DOUBLE_EQ(got.T_d_hat, 0.125 * static_cast<double>(i));
+    EXPECT_EQ(got.armed, want.armed);
+    EXPECT_EQ(got.saturated, i == 7);
+    EXPECT_EQ(got.status, 5);
+    EXPECT_EQ(got.faults, i % 4);
+    EXPECT_DOUBLE_EQ(got.period_us, 1000.5);
+  }
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
 TEST(Log, ReaderRejectsMalformedRowsAndIgnoresAnUnfinishedLastLine) {
   const fs::path csv = temp("vsa_log_bad.csv");
   {

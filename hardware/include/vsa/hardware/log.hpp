@@ -69,6 +69,8 @@ struct BenchLog {
   std::vector<std::vector<double>> rows;
 };
 BenchLog read_bench_csv(const std::filesystem::path& csv);
+// The samples of a bench log, for replay (columns matched by name; missing ones stay zero).
+std::vector<BenchSample> samples_from_log(const BenchLog& log);
 
 // Writes every column of a bench CSV as a double vector of that name to a MATLAB .mat file
 // (MAT 5, libmatio). Throws std::runtime_error; throws if built without libmatio.
