@@ -162,8 +162,7 @@ bool BenchPanel::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::KeyPress) {
     const auto* key = static_cast<QKeyEvent*>(event);
     if ((key->key() == Qt::Key_Escape || key->key() == Qt::Key_F1) && !key->isAutoRepeat() &&
-        conn_ != nullptr && watched->isWidgetType() &&
-        static_cast<QWidget*>(watched)->window() == window()) {
+        conn_ != nullptr && watched->isWidgetType()) {
       estop();
       return true;
     }

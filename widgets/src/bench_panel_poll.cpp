@@ -48,7 +48,7 @@ void BenchPanel::poll() {
                          (st.state == hw::BenchState::kDisarmed &&
                           (before == hw::BenchState::kArmed || st.reason != reason_before));
   if (went_down && bench_reason_is_alarm(st.reason) && st.reason != hw::DisarmReason::kEStop) {
-    QString text = st.state == hw::BenchState::kError ? tr("Link failed, rig disarmed: %1")
+    QString text = st.state == hw::BenchState::kError ? tr("Link lost, rig disarmed: %1")
                                                       : tr("Rig disarmed: %1");
     text = text.arg(bench_reason_text(st.reason));
     if (!st.message.empty())
