@@ -71,6 +71,17 @@ TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   EXPECT_TRUE(p.connectButton()->isEnabled());
 }
 
+TEST(BenchPanel, TheVirtualRigOverSlcanConnectsToo) {
+  BenchPanel p;
+  p.linkBox()->setCurrentIndex(1);
+  ASSERT_TRUE(p.linkBox()->currentText().contains(QStringLiteral("SLCAN")));
+  connect_disarmed(p);
+  EXPECT_NE(p.connection()->describe().find("SLCAN"), std::string::npos);
+  EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() > 100; }, kTimeoutMs));
+  EXPECT_EQ(p.lastStatus().link.crc_errors, 0u);
+  disconnect_and_wait(p);
+}
+
 TEST(BenchPanel, ArmedDobSmcTracksTheReference) {
   BenchPanel p;
   connect_disarmed(p);

@@ -34,6 +34,8 @@ namespace {
 std::unique_ptr<hw::Transport> make_transport(const BenchLinkOptions& o, const std::string& port) {
   switch (o.kind) {
     case BenchLinkKind::kVirtualRig:
+      if (o.virtual_slcan) return hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+      return hw::make_serial_transport(port, o.baud);
     case BenchLinkKind::kSerial:
       return hw::make_serial_transport(port, o.baud);
     case BenchLinkKind::kSlcan:
@@ -42,6 +44,19 @@ std::unique_ptr<hw::Transport> make_transport(const BenchLinkOptions& o, const s
       return hw::make_socketcan_transport(port);
   }
   throw std::invalid_argument("unknown link kind");
+}
+std::string link_name(const BenchLinkOptions& o) {
+  switch (o.kind) {
+    case BenchLinkKind::kVirtualRig:
+      return o.virtual_slcan ? "virtual rig, SLCAN on" : "virtual rig, serial frames on";
+    case BenchLinkKind::kSerial:
+      return "serial";
+    case BenchLinkKind::kSlcan:
+      return "SLCAN adapter on";
+    case BenchLinkKind::kSocketCan:
+      return "SocketCAN";
+  }
+  return {};
 }
 }  // namespace
 
@@ -53,14 +68,13 @@ BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOption
     ro.telemetry_rate_hz = options.config.telemetry_rate_hz;
     ro.lockstep = options.lockstep;
     ro.watchdog_s = options.rig_watchdog_s;
-    rig_ = std::make_unique<hw::VirtualRigOnPty>(scenario, ro);
+    rig_ = std::make_unique<hw::VirtualRigOnPty>(scenario, ro, options.virtual_slcan);
     port = rig_->port();
   } else if (port.empty()) {
     throw std::invalid_argument("no port or CAN interface chosen");
   }
   auto transport = make_transport(options, port);
-  describe_ =
-      options.kind == BenchLinkKind::kVirtualRig ? "virtual rig on " + port : transport->describe();
+  describe_ = link_name(options) + " " + transport->describe();
   loop_ =
       std::make_unique<hw::BenchLoop>(std::move(transport), std::move(controller), options.config);
   loop_->set_sink(&sink_);

@@ -173,7 +173,7 @@ QWidget* BenchPanel::buildStatusBox() {
   link_label_->setWordWrap(true);
   v->addWidget(link_label_);
 
-  estop_ = new QPushButton(tr("E-STOP  (Esc)"));
+  estop_ = new QPushButton(tr("E-STOP  (Esc / F1)"));
   estop_->setToolTip(
       tr("Zero torque now and latch: the rig stays disarmed until Clear. Keys: Esc "
          "or F1, anywhere in the window"));
@@ -274,6 +274,8 @@ void BenchPanel::refreshPorts() {
   link_->clear();
   link_->addItem(tr("Virtual rig (in-process, core plant)"),
                  QVariantList{static_cast<int>(BenchLinkKind::kVirtualRig), QString()});
+  link_->addItem(tr("Virtual rig over SLCAN (CAN frames as text)"),
+                 QVariantList{static_cast<int>(BenchLinkKind::kVirtualRig), QString(), true});
   for (const hw::PortInfo& p : hw::list_ports()) {
     const QString path = QString::fromStdString(p.path);
     const QString desc = QString::fromStdString(p.description);

@@ -55,6 +55,7 @@ BenchLinkOptions BenchPanel::linkOptions() const {
   }
   const QVariantList d = link_->currentData().toList();
   if (d.size() > 1) o.device = d[1].toString().toStdString();
+  o.virtual_slcan = d.size() > 2 && d[2].toBool();
   o.baud = baud_->currentText().toUInt();
   o.can_bitrate = can_bitrate_->currentText().toUInt();
   o.lockstep = lockstep_->isChecked();
@@ -84,7 +85,7 @@ bool BenchPanel::connectLink() {
   window_.clear();
   plot_->setSeriesData(series_, {});
   plot_->setTimeRange(0.0, kWindowS);
-  plotted_until_ = 0.0;
+  rig_t0_ = 0.0;
   samples_received_ = 0;
   last_sample_ = {};
   poll_timer_.start();

@@ -18,9 +18,9 @@ namespace vsa::widgets {
 namespace {
 constexpr int kMaxSamplesPerPoll = 50000;  // bounds the work of one timer tick
 
-Sample plot_sample(const hw::BenchSample& b) {
+Sample plot_sample(const hw::BenchSample& b, double t0) {
   Sample s;
-  s.t = b.host_time;
+  s.t = b.rig_time - t0;
   s.theta = b.theta;
   s.omega = b.omega;
   s.theta_pm = b.theta_pm;
@@ -65,7 +65,8 @@ void BenchPanel::drainSamples() {
   std::vector<Sample> fresh;
   hw::BenchSample b;
   while (static_cast<int>(fresh.size()) < kMaxSamplesPerPoll && conn_->loop().pop_sample(b)) {
-    fresh.push_back(plot_sample(b));
+    if (samples_received_ == 0 && fresh.empty()) rig_t0_ = b.rig_time;
+    fresh.push_back(plot_sample(b, rig_t0_));
     last_sample_ = b;
   }
   if (fresh.empty()) return;

@@ -31,7 +31,8 @@ struct BenchLinkOptions {
   // the machine is), and the rig's own command watchdog in s.
   bool lockstep = true;
   double rig_watchdog_s = 0.2;
-  hw::BenchConfig config{};  // rate, host watchdog, limits, reference, nominal model
+  bool virtual_slcan = false;  // the virtual rig plays an SLCAN adapter (CAN frames on the pty)
+  hw::BenchConfig config{};    // rate, host watchdog, limits, reference, nominal model
 };
 
 // The loop's statistics as JSON (the log sidecar's "link").

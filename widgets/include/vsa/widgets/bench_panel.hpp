@@ -69,7 +69,8 @@ class BenchPanel : public QWidget {
   const hw::BenchStatus& lastStatus() const { return status_; }
   const hw::BenchSample& lastSample() const { return last_sample_; }
   std::uint64_t samplesReceived() const { return samples_received_; }
-  // The samples the plots show (the last kWindowS…2·kWindowS s; T_meas in Sample::T_a).
+  // The samples the plots show (the last kWindowS…2·kWindowS s; t is rig time since the first
+  // sample: a stalled rig does not draw plateaus; T_meas in Sample::T_a).
   const std::vector<Sample>& plotted() const { return window_; }
   BenchConnection* connection() const { return conn_.get(); }
   QString bannerText() const;
@@ -126,7 +127,7 @@ class BenchPanel : public QWidget {
   std::uint64_t samples_received_ = 0;
   std::uint64_t estops_ = 0;
   std::vector<Sample> window_;  // what the plots show
-  double plotted_until_ = 0.0;
+  double rig_t0_ = 0.0;         // s, rig clock at the first sample: the plots' t = 0
   int series_ = -1;
   QTimer poll_timer_;
 
