@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QMenu>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTimer>
 #include <cmath>
+#include <iostream>
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
@@ -176,6 +179,33 @@ TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
   EXPECT_EQ(w.ghostResults().front().samples.back().theta, theta_before);
   EXPECT_NE(w.studyResults().front().samples.back().theta, theta_before);
   EXPECT_EQ(w.studyResults().front().samples.back().K, 30.0);
+}
+
+TEST(MainWindow, EventLoopStaysResponsiveWithTheSimulationAtFullSpeed) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  w.openDefault();  // Figure 7: 10 000 samples/s of dense, chattering traces
+  w.setSpeed(0.0);
+  w.runPause();
+  QTest::qWait(200);  // past the first layout and paint of the window
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, worst = 0;
+  QTimer tick;
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    worst = std::max(worst, clock.elapsed() - last);
+    last = clock.elapsed();
+  });
+  tick.start(10);
+  QTest::qWait(1500);
+  EXPECT_GT(w.liveSamples().size(), 1000u);
+  EXPECT_GT(w.framesDrawn(), 5);
+  // Issue 4 asks for < 50 ms (measured on an idle machine; see the report). The bound here only
+  // catches a GUI thread that waits for the simulation, robustly on a loaded two-core machine.
+  EXPECT_LT(worst, 1000) << "worst event-loop gap " << worst << " ms";
+  std::cout << "worst event-loop gap " << worst << " ms, " << w.framesDrawn() << " frames, "
+            << w.liveSamples().size() << " samples in 1.5 s\n";
 }
 
 TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {

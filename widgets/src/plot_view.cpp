@@ -39,6 +39,7 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(thi
   layout->addWidget(plot_);
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot_->setNoAntialiasingOnDrag(true);
+  plot_->setPlottingHint(QCP::phFastPolylines, true);
   plot_->setAutoAddPlottableToLegend(false);
   // Any zoom or pan by the user ends autoscale; a double click brings it back.
   connect(plot_, &QCustomPlot::mousePress, this, [this] { autoscale_ = false; });

@@ -1,6 +1,7 @@
 #pragma once
 // One change made in a control panel, as a function on a scenario: the window applies it to the
 // live run and to every variant of the open study, so a study's variants keep their differences.
+#include <QMetaType>
 #include <QString>
 #include <functional>
 
@@ -15,3 +16,5 @@ struct ScenarioEdit {
 };
 
 }  // namespace vsa::widgets
+
+Q_DECLARE_METATYPE(vsa::widgets::ScenarioEdit)
