@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QPushButton>
@@ -23,6 +24,7 @@
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/param_slider.hpp"
 #include "vsa/widgets/plot_view.hpp"
+#include "vsa/widgets/reference_panel.hpp"
 
 namespace vsa::widgets {
 namespace {
@@ -193,6 +195,58 @@ TEST(BenchPanel, AGainChangedOnThePanelReachesTheLoop) {
   disconnect_and_wait(p);
 }
 
+TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
+  BenchPanel p;
+  connect_disarmed(p);
+  arm_and_wait(p);
+  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 0.3; }, kTimeoutMs));
+  // The reference amplitude, as a user drags its slider: θd follows at once.
+  ParamSlider* amp = p.referencePanel()->amplitude();
+  amp->findChild<QDoubleSpinBox*>()->setValue(0.1);  // rad, as typed by a user
+  const double a = p.scenario().reference.amplitude, off = p.scenario().reference.offset;
+  ASSERT_LT(a, BenchPanel::defaultScenario().reference.amplitude);
+  // Then a torque limit of 0.5 N·m, below what the reference needs: the command is clamped.
+  p.torqueLimit()->setValue(0.5);
+  // Eventually (the GUI thread may lag the loop on a loaded machine) the last 200 cycles all
+  // hold both; without the limit the reference needs ≈ 2 N·m.
+  double max_T = 0.0, max_dev = 0.0;
+  const bool held = test::wait_until(
+      [&] {
+        const auto& w = p.plotted();
+        if (w.size() < 200) return false;
+        max_T = max_dev = 0.0;
+        for (auto it = w.rbegin(); it != w.rbegin() + 200; ++it) {
+          max_T = std::max(max_T, std::abs(it->T_pm));
+          max_dev = std::max(max_dev, std::abs(it->theta_d - off));
+        }
+        return max_T <= 0.5 + 1e-9 && max_dev <= a + 1e-9;
+      },
+      kTimeoutMs);
+  EXPECT_TRUE(held) << "max |T_cmd| = " << max_T << " N·m, max |θd − offset| = " << max_dev
+                    << " rad; " << p.lastStatus().message;
+  EXPECT_EQ(p.state(), BenchState::kArmed);
+  disconnect_and_wait(p);
+}
+
+TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {
+  const QTemporaryDir dir;
+  const QString csv = dir.filePath(QStringLiteral("off.csv"));
+  BenchPanel p;
+  p.logPath()->setText(csv);
+  p.logBox()->setChecked(true);  // logging starts at Connect
+  connect_disarmed(p);
+  ASSERT_TRUE(p.connection()->logging());
+  ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > 100; }, kTimeoutMs));
+  ASSERT_TRUE(p.setLogging(false));
+  EXPECT_FALSE(p.connection()->logging());
+  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
+  const std::size_t rows = hw::read_bench_csv(csv.toStdString()).rows.size();
+  EXPECT_GT(rows, 50u);
+  QTest::qWait(200);  // still connected, no longer logged
+  EXPECT_EQ(hw::read_bench_csv(csv.toStdString()).rows.size(), rows);
+  disconnect_and_wait(p);
+}
+
 TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
   BenchPanel p;
   connect_disarmed(p);
@@ -204,6 +258,7 @@ TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
   EXPECT_FALSE(p.connected());
   EXPECT_FALSE(p.connectButton()->isEnabled()) << "until the old link is closed";
   ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
+  RecordProperty("teardown_ms", static_cast<int>(t.elapsed()));  // joins, on the worker
   EXPECT_TRUE(p.connectButton()->isEnabled());
 }
 
