@@ -58,7 +58,7 @@ void disconnect_and_wait(BenchPanel& p) {
 TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   BenchPanel p;
   EXPECT_EQ(p.linkBox()->currentIndex(), 0);  // the virtual rig is the default link
-  connect_disarmed(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_TRUE(test::wait_until([&] { return p.samplesReceived() > 200; }, kTimeoutMs));
   EXPECT_GT(p.plot()->pointCount(0, 0, 0), 200);  // θ
   EXPECT_GT(p.plot()->pointCount(0, 2, 1), 200);  // T_meas
@@ -68,7 +68,7 @@ TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   EXPECT_FALSE(p.connectButton()->isEnabled());
   EXPECT_FALSE(p.lastSample().armed);
   EXPECT_EQ(p.lastSample().T_cmd, 0.0);  // disarmed: zero torque
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
   EXPECT_EQ(p.state(), BenchState::kStopped);
   EXPECT_TRUE(p.connectButton()->isEnabled());
 }
@@ -77,17 +77,17 @@ TEST(BenchPanel, TheVirtualRigOverSlcanConnectsToo) {
   BenchPanel p;
   p.linkBox()->setCurrentIndex(1);
   ASSERT_TRUE(p.linkBox()->currentText().contains(QStringLiteral("SLCAN")));
-  connect_disarmed(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   EXPECT_NE(p.connection()->describe().find("SLCAN"), std::string::npos);
   EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() > 100; }, kTimeoutMs));
   EXPECT_EQ(p.lastStatus().link.crc_errors, 0u);
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, ArmedDobSmcTracksTheReference) {
   BenchPanel p;
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   // 1.5 s of reference time (rig time: the lockstep rig may run slower than the wall clock).
   ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 1.5; }, 20000))
       << hw::to_string(p.lastStatus().reason) << " " << p.lastStatus().message;
@@ -102,7 +102,7 @@ TEST(BenchPanel, ArmedDobSmcTracksTheReference) {
   EXPECT_EQ(n, 500);
   EXPECT_LT(max_e1, 0.01) << "DOB-SMC should track within 10 mrad after a second";
   EXPECT_GT(max_T, 0.1) << "the controller drives the rig";
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
@@ -110,9 +110,9 @@ TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
   const QString csv = dir.filePath(QStringLiteral("bench.csv"));
   BenchPanel p;
   p.logPath()->setText(csv);
-  connect_disarmed(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_TRUE(p.setLogging(true)) << p.bannerText().toStdString();
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   ASSERT_TRUE(
       test::wait_until([&] { return p.lastSample().armed && p.lastSample().t > 0.2; }, kTimeoutMs));
   QTest::mouseClick(p.estopButton(), Qt::LeftButton);
@@ -126,7 +126,7 @@ TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
   ASSERT_NE(rig, nullptr);
   EXPECT_TRUE(test::wait_until([&] { return rig->rig().status().T_pm == 0.0; }, kTimeoutMs));
   EXPECT_FALSE(p.arm()) << "latched until Clear E-STOP";
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
   // The log is closed intact: every row parses, the sidecar says how it ended.
   const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
   EXPECT_GT(log.rows.size(), 200u);
@@ -138,24 +138,23 @@ TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
 TEST(BenchPanel, EscapeKeyIsAnEStop) {
   BenchPanel p;
   p.show();
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   QTest::keyClick(p.controllerPanel(), Qt::Key_Escape);  // focus anywhere in the window
   ASSERT_TRUE(wait_state(p, {BenchState::kEStopped}));
   p.clearEstop();
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed}));
   QTest::keyClick(&p, Qt::Key_F1);
   EXPECT_TRUE(wait_state(p, {BenchState::kEStopped}));
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, ARigThatStopsAnsweringIsReportedAndLeavesTheRigDisarmed) {
   BenchPanel p;
-  p.watchdogPeriods()->setValue(50);  // 50 ms at 1 kHz
   QString alarm;
   QObject::connect(&p, &BenchPanel::alarm, [&](const QString& m) { alarm = m; });
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   p.connection()->virtualRig()->stop();  // the rig dies
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
   EXPECT_TRUE(p.lastStatus().reason == hw::DisarmReason::kWatchdog ||
@@ -167,38 +166,37 @@ TEST(BenchPanel, ARigThatStopsAnsweringIsReportedAndLeavesTheRigDisarmed) {
   EXPECT_TRUE(p.bannerText().contains(bench_reason_text(p.lastStatus().reason)))
       << p.bannerText().toStdString();
   EXPECT_FALSE(p.armButton()->isEnabled() && p.state() == BenchState::kArmed);
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, ASilentRigTripsTheHostWatchdog) {
   BenchPanel p;
-  p.watchdogPeriods()->setValue(50);  // 50 ms at 1 kHz
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   p.connection()->virtualRig()->rig().set_silent(true);  // no telemetry, commands ignored
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
   EXPECT_EQ(p.lastStatus().reason, hw::DisarmReason::kWatchdog);
   EXPECT_TRUE(p.bannerText().contains(QStringLiteral("watchdog"))) << p.bannerText().toStdString();
   EXPECT_NE(p.state(), BenchState::kArmed);
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, AGainChangedOnThePanelReachesTheLoop) {
   BenchPanel p;
-  connect_disarmed(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > 10; }, kTimeoutMs));
   const std::uint64_t before = p.lastStatus().gain_updates;
   ParamSlider* kp2 = p.controllerPanel()->kp2();
   kp2->setSliderPosition(kp2->sliderPosition() + 50);  // as a user drags it
   EXPECT_NE(p.scenario().controller.kp2, BenchPanel::defaultScenario().controller.kp2);
   EXPECT_TRUE(test::wait_until([&] { return p.lastStatus().gain_updates > before; }, kTimeoutMs));
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
   BenchPanel p;
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 0.3; }, kTimeoutMs));
   // The reference amplitude, as a user drags its slider: θd follows at once.
   ParamSlider* amp = p.referencePanel()->amplitude();
@@ -225,7 +223,7 @@ TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
   EXPECT_TRUE(held) << "max |T_cmd| = " << max_T << " N·m, max |θd − offset| = " << max_dev
                     << " rad; " << p.lastStatus().message;
   EXPECT_EQ(p.state(), BenchState::kArmed);
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {
@@ -234,7 +232,7 @@ TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {
   BenchPanel p;
   p.logPath()->setText(csv);
   p.logBox()->setChecked(true);  // logging starts at Connect
-  connect_disarmed(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_TRUE(p.connection()->logging());
   ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > 100; }, kTimeoutMs));
   ASSERT_TRUE(p.setLogging(false));
@@ -244,13 +242,13 @@ TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {
   EXPECT_GT(rows, 50u);
   QTest::qWait(200);  // still connected, no longer logged
   EXPECT_EQ(hw::read_bench_csv(csv.toStdString()).rows.size(), rows);
-  disconnect_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
   BenchPanel p;
-  connect_disarmed(p);
-  arm_and_wait(p);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   QElapsedTimer t;
   t.start();
   p.disconnectLink();
