@@ -398,6 +398,13 @@ struct BenchLoop::Impl {
       try {
         controller->set_gains(g);
         ++gain_updates;
+        GainChange change;
+        change.host_time = s.host_time;
+        change.rig_time = rig_time;
+        change.t = state_ == BenchState::kArmed ? rig_time - t_arm : 0.0;
+        change.gains = g;
+        std::lock_guard<std::mutex> lock(mu);
+        gain_history.push_back(change);
       } catch (const std::exception& e) {
         set_message(std::string("gains rejected: ") + e.what());
       }
@@ -602,6 +609,7 @@ struct BenchLoop::Impl {
 
   mutable std::mutex mu;
   BenchStatus status_{};
+  std::vector<GainChange> gain_history;
 };
 
 BenchLoop::BenchLoop(std::unique_ptr<Transport> transport, std::unique_ptr<Controller> controller,
@@ -681,6 +689,11 @@ BenchStatus BenchLoop::status() const {
   BenchStatus s = impl_->status_;
   s.state = state_.load();
   return s;
+}
+
+std::vector<GainChange> BenchLoop::gain_history() const {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  return impl_->gain_history;
 }
 
 BenchState BenchLoop::wait_for(std::initializer_list<BenchState> wanted, double timeout_s) const {

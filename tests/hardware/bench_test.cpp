@@ -446,6 +446,14 @@ TEST(Bench, LiveGainsGoThroughTheMailbox) {
       [&] { return bench.status().message.find("gains rejected") != std::string::npos; }));
   EXPECT_EQ(c->last_Kp, 100.0);
   EXPECT_EQ(bench.state(), BenchState::kDisarmed);
+  const auto history = bench.gain_history();
+  ASSERT_FALSE(history.empty());
+  EXPECT_EQ(static_cast<int>(history.size()), c->gain_sets.load()) << "rejected ones not listed";
+  EXPECT_EQ(history.back().gains.Kp, 100.0);
+  for (std::size_t i = 1; i < history.size(); ++i) {
+    EXPECT_GE(history[i].host_time, history[i - 1].host_time);
+    EXPECT_GT(history[i].gains.Kp, history[i - 1].gains.Kp);
+  }
   bench.stop();
 }
 

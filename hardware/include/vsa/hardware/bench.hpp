@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "vsa/core/controller.hpp"
 #include "vsa/core/reference.hpp"
@@ -137,6 +138,15 @@ struct BenchStatus {
   LinkStats link{};
 };
 
+// A live gain change that took effect (for the log's sidecar: a run is reproducible only with
+// every gain it ran with).
+struct GainChange {
+  double host_time = 0.0;  // s since start()
+  double rig_time = 0.0;   // s
+  double t = 0.0;          // s since arming; 0 while disarmed
+  ControllerGains gains{};
+};
+
 // Where each cycle goes besides the ring: the CSV logger implements it (wait-free push).
 class SampleSink {
  public:
@@ -172,6 +182,8 @@ class BenchLoop {
   bool pop_sample(BenchSample& out);
   BenchStatus status() const;
   BenchState state() const { return state_.load(); }
+  // Every set_gains() that the controller accepted, in order.
+  std::vector<GainChange> gain_history() const;
 
   // Blocks until state() is one of the wanted ones or the timeout passes; returns the state.
   BenchState wait_for(std::initializer_list<BenchState> wanted, double timeout_s) const;
