@@ -193,6 +193,30 @@ TEST(BenchPanel, AGainChangedOnThePanelReachesTheLoop) {
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
+TEST(BenchPanel, TheLawCanBeSwitchedWhileArmed) {
+  BenchPanel p;
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  // DOB-SMC: the observer estimate T̂d is not zero once it runs.
+  ASSERT_TRUE(
+      test::wait_until([&] { return std::abs(p.lastSample().T_d_hat) > 1e-3; }, kTimeoutMs));
+  QComboBox* law = p.controllerPanel()->type();
+  law->setFocus();
+  QTest::keyClick(law, Qt::Key_Up);  // the user picks SMC (no observer) with the keyboard
+  ASSERT_EQ(static_cast<ControllerType>(law->currentData().toInt()), ControllerType::kSmc);
+  EXPECT_EQ(p.scenario().controller.type, ControllerType::kSmc);
+  // SMC has no observer: T̂d is exactly zero in every later cycle, and the rig stays armed.
+  EXPECT_TRUE(test::wait_until(
+      [&] {
+        const auto& w = p.plotted();
+        return w.size() > 100 && std::all_of(w.end() - 100, w.end(),
+                                             [](const Sample& s) { return s.T_d_hat == 0.0; });
+      },
+      kTimeoutMs));
+  EXPECT_EQ(p.state(), BenchState::kArmed) << p.lastStatus().message;
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
 TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
   BenchPanel p;
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
