@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       QStringLiteral("session"), QStringLiteral("Open this session file."), QStringLiteral("FILE"));
   const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start the run at once."));
   const QCommandLineOption tab(QStringLiteral("tab"),
-                               QStringLiteral("Show this plot tab: live, study or xy."),
+                               QStringLiteral("Show this tab: live, study, xy or bench."),
                                QStringLiteral("TAB"), QStringLiteral("live"));
   cli.addOptions({study, session, run, tab});
   cli.process(app);
@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   } else {
     window.openDefault();
   }
-  const QStringList tabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy")};
+  const QStringList tabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
+                            QStringLiteral("bench")};
   window.tabs()->setCurrentIndex(std::max(0, static_cast<int>(tabs.indexOf(cli.value(tab)))));
   window.show();
   if (cli.isSet(run)) window.runPause();

@@ -12,6 +12,7 @@
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench_panel.hpp"
 #include "vsa/widgets/lesson.hpp"
 #include "vsa/widgets/lessons_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
@@ -72,6 +73,10 @@ TEST(Export, WritesValidPngSvgPdfAndCsv) {
 
   EXPECT_FALSE(w.exportTo(temp_file(dir, "plots.bmp")));
   EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("bmp")));
+
+  w.tabs()->setCurrentWidget(w.benchPanel());
+  EXPECT_FALSE(w.exportTo(temp_file(dir, "bench.png")));
+  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("Live, Study")));
 }
 
 TEST(Session, RoundTripsThroughAFile) {

@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench_panel.hpp"
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
 #include "vsa/widgets/param_slider.hpp"
@@ -49,6 +51,14 @@ TEST(MainWindow, StartsOnTheFigure7StudyOrTheClosedLoopDefault) {
     EXPECT_TRUE(w.studyPath().endsWith(QStringLiteral("fig7_tracking_constant_k.json")));
   }
   EXPECT_FALSE(w.running());  // loaded and ready, not started
+}
+
+TEST(MainWindow, HasTheBenchModeTabDisconnectedAtStart) {
+  MainWindow w;
+  w.openDefault();
+  ASSERT_NE(w.benchPanel(), nullptr);
+  EXPECT_EQ(w.tabs()->indexOf(w.benchPanel()), 3);
+  EXPECT_FALSE(w.benchPanel()->connected());  // nothing opens a port until Connect
 }
 
 TEST(MainWindow, StiffnessSliderReachesTheRunningSimulation) {

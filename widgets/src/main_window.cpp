@@ -16,6 +16,7 @@
 #include <QToolBar>
 
 #include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench_panel.hpp"
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/lesson.hpp"
 #include "vsa/widgets/lessons_panel.hpp"
@@ -58,6 +59,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(live_, tr("Live"));
   tabs_->addTab(study_view_, tr("Study (all variants)"));
   tabs_->addTab(xy_, tr("X–Y: torque against deflection"));
+  bench_ = new BenchPanel(tabs_);
+  tabs_->addTab(bench_, tr("Bench (rig)"));
   setCentralWidget(tabs_);
   xy_->setPanels({PlotSpec{"T_vs against θ", {"T_vs"}, "theta"},
                   PlotSpec{"T_a against θ_pm", {"T_a"}, "theta_pm"}});

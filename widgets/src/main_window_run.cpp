@@ -350,6 +350,10 @@ bool MainWindow::openSession(const QString& path) {
 
 bool MainWindow::exportTo(const QString& path) {
   auto* view = qobject_cast<PlotView*>(tabs_->currentWidget());
+  if (view == nullptr) {
+    showMessage(tr("Export works on the Live, Study and X–Y tabs (the bench panel logs to CSV)"));
+    return false;
+  }
   const QString suffix = QFileInfo(path).suffix().toLower();
   if (suffix == QStringLiteral("csv")) {
     try {

@@ -22,6 +22,7 @@ class QTabWidget;
 
 namespace vsa::widgets {
 
+class BenchPanel;
 class ControllerPanel;
 class LessonsPanel;
 class MetricsPanel;
@@ -46,7 +47,7 @@ class MainWindow : public QMainWindow {
   bool openStudy(const QString& path);
   bool openSession(const QString& path);
   bool saveSession(const QString& path);
-  // .png/.svg/.pdf: the plots of the shown tab; .csv: the data of the shown tab (zoomed range).
+  // .png/.svg/.pdf: the plots of the shown plot tab; .csv: its data (zoomed range).
   bool exportTo(const QString& path);
 
   void runPause();
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   SimWorker& worker() { return worker_; }
   PlotView* livePlot() const { return live_; }
   PlotView* studyPlot() const { return study_view_; }
+  BenchPanel* benchPanel() const { return bench_; }
   QTabWidget* tabs() const { return tabs_; }
   ControllerPanel* controllerPanel() const { return controller_; }
   PlantPanel* plantPanel() const { return plant_; }
@@ -133,6 +135,7 @@ class MainWindow : public QMainWindow {
   PlotView* live_ = nullptr;
   PlotView* xy_ = nullptr;
   PlotView* study_view_ = nullptr;
+  BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
   ControllerPanel* controller_ = nullptr;
   PlantPanel* plant_ = nullptr;
   StiffnessPanel* stiffness_ = nullptr;
