@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
@@ -81,6 +83,13 @@ TEST(BenchPanel, TheVirtualRigOverSlcanConnectsToo) {
   EXPECT_NE(p.connection()->describe().find("SLCAN"), std::string::npos);
   EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() > 100; }, kTimeoutMs));
   EXPECT_EQ(p.lastStatus().link.crc_errors, 0u);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
+TEST(BenchPanel, ConnectAndArmArmsOnceTheHandshakeIsDone) {
+  BenchPanel p;
+  ASSERT_TRUE(p.connectAndArm());
+  EXPECT_TRUE(wait_state(p, {BenchState::kArmed}));
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 

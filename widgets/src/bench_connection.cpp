@@ -110,7 +110,18 @@ std::unique_ptr<hw::CsvLogger> BenchConnection::takeLog() {
 void BenchConnection::closeLog(hw::CsvLogger& log, const std::string& outcome) {
   sink_.quiesce();
   const hw::BenchStatus st = loop_->status();
+  // Every gain the run used (live changes included): the log alone reproduces the experiment.
+  nlohmann::json changes = nlohmann::json::array();
+  for (const hw::GainChange& g : loop_->gain_history()) {
+    Scenario s;
+    s.controller = g.gains;
+    changes.push_back({{"host_time_s", g.host_time},
+                       {"rig_time_s", g.rig_time},
+                       {"t_s", g.t},
+                       {"controller", to_json(s)["controller"]}});
+  }
   log.close({{"outcome", outcome},
+             {"gain_changes", changes},
              {"link", bench_stats_json(st)},
              {"rig",
               {{"protocol_version", st.rig.version},

@@ -94,11 +94,24 @@ bool BenchPanel::connectLink() {
   return true;
 }
 
+bool BenchPanel::connectAndArm() {
+  arm_when_ready_ = connectLink();
+  return arm_when_ready_;
+}
+
 void BenchPanel::disconnectLink() {
+  arm_when_ready_ = false;
   if (!conn_) return;
   poll();  // the last samples and the state before the stop
-  retireLog(tr("disconnected"));
-  startTeardown(std::exchange(conn_, nullptr), tr("disconnected"));
+  // The log is closed after the loop has stopped (complete statistics), with the state it was in.
+  const QString outcome = QStringLiteral("disconnected while %1, last disarm: %2")
+                              .arg(QString::fromStdString(hw::to_string(status_.state)),
+                                   QString::fromStdString(hw::to_string(status_.reason)));
+  if (conn_->logging()) {
+    log_label_->setText(
+        tr("Log closed at Disconnect: %1 (+ .json)").arg(QString::fromStdString(conn_->logPath())));
+  }
+  startTeardown(std::exchange(conn_, nullptr), outcome);
   poll_timer_.stop();
   state_ = hw::BenchState::kStopped;
   status_.state = state_;

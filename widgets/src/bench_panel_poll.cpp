@@ -59,6 +59,10 @@ void BenchPanel::poll() {
   }
   updateStatus(st);
   if (state_ != before) emit stateChanged(state_);
+  if (arm_when_ready_ && state_ != hw::BenchState::kConnecting) {
+    arm_when_ready_ = false;
+    if (state_ == hw::BenchState::kDisarmed) arm();
+  }
 }
 
 void BenchPanel::drainSamples() {

@@ -54,6 +54,8 @@ class BenchPanel : public QWidget {
 
   // Actions (the buttons call these; so do the tests).
   bool connectLink();  // false with the reason in the banner
+  // Connects and arms as soon as the handshake is done (vsa-workbench --bench-arm: demos).
+  bool connectAndArm();
   void disconnectLink();
   bool arm();
   void disarm();
@@ -126,6 +128,7 @@ class BenchPanel : public QWidget {
   hw::BenchSample last_sample_{};
   std::uint64_t samples_received_ = 0;
   std::uint64_t estops_ = 0;
+  bool arm_when_ready_ = false;
   std::vector<Sample> window_;  // what the plots show
   double rig_t0_ = 0.0;         // s, rig clock at the first sample: the plots' t = 0
   int series_ = -1;
