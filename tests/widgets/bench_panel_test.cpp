@@ -7,11 +7,13 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <cmath>
@@ -24,6 +26,7 @@
 #include "vsa/widgets/bench_controller.hpp"
 #include "vsa/widgets/bench_text.hpp"
 #include "vsa/widgets/controller_panel.hpp"
+#include "vsa/widgets/main_window.hpp"
 #include "vsa/widgets/param_slider.hpp"
 #include "vsa/widgets/plot_view.hpp"
 #include "vsa/widgets/reference_panel.hpp"
@@ -298,6 +301,19 @@ TEST(BenchPanel, EStopWithoutALinkSaysSo) {
   p.estop();
   EXPECT_TRUE(p.bannerText().contains(QStringLiteral("no rig")));
   EXPECT_TRUE(p.estopButton()->isEnabled());
+}
+
+TEST(BenchPanel, TheBenchTabMovesTheSimulationDocksAside) {
+  MainWindow w;
+  w.openDefault();
+  w.show();
+  auto* dock = w.findChild<QDockWidget*>();
+  ASSERT_NE(dock, nullptr);
+  ASSERT_TRUE(test::wait_until([&] { return dock->isVisible(); }));
+  w.tabs()->setCurrentWidget(w.benchPanel());
+  EXPECT_TRUE(test::wait_until([&] { return !dock->isVisible(); }));
+  w.tabs()->setCurrentIndex(0);  // back to the simulation
+  EXPECT_TRUE(test::wait_until([&] { return dock->isVisible(); }));
 }
 
 TEST(BenchController, SwitchesTheLawWhenTheTypeChanges) {

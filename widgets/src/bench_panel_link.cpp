@@ -173,6 +173,8 @@ void BenchPanel::clearEstop() {
 }
 
 bool BenchPanel::eventFilter(QObject* watched, QEvent* event) {
+  // The window saves its layout when it closes: with the docks this panel hid shown again.
+  if (event->type() == QEvent::Close && watched == window()) restoreDocks();
   if (event->type() == QEvent::KeyPress) {
     const auto* key = static_cast<QKeyEvent*>(event);
     if ((key->key() == Qt::Key_Escape || key->key() == Qt::Key_F1) && !key->isAutoRepeat() &&

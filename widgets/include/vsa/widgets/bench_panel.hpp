@@ -8,6 +8,7 @@
 // polls its status snapshot; every blocking step of a disconnect (joins, closing the log) runs on
 // a worker thread, and the panel is "disconnecting" until it has finished.
 #include <QFutureWatcher>
+#include <QPointer>
 #include <QTimer>
 #include <QWidget>
 #include <functional>
@@ -20,6 +21,7 @@
 #include "vsa/widgets/bench_connection.hpp"
 
 class QCheckBox;
+class QDockWidget;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -96,6 +98,10 @@ class BenchPanel : public QWidget {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  // Shown as a tab of a QMainWindow, the panel hides the window's (simulation) docks to give the
+  // plots room, and shows them again when another tab is picked or the window closes.
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
 
  private:
   QWidget* buildLinkBox();
@@ -116,6 +122,7 @@ class BenchPanel : public QWidget {
   void startTeardown(std::shared_ptr<BenchConnection> conn, const QString& outcome);
   void runOffThread(std::function<void()> job, std::function<void()> done);
   void retireLog(const QString& outcome);
+  void restoreDocks();
 
   Scenario scenario_;
   // Shared with the worker threads that shut a connection down or close its log.
@@ -129,6 +136,7 @@ class BenchPanel : public QWidget {
   std::uint64_t samples_received_ = 0;
   std::uint64_t estops_ = 0;
   bool arm_when_ready_ = false;
+  std::vector<QPointer<QDockWidget>> hidden_docks_;
   std::vector<Sample> window_;  // what the plots show
   double rig_t0_ = 0.0;         // s, rig clock at the first sample: the plots' t = 0
   int series_ = -1;
