@@ -15,6 +15,7 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -294,6 +295,33 @@ TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
   ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
   RecordProperty("teardown_ms", static_cast<int>(t.elapsed()));  // joins, on the worker
   EXPECT_TRUE(p.connectButton()->isEnabled());
+}
+
+TEST(BenchPanel, TheEventLoopStaysResponsiveWhileArmedWithPlotsAndLog) {
+  const QTemporaryDir dir;
+  BenchPanel p;
+  p.resize(1400, 900);
+  p.show();
+  p.logPath()->setText(dir.filePath(QStringLiteral("busy.csv")));
+  p.logBox()->setChecked(true);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0, worst = 0;
+  QTimer tick;
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    worst = std::max(worst, clock.elapsed() - last);
+    last = clock.elapsed();
+  });
+  tick.start(5);
+  QTest::qWait(1500);
+  tick.stop();
+  EXPECT_GT(p.samplesReceived(), 500u);
+  // Generous for a loaded 2-core VM; a GUI thread waiting on the loop would show seconds.
+  EXPECT_LT(worst, 500) << "worst event-loop gap " << worst << " ms";
+  RecordProperty("worst_gap_ms", static_cast<int>(worst));
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
 TEST(BenchPanel, EStopWithoutALinkSaysSo) {

@@ -272,9 +272,9 @@ void BenchPanel::buildPlots() {
 void BenchPanel::refreshPorts() {
   const QSignalBlocker block(link_);
   link_->clear();
-  link_->addItem(tr("Virtual rig (in-process, core plant)"),
+  link_->addItem(tr("Virtual rig (in-process)"),
                  QVariantList{static_cast<int>(BenchLinkKind::kVirtualRig), QString()});
-  link_->addItem(tr("Virtual rig over SLCAN (CAN frames as text)"),
+  link_->addItem(tr("Virtual rig over SLCAN"),
                  QVariantList{static_cast<int>(BenchLinkKind::kVirtualRig), QString(), true});
   for (const hw::PortInfo& p : hw::list_ports()) {
     const QString path = QString::fromStdString(p.path);
