@@ -70,7 +70,9 @@ TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   EXPECT_GT(p.plot()->pointCount(0, 2, 1), 200);  // T_meas
   EXPECT_TRUE(p.lastStatus().handshake);
   EXPECT_EQ(p.lastStatus().rig.telemetry_rate_hz, 1000);
-  EXPECT_GT(p.lastStatus().link.loop_rate_hz, 10.0);  // 1 kHz when idle; the handshake counts
+  // Published by the loop's statistics timer, not every cycle.
+  EXPECT_TRUE(
+      test::wait_until([&] { return p.lastStatus().link.loop_rate_hz > 10.0; }, kTimeoutMs));
   EXPECT_FALSE(p.connectButton()->isEnabled());
   EXPECT_FALSE(p.lastSample().armed);
   EXPECT_EQ(p.lastSample().T_cmd, 0.0);  // disarmed: zero torque
@@ -261,6 +263,25 @@ TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
                     << " rad; " << p.lastStatus().message;
   EXPECT_EQ(p.state(), BenchState::kArmed);
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
+TEST(BenchPanel, ALogOpensAgainWithTheSimulationOverIt) {
+  const QTemporaryDir dir;
+  const QString csv = dir.filePath(QStringLiteral("replay.csv"));
+  BenchPanel p;
+  p.logPath()->setText(csv);
+  p.logBox()->setChecked(true);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 1.0; }, 20000));
+  EXPECT_FALSE(p.openLog(csv)) << "not while connected";
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_TRUE(p.openLog(csv)) << p.bannerText().toStdString();
+  EXPECT_EQ(p.plot()->seriesCount(), 2);  // the rig and the simulation
+  EXPECT_GT(p.plot()->pointCount(1, 0, 0), 500);
+  // Lockstep virtual rig: the simulation lies on the rig's trace (Figure 12).
+  EXPECT_GT(p.replayOverlay().t.size(), 500u);
+  EXPECT_LT(p.replayOverlay().max_abs, 1e-3) << "rms " << p.replayOverlay().rms;
 }
 
 TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {

@@ -243,7 +243,17 @@ QWidget* BenchPanel::buildLogBox() {
   v->addWidget(log_);
   v->addLayout(row);
   v->addWidget(log_label_);
+  log_open_ = new QPushButton(tr("Open a log: replay with the simulation over it…"));
+  log_open_->setToolTip(
+      tr("Theory against experiment (Figure 12): the rig's armed rows and the "
+         "simulation of the same scenario, reference and gains"));
+  v->addWidget(log_open_);
   v->addStretch(1);
+  connect(log_open_, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open a bench log"), log_path_->text(),
+                                                   tr("CSV (*.csv)"));
+    if (!f.isEmpty()) openLog(f);
+  });
   connect(log_, &QCheckBox::clicked, this, [this](bool on) { setLogging(on); });
   connect(log_browse_, &QPushButton::clicked, this, [this] {
     const QString f =

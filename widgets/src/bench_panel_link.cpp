@@ -82,6 +82,7 @@ bool BenchPanel::connectLink() {
     return false;
   }
   showBanner(QString(), false);
+  plot_->removeSeries(SeriesRole::kReference);  // a replayed log's simulation
   window_.clear();
   plot_->setSeriesData(series_, {});
   plot_->setTimeRange(0.0, kWindowS);
@@ -223,8 +224,9 @@ bool BenchPanel::setLogging(bool on) {
     return false;
   }
   try {
-    conn_->startLog(path.toStdString(), {{"scenario", to_json(scenario_)},
-                                         {"gains_at_start", to_json(scenario_)["controller"]},
+    Scenario logged = scenario_;  // as it runs: with the torque limit of the panel
+    logged.controller.torque_limit_Nm = torque_limit_->value();
+    conn_->startLog(path.toStdString(), {{"scenario", to_json(logged)},
                                          {"limits",
                                           {{"torque_Nm", torque_limit_->value()},
                                            {"angle_rad", angle_limit_->value()},

@@ -158,6 +158,7 @@ void BenchPanel::updateEnabled() {
   estop_->setEnabled(true);  // always
   log_path_->setEnabled(!(live && conn_->logging()));
   log_browse_->setEnabled(log_path_->isEnabled());
+  log_open_->setEnabled(idle);
 }
 
 }  // namespace vsa::widgets

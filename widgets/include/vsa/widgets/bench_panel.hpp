@@ -18,6 +18,7 @@
 #include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/overlay.hpp"
 #include "vsa/widgets/bench_connection.hpp"
 
 class QCheckBox;
@@ -65,6 +66,10 @@ class BenchPanel : public QWidget {
   void clearEstop();
   bool setLogging(bool on);  // on: needs a connection and a file name
   void refreshPorts();
+  // Replays a bench log (CSV + sidecar) with the simulation of its scenario over it; while
+  // disconnected. False with the reason in the banner.
+  bool openLog(const QString& csv);
+  const hw::Overlay& replayOverlay() const { return replay_overlay_; }
 
   // State, for the window and the tests.
   bool connected() const { return conn_ != nullptr; }
@@ -136,6 +141,7 @@ class BenchPanel : public QWidget {
   std::uint64_t samples_received_ = 0;
   std::uint64_t estops_ = 0;
   bool arm_when_ready_ = false;
+  hw::Overlay replay_overlay_{};
   std::vector<QPointer<QDockWidget>> hidden_docks_;
   std::vector<Sample> window_;  // what the plots show
   double rig_t0_ = 0.0;         // s, rig clock at the first sample: the plots' t = 0
@@ -166,6 +172,7 @@ class BenchPanel : public QWidget {
   QCheckBox* log_ = nullptr;
   QLineEdit* log_path_ = nullptr;
   QPushButton* log_browse_ = nullptr;
+  QPushButton* log_open_ = nullptr;
   QLabel* log_label_ = nullptr;
   ControllerPanel* controller_ = nullptr;
   ReferencePanel* reference_ = nullptr;
