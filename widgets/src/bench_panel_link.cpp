@@ -129,7 +129,7 @@ void BenchPanel::runOffThread(std::function<void()> job, std::function<void()> d
     watcher->deleteLater();
     --teardowns_;
     if (done) done();
-    updateEnabled();
+    updateStatus(status_);
   });
   watcher->setFuture(QtConcurrent::run(std::move(job)));
   updateEnabled();

@@ -1,5 +1,7 @@
 // BenchPanel: a bench log opened again — the rig's armed rows in the plots with the simulation of
 // the same scenario, reference and gains over them (theory against experiment, Figure 12).
+#include <qcustomplot.h>
+
 #include <QCheckBox>
 #include <QFileDialog>
 #include <QLabel>
@@ -26,6 +28,21 @@ std::size_t column_index(const hw::BenchLog& log, const std::string& name) {
   throw std::runtime_error("the log has no column " + name);
 }
 }  // namespace
+
+void BenchPanel::hideEmptySimTraces() {
+  // The simulation series has only θ and e1: its other traces (all NaN) leave the legends.
+  QCustomPlot* cp = plot_->customPlot();
+  for (int i = 0; i < cp->plottableCount(); ++i) {
+    QCPAbstractPlottable* p = cp->plottable(i);
+    const QString name = p->name();
+    if (!name.endsWith(tr(" (ref)"))) continue;
+    if (name.startsWith(QStringLiteral("θ ")) || name.startsWith(QStringLiteral("e1 "))) continue;
+    if (auto* legend =
+            qobject_cast<QCPLegend*>(p->keyAxis()->axisRect()->insetLayout()->elementAt(0))) {
+      p->removeFromLegend(legend);
+    }
+  }
+}
 
 bool BenchPanel::openLog(const QString& csv) {
   if (conn_ || disconnecting()) {
@@ -71,8 +88,9 @@ bool BenchPanel::openLog(const QString& csv) {
     window_ = rig;
     plot_->removeSeries(SeriesRole::kReference);
     plot_->setSeriesData(series_, rig);
-    const int sim_series = plot_->addSeries(tr("sim"), SeriesRole::kReference);
+    const int sim_series = plot_->addSeries(tr("simulation"), SeriesRole::kReference);
     plot_->setSeriesData(sim_series, sim);
+    hideEmptySimTraces();
     plot_->setAutoscale(true);
     if (!rig.empty()) plot_->setTimeRange(rig.front().t, rig.back().t);
     plot_->redraw();

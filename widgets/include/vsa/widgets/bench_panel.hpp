@@ -128,6 +128,7 @@ class BenchPanel : public QWidget {
   void runOffThread(std::function<void()> job, std::function<void()> done);
   void retireLog(const QString& outcome);
   void restoreDocks();
+  void hideEmptySimTraces();
 
   Scenario scenario_;
   // Shared with the worker threads that shut a connection down or close its log.
