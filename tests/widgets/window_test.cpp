@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QElapsedTimer>
 #include <QMenu>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -111,6 +112,20 @@ TEST(MainWindow, TextInThePlantTableShowsAMessage) {
   w.plantPanel()->table()->item(0, 0)->setText(QStringLiteral("heavy"));
   EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("plant.J"))) << w.lastMessage().toStdString();
   EXPECT_EQ(w.scenario().plant.J, J);
+}
+
+TEST(MainWindow, PlantResetRestoresTheValuesOfTheOpenStudy) {
+  MainWindow w;
+  w.openDefault();
+  const double J = w.scenario().plant.J;  // Figure 7 sets its own load inertia
+  w.plantPanel()->table()->item(0, 0)->setText(QStringLiteral("0.05"));
+  ASSERT_EQ(w.scenario().plant.J, 0.05);
+  ASSERT_TRUE(
+      w.applyEdit({QStringLiteral("friction"), [](Scenario& s) { s.friction.enabled = false; }}));
+  QTest::mouseClick(w.plantPanel()->resetButton(), Qt::LeftButton);
+  EXPECT_EQ(w.scenario().plant.J, J);
+  EXPECT_FALSE(w.scenario().friction.enabled);  // reset restores values, not the on/off choice
+  EXPECT_EQ(w.plantPanel()->table()->item(0, 0)->text().toDouble(), J);
 }
 
 TEST(MainWindow, DivergenceShowsAMessageAndStopsTheRun) {

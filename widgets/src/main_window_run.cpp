@@ -77,6 +77,9 @@ void MainWindow::loadStudy(Study st, const QString& path, int variant) {
     variant_box_->setCurrentIndex(variant_);
   }
   const Scenario& live = study_.variants[static_cast<std::size_t>(variant_)].scenario;
+  plant_->setPaperValues(live, study_.name.empty() || study_.name == "default"
+                                   ? tr("the paper's values")
+                                   : tr("%1's values").arg(QString::fromStdString(study_.name)));
   show_study(*study_view_, study_, {});
   study_view_->setTimeRange(0.0, live.sim.duration);
   study_view_->redraw();

@@ -100,19 +100,29 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent) {
     emit edited({what, [ref = r.ref, v](Scenario& s) { ref(s) = v; }, false});
   });
 
-  auto* reset = new QPushButton(tr("Reset to the paper's values"), this);
-  reset->setToolTip(tr("Table 1 and the defaults documented in docs/model.md"));
-  layout->addWidget(reset);
-  connect(reset, &QPushButton::clicked, this, [this] {
-    emit edited({tr("plant parameters reset to the paper's values"),
-                 [](Scenario& s) {
-                   const bool friction = s.friction.enabled;
-                   s.plant = PlantParams{};
-                   s.friction = FrictionParams{};
-                   s.friction.enabled = friction;
+  reset_ = new QPushButton(tr("Reset to the paper's values"), this);
+  reset_->setToolTip(tr("Table 1 and the defaults documented in docs/model.md"));
+  layout->addWidget(reset_);
+  connect(reset_, &QPushButton::clicked, this, [this] {
+    emit edited({tr("plant parameters reset to %1").arg(paper_label_),
+                 [plant = paper_plant_, friction = paper_friction_](Scenario& s) {
+                   const bool on = s.friction.enabled;
+                   s.plant = plant;
+                   s.friction = friction;
+                   s.friction.enabled = on;
                  },
                  false});
   });
+}
+
+void PlantPanel::setPaperValues(const Scenario& s, const QString& label) {
+  paper_plant_ = s.plant;
+  paper_friction_ = s.friction;
+  paper_label_ = label;
+  reset_->setText(tr("Reset to %1").arg(label));
+  reset_->setToolTip(tr("The plant and friction parameters of %1 (Table 1 where the paper gives "
+                        "them; docs/model.md for the others)")
+                         .arg(label));
 }
 
 void PlantPanel::setScenario(const Scenario& s) {

@@ -7,6 +7,7 @@
 #include "vsa/widgets/scenario_edit.hpp"
 
 class QCheckBox;
+class QPushButton;
 class QTableWidget;
 
 namespace vsa::widgets {
@@ -17,10 +18,14 @@ class PlantPanel : public QWidget {
  public:
   explicit PlantPanel(QWidget* parent = nullptr);
   void setScenario(const Scenario& s);
+  // What "Reset" restores: the plant and friction of the open study (named `label`, e.g.
+  // "Figure 7's values"); by default Table 1 and the defaults of docs/model.md.
+  void setPaperValues(const Scenario& s, const QString& label);
 
   QCheckBox* friction() const { return friction_; }
   QCheckBox* gravity() const { return gravity_; }
   QTableWidget* table() const { return table_; }
+  QPushButton* resetButton() const { return reset_; }
 
  signals:
   void edited(const vsa::widgets::ScenarioEdit& edit);
@@ -29,6 +34,10 @@ class PlantPanel : public QWidget {
   QCheckBox* friction_ = nullptr;
   QCheckBox* gravity_ = nullptr;
   QTableWidget* table_ = nullptr;
+  QPushButton* reset_ = nullptr;
+  PlantParams paper_plant_{};
+  FrictionParams paper_friction_{};
+  QString paper_label_ = tr("the paper's values");
   bool loading_ = false;
 };
 
