@@ -25,6 +25,7 @@
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/widgets/bench_controller.hpp"
+#include "vsa/widgets/bench_log_sink.hpp"
 #include "vsa/widgets/bench_text.hpp"
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
@@ -196,6 +197,21 @@ TEST(BenchPanel, ASilentRigTripsTheHostWatchdog) {
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
+TEST(BenchPanel, TheAngleLimitDisarmsAndSaysWhy) {
+  BenchPanel p;
+  QDoubleSpinBox* limit = p.angleLimit();  // the reference climbs to 0.77 rad
+  limit->setValue(0.3);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}, 20000));
+  EXPECT_EQ(p.lastStatus().reason, hw::DisarmReason::kAngleLimit);
+  EXPECT_TRUE(p.bannerText().contains(QStringLiteral("angle limit")))
+      << p.bannerText().toStdString();
+  EXPECT_FALSE(p.limitsEditable()) << "limits are fixed while connected";
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  EXPECT_TRUE(p.limitsEditable());
+}
+
 TEST(BenchPanel, AGainChangedOnThePanelReachesTheLoop) {
   BenchPanel p;
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
@@ -363,6 +379,25 @@ TEST(BenchPanel, TheBenchTabMovesTheSimulationDocksAside) {
   EXPECT_TRUE(test::wait_until([&] { return !dock->isVisible(); }));
   w.tabs()->setCurrentIndex(0);  // back to the simulation
   EXPECT_TRUE(test::wait_until([&] { return dock->isVisible(); }));
+}
+
+TEST(BenchLogSink, ForwardsToTheAttachedLoggerOnly) {
+  const QTemporaryDir dir;
+  BenchLogSink sink;
+  hw::BenchSample s;
+  EXPECT_TRUE(sink.push(s));  // nothing attached: dropped silently
+  EXPECT_EQ(sink.pushed(), 0u);
+  auto log = std::make_unique<hw::CsvLogger>(dir.filePath(QStringLiteral("s.csv")).toStdString(),
+                                             nlohmann::json::object());
+  sink.attach(log.get());
+  EXPECT_TRUE(sink.push(s));
+  EXPECT_EQ(sink.pushed(), 1u);
+  EXPECT_EQ(sink.detach(), log.get());
+  sink.quiesce();  // returns: no push in flight
+  EXPECT_TRUE(sink.push(s));
+  EXPECT_EQ(sink.pushed(), 1u);
+  log->close();
+  EXPECT_EQ(log->rows_written(), 1u);
 }
 
 TEST(BenchController, SwitchesTheLawWhenTheTypeChanges) {

@@ -105,6 +105,10 @@ QString BenchPanel::bannerText() const {
   return banner_->isHidden() ? QString() : banner_->text();
 }
 
+bool BenchPanel::limitsEditable() const {
+  return angle_limit_->isEnabled() && velocity_limit_->isEnabled();
+}
+
 void BenchPanel::updateStatus(const hw::BenchStatus& st) {
   QString state = bench_state_text(conn_ ? st.state : hw::BenchState::kStopped);
   if (conn_ && st.state != hw::BenchState::kArmed && st.reason != hw::DisarmReason::kNone) {

@@ -83,6 +83,7 @@ class BenchPanel : public QWidget {
   const std::vector<Sample>& plotted() const { return window_; }
   BenchConnection* connection() const { return conn_.get(); }
   QString bannerText() const;
+  bool limitsEditable() const;  // angle and velocity limits: set at Connect
 
   PlotView* plot() const { return plot_; }
   ControllerPanel* controllerPanel() const { return controller_; }
@@ -94,6 +95,7 @@ class BenchPanel : public QWidget {
   QCheckBox* logBox() const { return log_; }
   QLineEdit* logPath() const { return log_path_; }
   QDoubleSpinBox* torqueLimit() const { return torque_limit_; }
+  QDoubleSpinBox* angleLimit() const { return angle_limit_; }
   QSpinBox* watchdogPeriods() const { return watchdog_; }
 
  signals:
