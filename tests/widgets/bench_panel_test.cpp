@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
@@ -75,6 +76,14 @@ TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   EXPECT_TRUE(
       test::wait_until([&] { return p.lastStatus().link.loop_rate_hz > 10.0; }, kTimeoutMs));
   EXPECT_FALSE(p.connectButton()->isEnabled());
+  // The status labels say it in words: handshake, rate, jitter, error counters.
+  QStringList labels;
+  for (const QLabel* l : p.findChildren<QLabel*>()) labels << l->text();
+  const QString all = labels.join(QLatin1Char('\n'));
+  for (const char* needle : {"protocol 1", "1000 Hz", "jitter p50/p99/max", "CRC errors 0",
+                             "dropped", "out of order", "Connected, disarmed"}) {
+    EXPECT_TRUE(all.contains(QString::fromUtf8(needle))) << needle << " in\n" << all.toStdString();
+  }
   EXPECT_FALSE(p.lastSample().armed);
   EXPECT_EQ(p.lastSample().T_cmd, 0.0);  // disarmed: zero torque
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
