@@ -122,7 +122,11 @@ vsa::hw::BenchConfig config() {
 }  // namespace
 
 TEST(Bench, HandshakeArmAndTrackOverAPty) {
-  PtyRig r;
+  // Lockstep: the rig's plant waits for each command, so the tracking bound below measures the
+  // control law through the link, not how often a loaded (or sanitized) host stalls.
+  vsa::hw::RigOptions opt = rig_options();
+  opt.lockstep = true;
+  PtyRig r(opt);
   auto ctl = std::make_unique<ScriptedController>(pd_law());
   auto* c = ctl.get();
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0), std::move(ctl), config());

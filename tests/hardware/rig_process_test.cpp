@@ -107,8 +107,9 @@ TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
     ::_exit(127);
   }
   ::close(out[1]);
-  // Wait until it is running armed (the log grows), then Ctrl+C.
-  const auto end = std::chrono::steady_clock::now() + 10s;
+  // Wait until it is running armed (the log grows), then Ctrl+C. Generous: under ASan on a busy
+  // machine the child needs seconds to start and arm.
+  const auto end = std::chrono::steady_clock::now() + 60s;
   bool running = false;
   while (std::chrono::steady_clock::now() < end && !running) {
     std::this_thread::sleep_for(50ms);
