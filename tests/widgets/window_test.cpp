@@ -164,7 +164,13 @@ TEST(MainWindow, EveryShippedStudyOpensAndRuns) {
     w.runPause();
     EXPECT_TRUE(test::wait_until([&] { return w.worker().finished(); }, 10000));
     EXPECT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
-    EXPECT_NEAR(w.liveSamples().back().t, 0.02, 1e-9);
+    // The worker may finish before the plots' drain timer has taken the last samples.
+    EXPECT_TRUE(test::wait_until(
+        [&] {
+          return !w.liveSamples().empty() && std::abs(w.liveSamples().back().t - 0.02) < 1e-9;
+        },
+        10000))
+        << (w.liveSamples().empty() ? -1.0 : w.liveSamples().back().t);
     EXPECT_GT(w.studyPlot()->seriesCount(), 0);
     ++opened;
   }
