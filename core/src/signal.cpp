@@ -38,23 +38,11 @@ SignalStepper::SignalStepper(const Signal& s, double h)
   sin_full_ = std::sin(omega_ * h);
 }
 
-StepValues SignalStepper::sine_step(std::size_t n) {
-  if (n != next_n_ || since_refresh_ >= kRefresh) {
-    const double phase = omega_ * (static_cast<double>(n) * h_) + signal_.phase_rad;
-    sin_ = std::sin(phase);
-    cos_ = std::cos(phase);
-    since_refresh_ = 0;
-  }
-  const double a = signal_.amplitude, o = signal_.offset;
-  const double s_mid = sin_ * cos_half_ + cos_ * sin_half_;
-  const double s_end = sin_ * cos_full_ + cos_ * sin_full_;
-  const double c_end = cos_ * cos_full_ - sin_ * sin_full_;
-  const StepValues v{o + a * sin_, o + a * s_mid, o + a * s_end};
-  sin_ = s_end;
-  cos_ = c_end;
-  next_n_ = n + 1;
-  ++since_refresh_;
-  return v;
+void SignalStepper::refresh(std::size_t n) {
+  const double phase = omega_ * (static_cast<double>(n) * h_) + signal_.phase_rad;
+  sin_ = std::sin(phase);
+  cos_ = std::cos(phase);
+  since_refresh_ = 0;
 }
 
 StepValues SignalStepper::general_step(std::size_t n) const {

@@ -38,7 +38,20 @@ class SignalStepper {
   }
 
  private:
-  StepValues sine_step(std::size_t n);
+  StepValues sine_step(std::size_t n) {
+    if (n != next_n_ || since_refresh_ >= kRefresh) refresh(n);
+    const double a = signal_.amplitude, o = signal_.offset;
+    const double s_mid = sin_ * cos_half_ + cos_ * sin_half_;
+    const double s_end = sin_ * cos_full_ + cos_ * sin_full_;
+    const double c_end = cos_ * cos_full_ - sin_ * sin_full_;
+    const StepValues v{o + a * sin_, o + a * s_mid, o + a * s_end};
+    sin_ = s_end;
+    cos_ = c_end;
+    next_n_ = n + 1;
+    ++since_refresh_;
+    return v;
+  }
+  void refresh(std::size_t n);  // exact sin/cos of the phase at t = n·h
   StepValues general_step(std::size_t n) const;
 
   Signal signal_{};
