@@ -5,6 +5,7 @@
 #include <QTabWidget>
 #include <algorithm>
 
+#include "vsa/widgets/bench_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
 
 int main(int argc, char** argv) {
@@ -27,7 +28,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption tab(QStringLiteral("tab"),
                                QStringLiteral("Show this tab: live, study, xy or bench."),
                                QStringLiteral("TAB"), QStringLiteral("live"));
-  cli.addOptions({study, session, run, tab});
+  const QCommandLineOption bench_arm(
+      QStringLiteral("bench-arm"),
+      QStringLiteral("Bench tab: connect to the virtual rig and arm at once (for demos)."));
+  cli.addOptions({study, session, run, tab, bench_arm});
   cli.process(app);
 
   vsa::widgets::MainWindow window;
@@ -43,5 +47,6 @@ int main(int argc, char** argv) {
   window.tabs()->setCurrentIndex(std::max(0, static_cast<int>(tabs.indexOf(cli.value(tab)))));
   window.show();
   if (cli.isSet(run)) window.runPause();
+  if (cli.isSet(bench_arm)) window.benchPanel()->connectAndArm();
   return QApplication::exec();
 }
