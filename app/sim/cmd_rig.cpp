@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/bench_json.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
@@ -48,27 +49,6 @@ struct RigCliOptions {
   bool no_arm = false;
   bool lockstep = false;
 };
-
-nlohmann::json stats_json(const hw::BenchStatus& st) {
-  const hw::LinkStats& l = st.link;
-  auto pct = [](const hw::Percentiles& p) {
-    return nlohmann::json{{"p50_us", p.p50}, {"p99_us", p.p99}, {"max_us", p.max}, {"n", p.count}};
-  };
-  return {{"telemetry", l.telemetry},
-          {"commands", l.commands},
-          {"dropped", l.dropped},
-          {"out_of_order", l.out_of_order},
-          {"crc_errors", l.crc_errors},
-          {"rejected", l.rejected},
-          {"tx_dropped", l.tx_dropped},
-          {"missed_cycles", l.missed_cycles},
-          {"loop_rate_hz", l.loop_rate_hz},
-          {"period", pct(l.period)},
-          {"jitter", pct(l.jitter)},
-          {"latency", pct(l.latency)},
-          {"rtt", pct(l.rtt)},
-          {"realtime", st.realtime}};
-}
 
 int rig_command(const RigCliOptions& o) {
   const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
@@ -198,15 +178,11 @@ int rig_command(const RigCliOptions& o) {
   std::signal(SIGINT, old_handler);
   const hw::BenchStatus st = bench.status();
   if (vrig) vrig->stop();
-  const nlohmann::json stats = stats_json(st);
+  const nlohmann::json stats = hw::link_stats_json(st);
   if (log) {
     log->close({{"outcome", outcome},
                 {"link", stats},
-                {"rig",
-                 {{"protocol_version", st.rig.version},
-                  {"telemetry_rate_hz", st.rig.telemetry_rate_hz},
-                  {"encoder_bits", st.rig.encoder_bits},
-                  {"watchdog_ms", st.rig.watchdog_ms}}},
+                {"rig", hw::rig_info_json(st.rig)},
                 {"max_abs_e1_after_0_5s", max_e1}});
     if (!o.mat.empty()) hw::export_mat(hw::read_bench_csv(o.log), o.mat);
   }

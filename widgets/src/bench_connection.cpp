@@ -2,33 +2,10 @@
 
 #include <stdexcept>
 
+#include "vsa/hardware/bench_json.hpp"
 #include "vsa/widgets/bench_controller.hpp"
 
 namespace vsa::widgets {
-
-nlohmann::json bench_stats_json(const hw::BenchStatus& st) {
-  const hw::LinkStats& l = st.link;
-  auto pct = [](const hw::Percentiles& p) {
-    return nlohmann::json{{"p50_us", p.p50}, {"p99_us", p.p99}, {"max_us", p.max}, {"n", p.count}};
-  };
-  return {{"telemetry", l.telemetry},
-          {"commands", l.commands},
-          {"dropped", l.dropped},
-          {"out_of_order", l.out_of_order},
-          {"crc_errors", l.crc_errors},
-          {"rejected", l.rejected},
-          {"tx_dropped", l.tx_dropped},
-          {"missed_cycles", l.missed_cycles},
-          {"loop_rate_hz", l.loop_rate_hz},
-          {"period", pct(l.period)},
-          {"jitter", pct(l.jitter)},
-          {"latency", pct(l.latency)},
-          {"rtt", pct(l.rtt)},
-          {"gain_updates", st.gain_updates},
-          {"cycles", st.cycles},
-          {"state", hw::to_string(st.state)},
-          {"reason", hw::to_string(st.reason)}};
-}
 
 namespace {
 std::unique_ptr<hw::Transport> make_transport(const BenchLinkOptions& o, const std::string& port) {
@@ -122,12 +99,8 @@ void BenchConnection::closeLog(hw::CsvLogger& log, const std::string& outcome) {
   }
   log.close({{"outcome", outcome},
              {"gain_changes", changes},
-             {"link", bench_stats_json(st)},
-             {"rig",
-              {{"protocol_version", st.rig.version},
-               {"telemetry_rate_hz", st.rig.telemetry_rate_hz},
-               {"encoder_bits", st.rig.encoder_bits},
-               {"watchdog_ms", st.rig.watchdog_ms}}}});
+             {"link", hw::link_stats_json(st)},
+             {"rig", hw::rig_info_json(st.rig)}});
 }
 
 void BenchConnection::shutdown(const std::string& outcome) {

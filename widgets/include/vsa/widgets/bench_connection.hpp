@@ -35,9 +35,6 @@ struct BenchLinkOptions {
   hw::BenchConfig config{};    // rate, host watchdog, limits, reference, nominal model
 };
 
-// The loop's statistics as JSON (the log sidecar's "link").
-nlohmann::json bench_stats_json(const hw::BenchStatus& st);
-
 class BenchConnection {
  public:
   // Throws hw::TransportError (port), std::invalid_argument (gains) or std::runtime_error.
