@@ -121,6 +121,27 @@ vsa::hw::BenchConfig config() {
 
 }  // namespace
 
+namespace {
+
+// Starts the loop, arms it for one second against `rig`, stops both and checks the link carried
+// it all: armed to the end, telemetry flowing, nothing dropped or rejected.
+void arm_for_a_second(BenchLoop& bench, vsa::hw::VirtualRig& rig) {
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+      << bench.status().message;
+  ASSERT_TRUE(bench.arm());
+  std::this_thread::sleep_for(1000ms);
+  const auto st = bench.status();
+  bench.stop();
+  rig.stop();
+  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+  EXPECT_GT(st.link.telemetry, 300u);
+  EXPECT_EQ(st.link.dropped, 0u);
+  EXPECT_EQ(st.link.rejected, 0u);
+}
+
+}  // namespace
+
 TEST(Bench, HandshakeArmAndTrackOverAPty) {
   // Lockstep: the rig's plant waits for each command, so the tracking bound below measures the
   // control law through the link, not how often a loaded (or sanitized) host stalls.
@@ -470,18 +491,7 @@ TEST(Bench, SlcanOverAPtyEndToEnd) {
   rig.start();
   BenchLoop bench(vsa::hw::make_slcan_transport(pty.slave_path(), 3000000),
                   std::make_unique<ScriptedController>(pd_law()), config());
-  bench.start();
-  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
-      << bench.status().message;
-  ASSERT_TRUE(bench.arm());
-  std::this_thread::sleep_for(1000ms);
-  const auto st = bench.status();
-  bench.stop();
-  rig.stop();
-  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
-  EXPECT_GT(st.link.telemetry, 300u);
-  EXPECT_EQ(st.link.dropped, 0u);
-  EXPECT_EQ(st.link.rejected, 0u);
+  ASSERT_NO_FATAL_FAILURE(arm_for_a_second(bench, rig));
   double max_e = 0.0;
   for (const auto& s : drain(bench)) {
     if (s.armed && s.t > 0.3) max_e = std::max(max_e, std::abs(s.e1));
@@ -497,18 +507,7 @@ TEST(Bench, SocketCanThroughASocketPairEndToEnd) {
   rig.start();
   BenchLoop bench(vsa::hw::make_can_fd_transport(sv[1], "host-can"),
                   std::make_unique<ScriptedController>(pd_law()), config());
-  bench.start();
-  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
-      << bench.status().message;
-  ASSERT_TRUE(bench.arm());
-  std::this_thread::sleep_for(1000ms);
-  const auto st = bench.status();
-  bench.stop();
-  rig.stop();
-  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
-  EXPECT_GT(st.link.telemetry, 300u);
-  EXPECT_EQ(st.link.dropped, 0u);
-  EXPECT_EQ(st.link.rejected, 0u);
+  ASSERT_NO_FATAL_FAILURE(arm_for_a_second(bench, rig));
 }
 
 TEST(Bench, HostTimerPacingKeepsCommandingWhenTelemetryPauses) {
