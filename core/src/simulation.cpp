@@ -10,6 +10,7 @@
 #include "vsa/core/dopri5.hpp"
 #include "vsa/core/plant.hpp"
 #include "vsa/core/rk4.hpp"
+#include "vsa/core/simd_state.hpp"
 
 namespace vsa {
 
@@ -252,6 +253,7 @@ struct Simulation::Impl {
   Sample advance() {
     if (outputs >= max_outputs) return sample();
     ++outputs;
+    clear_upper_simd_state();  // the caller may be a thread that just ran AVX code
     if (sc.sim.integrator == IntegratorType::kRk4) {
       const std::size_t target = outputs * steps_per_output;
       while (steps < target) step_rk4();

@@ -11,6 +11,7 @@
 
 #include "vsa/core/plant.hpp"
 #include "vsa/core/rk4.hpp"
+#include "vsa/core/simd_state.hpp"
 
 namespace vsa::hw {
 
@@ -167,6 +168,7 @@ struct VirtualRig::Impl {
   void integrate() {
     const auto c0 = Clock::now();
     const double h = opt.h;
+    clear_upper_simd_state();  // between ticks this thread ran the transport and codec
     for (long i = 0; i < steps_per_tick; ++i) {
       const PlantInput u{T_pm, sc.stiffness_input.value(t) + T_sm, sc.disturbance.value(t)};
       const SineAnchor anchor = SineAnchor::at(x[kTheta]);

@@ -14,10 +14,19 @@ vsa::Scenario study_variant(const char* file, std::size_t variant,
       .scenario;
 }
 
+// Leaves the upper halves of the AVX registers dirty, as Qt's or libm's AVX code can leave a
+// thread that then runs the simulation (see core/include/vsa/core/simd_state.hpp).
+void dirty_upper_avx_state() {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) asm volatile("vpcmpeqd %%ymm9, %%ymm9, %%ymm9" ::: "xmm9");
+#endif
+}
+
 // Integrates `duration` simulated seconds per iteration; reports integration steps per second.
-void run_scenario(benchmark::State& state, const vsa::Scenario& s) {
+void run_scenario(benchmark::State& state, const vsa::Scenario& s, bool dirty_avx = false) {
   std::size_t steps = 0;
   for (auto _ : state) {
+    if (dirty_avx) dirty_upper_avx_state();
     vsa::Simulation sim(s);
     while (!sim.finished()) benchmark::DoNotOptimize(sim.advance());
     steps += sim.steps();
@@ -36,6 +45,15 @@ void BM_Fig2FastSetting(benchmark::State& state) {
                                     {"sim.integrator=dopri5", "sim.rtol=1e-5", "sim.atol=1e-7",
                                      "sim.max_dt=2e-4"}));
 }
+// The same after AVX code left the registers dirty: as fast as BM_Fig2FastSetting, because the
+// core clears the state before integrating (without that, 5–9x slower on this machine's Xeon).
+void BM_Fig2FastSettingAfterAvxCode(benchmark::State& state) {
+  run_scenario(
+      state,
+      study_variant("fig2_friction_constant_k.json", 0,
+                    {"sim.integrator=dopri5", "sim.rtol=1e-5", "sim.atol=1e-7", "sim.max_dt=2e-4"}),
+      true);
+}
 void BM_Fig7ClosedLoopPaperSetting(benchmark::State& state) {
   run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.duration=0.5"}));
 }
@@ -45,6 +63,7 @@ void BM_Fig7ClosedLoopFastSetting(benchmark::State& state) {
 
 BENCHMARK(BM_Fig2PaperSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig2FastSetting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig2FastSettingAfterAvxCode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig7ClosedLoopPaperSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig7ClosedLoopFastSetting)->Unit(benchmark::kMillisecond);
 
