@@ -7,6 +7,9 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -77,6 +80,45 @@ void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SliderToRedrawnStudyFastSetting)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The live Figure 7 run (10 000 samples/s of chattering traces) at full speed, start to end,
+// while a 5 ms timer measures how late the GUI thread serves it.
+void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  w.openDefault();
+  w.setSpeed(0.0);
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  spy.wait(30000);  // the study's own background run is over
+  std::vector<double> late_ms;
+  for (auto _ : state) {
+    w.resetRun();
+    w.runPause();
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = 0;
+    QTimer tick;
+    tick.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      if (last != 0) late_ms.push_back(1e-6 * static_cast<double>(now - last) - 5.0);
+      last = now;
+    });
+    tick.start(5);
+    while (w.running()) QTest::qWait(20);
+    tick.stop();
+  }
+  std::sort(late_ms.begin(), late_ms.end());
+  if (late_ms.empty()) return;
+  state.counters["p99_late_ms"] = late_ms[late_ms.size() * 99 / 100];
+  state.counters["max_late_ms"] = late_ms.back();
+  state.counters["samples"] = static_cast<double>(w.liveSamples().size());
+}
+BENCHMARK(BM_EventLoopLatencySimulationAtFullSpeed)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(10);
 
 void BM_StartupToFirstFrame(benchmark::State& state) {
   for (auto _ : state) {
