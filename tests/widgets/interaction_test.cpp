@@ -2,12 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <qcustomplot.h>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
@@ -51,6 +55,37 @@ TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
   ASSERT_TRUE(w.applyEdit({QStringLiteral("kp2"), [](Scenario& s) { s.controller.kp2 = 33.0; }}));
   QTest::keyClick(&w, Qt::Key_S, Qt::ControlModifier);  // saves to the session's file, no dialog
   EXPECT_EQ(load_session(path.toStdString()).scenario.controller.kp2, 33.0);
+}
+
+TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.openDefault();
+  w.show();
+  QApplication::setActiveWindow(&w);
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  const QString path = dir.filePath(QStringLiteral("ctrl-e.svg"));
+  bool dialog_seen = false;
+  // The save dialog is modal: answer it from the event loop it runs.
+  QTimer answer;
+  QObject::connect(&answer, &QTimer::timeout, [&] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (dialog == nullptr) return;
+    answer.stop();
+    dialog_seen = true;
+    EXPECT_EQ(dialog->acceptMode(), QFileDialog::AcceptSave);
+    dialog->selectFile(path);
+    static_cast<QDialog*>(dialog)
+        ->accept();  // QFileDialog::accept, reached through the public base
+  });
+  answer.start(20);
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
+  ASSERT_TRUE(test::wait_until([&] { return QFileInfo::exists(path); }));
+  EXPECT_TRUE(dialog_seen);
+  QFile svg(path);
+  ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(svg.readAll().contains("<svg"));
+  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("Exported the plots")));
 }
 
 TEST(Readout, HoveringAPanelShowsTheValuesAtTheCursor) {
