@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 
 #include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/stiffness_table_editor.hpp"
 
 namespace vsa::widgets {
 
@@ -14,7 +15,7 @@ StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
   mode_->addItem(tr("Constant K0"), static_cast<int>(StiffnessMode::kConstant));
   mode_->addItem(tr("Sine K0 + A·sin(2πft)"), static_cast<int>(StiffnessMode::kSine));
   mode_->addItem(tr("Cam mechanism K(θ) (Eq. 2)"), static_cast<int>(StiffnessMode::kMechanism));
-  mode_->addItem(tr("Table (from the scenario file)"), static_cast<int>(StiffnessMode::kTable));
+  mode_->addItem(tr("Table of points K(t) or K(θ)"), static_cast<int>(StiffnessMode::kTable));
   mode_->setToolTip(tr("How the stiffness K of the variable stiffness mechanism varies"));
   layout->addWidget(mode_);
   K0_ = new ParamSlider(
@@ -33,7 +34,19 @@ StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
       emitProfile(QStringLiteral("%1 = %2").arg(p->spec().symbol).arg(v, 0, 'g', 4));
     });
   }
+  table_ = new StiffnessTableEditor(this);
+  layout->addWidget(table_);
+  connect(table_, &StiffnessTableEditor::tableEdited, this, [this](const StiffnessTable& t) {
+    table_points_ = t;
+    emitProfile(tr("stiffness table"));
+  });
   connect(mode_, &QComboBox::activated, this, [this] {
+    if (currentMode() == StiffnessMode::kTable && loaded_.mode() != StiffnessMode::kTable) {
+      // No table yet: start from the profile in use, so that switching changes nothing until
+      // the user edits a point.
+      table_points_ = sample_table(loaded_, duration_);
+      table_->setTable(table_points_);
+    }
     updateEnabled();
     emitProfile(tr("stiffness: %1").arg(mode_->currentText()));
   });
@@ -50,6 +63,10 @@ StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
 void StiffnessPanel::setScenario(const Scenario& s) {
   loaded_ = s.stiffness;
   duration_ = s.sim.duration;
+  if (s.stiffness.mode() == StiffnessMode::kTable) {
+    table_points_ = s.stiffness.table_data();
+    table_->setTable(table_points_);
+  }
   mode_->setCurrentIndex(mode_->findData(static_cast<int>(s.stiffness.mode())));
   K0_->setValue(s.stiffness.K0());
   amplitude_->setValue(s.stiffness.amplitude());
@@ -58,8 +75,12 @@ void StiffnessPanel::setScenario(const Scenario& s) {
   updatePreview();
 }
 
+StiffnessMode StiffnessPanel::currentMode() const {
+  return static_cast<StiffnessMode>(mode_->currentData().toInt());
+}
+
 StiffnessProfile StiffnessPanel::profileFromControls() const {
-  switch (static_cast<StiffnessMode>(mode_->currentData().toInt())) {
+  switch (currentMode()) {
     case StiffnessMode::kConstant:
       return StiffnessProfile::constant(K0_->value());
     case StiffnessMode::kSine:
@@ -70,7 +91,7 @@ StiffnessProfile StiffnessPanel::profileFromControls() const {
                  ? loaded_
                  : StiffnessProfile::mechanism(MechanismGeometry{}, StiffnessDrive::kLoadAngle);
     case StiffnessMode::kTable:
-      break;
+      return StiffnessProfile::table(table_points_, loaded_.drive());  // the editor checked it
   }
   return loaded_;
 }
@@ -83,16 +104,11 @@ void StiffnessPanel::emitProfile(const QString& what) {
 }
 
 void StiffnessPanel::updateEnabled() {
-  const auto m = static_cast<StiffnessMode>(mode_->currentData().toInt());
+  const StiffnessMode m = currentMode();
   K0_->setEnabled(m == StiffnessMode::kConstant || m == StiffnessMode::kSine);
   amplitude_->setEnabled(m == StiffnessMode::kSine);
   frequency_->setEnabled(m == StiffnessMode::kSine);
-  // A table needs its data points: only offered when the scenario brought one.
-  auto* model = qobject_cast<QStandardItemModel*>(mode_->model());
-  if (model != nullptr) {
-    model->item(mode_->findData(static_cast<int>(StiffnessMode::kTable)))
-        ->setEnabled(loaded_.mode() == StiffnessMode::kTable);
-  }
+  table_->setVisible(m == StiffnessMode::kTable);
 }
 
 void StiffnessPanel::updatePreview() {

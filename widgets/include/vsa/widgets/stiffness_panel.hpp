@@ -1,6 +1,6 @@
 #pragma once
 // Stiffness panel: the mode of K (constant / sine in time / the cam mechanism of Eq. 2 / a table),
-// sliders for K0, amplitude and frequency, and a preview of K(t) or K(θ).
+// sliders for K0, amplitude and frequency, the table's points, and a preview of K(t) or K(θ).
 #include <QWidget>
 
 #include "vsa/core/scenario.hpp"
@@ -12,6 +12,7 @@ class QCustomPlot;
 namespace vsa::widgets {
 
 class ParamSlider;
+class StiffnessTableEditor;
 
 class StiffnessPanel : public QWidget {
   Q_OBJECT
@@ -25,11 +26,13 @@ class StiffnessPanel : public QWidget {
   ParamSlider* amplitude() const { return amplitude_; }
   ParamSlider* frequency() const { return frequency_; }
   QCustomPlot* preview() const { return preview_; }
+  StiffnessTableEditor* tableEditor() const { return table_; }
 
  signals:
   void edited(const vsa::widgets::ScenarioEdit& edit);
 
  private:
+  StiffnessMode currentMode() const;
   StiffnessProfile profileFromControls() const;
   void emitProfile(const QString& what);
   void updatePreview();
@@ -40,6 +43,8 @@ class StiffnessPanel : public QWidget {
   ParamSlider* amplitude_ = nullptr;
   ParamSlider* frequency_ = nullptr;
   QCustomPlot* preview_ = nullptr;
+  StiffnessTableEditor* table_ = nullptr;
+  StiffnessTable table_points_;  // the table mode's points, as last accepted by the editor
   StiffnessProfile loaded_ = StiffnessProfile::constant(100.0);  // keeps geometry, table, phase
   double duration_ = 4.0;
 };
