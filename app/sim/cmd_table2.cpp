@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "vsa/core/paper_table2.hpp"
 #include "vsa/core/report.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
@@ -11,16 +12,9 @@ namespace vsa::cli {
 
 namespace {
 
-struct PaperRow {
-  double response_time_s, stationary_error_pct, overshoot_pct;
-};
-// Table 2 of the paper, in the order of the study's variants.
-constexpr PaperRow kPaper[] = {
-    {0.00415, 0.06, 1.55}, {0.00415, 0.07, 1.6}, {0.00415, 0.065, 1.55}, {0.00415, 0.08, 1.6}};
-
 void table2_command(const std::string& file) {
   const Study study = load_study(file);
-  if (study.variants.size() != std::size(kPaper)) {
+  if (study.variants.size() != kPaperTable2.size()) {
     throw std::runtime_error(file + ": Table 2 needs exactly four variants");
   }
   std::printf("%-34s | %-28s | %-28s\n", "", "paper", "this model");
@@ -31,8 +25,8 @@ void table2_command(const std::string& file) {
     const std::vector<Sample> samples = run(v.scenario);
     const nlohmann::json step = summarize(v.scenario, samples).at("step");
     std::printf("%-34s | %8.5f %9.3f %9.2f | %8.5f %9.4f %9.4f\n", v.label.c_str(),
-                kPaper[i].response_time_s, kPaper[i].stationary_error_pct, kPaper[i].overshoot_pct,
-                step.at("response_time_s").get<double>(),
+                kPaperTable2[i].response_time_s, kPaperTable2[i].stationary_error_pct,
+                kPaperTable2[i].overshoot_pct, step.at("response_time_s").get<double>(),
                 step.at("stationary_error_pct").get<double>(),
                 step.at("overshoot_pct").get<double>());
   }
