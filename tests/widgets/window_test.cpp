@@ -21,6 +21,7 @@
 #include "vsa/widgets/plant_panel.hpp"
 #include "vsa/widgets/plot_view.hpp"
 #include "vsa/widgets/stiffness_panel.hpp"
+#include "vsa/widgets/table2_view.hpp"
 
 namespace vsa::widgets {
 namespace {
@@ -210,6 +211,40 @@ TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
   EXPECT_EQ(w.ghostResults().front().samples.back().theta, theta_before);
   EXPECT_NE(w.studyResults().front().samples.back().theta, theta_before);
   EXPECT_EQ(w.studyResults().front().samples.back().K, 30.0);
+}
+
+// Reads a cell of the Table 2 view (rows: t_r, e_ss, σ, each paper then model; one column per
+// condition).
+double table2_cell(const MainWindow& w, int row, int column) {
+  bool ok = false;
+  const double v = w.table2View()->table()->item(row, column)->text().toDouble(&ok);
+  return ok ? v : std::nan("");
+}
+
+TEST(MainWindow, Table2ViewMeasuresTheTable2StudyBesideThePaper) {
+  MainWindow w;
+  w.openDefault();  // Figure 7: not the Table 2 study
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  ASSERT_TRUE(spy.wait(30000));
+  EXPECT_FALSE(w.table2View()->measured());
+  EXPECT_TRUE(w.table2View()->table()->item(1, 0)->text().isEmpty());
+  EXPECT_EQ(w.table2View()->table()->item(0, 0)->text(), QStringLiteral("4.15"));  // the paper
+
+  auto* open = w.table2View()->findChild<QPushButton*>();
+  ASSERT_NE(open, nullptr);
+  open->click();  // opens the Table 2 study, which runs
+  EXPECT_EQ(w.study().name, kTable2StudyName);
+  ASSERT_TRUE(test::wait_until([&] { return w.table2View()->measured(); }, 30000));
+  for (int c = 0; c < 4; ++c) {
+    // As docs/model.md §7 reports: the 0.2 rad step settles in ≈ 3 ms, well inside 1 %.
+    EXPECT_GT(table2_cell(w, 1, c), 1.0) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 1, c), 10.0) << "condition " << c;
+    EXPECT_LT(std::abs(table2_cell(w, 3, c)), 1.0) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 5, c), 1.6) << "condition " << c;
+  }
+  // Another study empties the model's columns again.
+  w.openDefault();
+  ASSERT_TRUE(test::wait_until([&] { return !w.table2View()->measured(); }, 30000));
 }
 
 TEST(MainWindow, EventLoopStaysResponsiveWithTheSimulationAtFullSpeed) {

@@ -27,6 +27,7 @@
 #include "vsa/widgets/reference_panel.hpp"
 #include "vsa/widgets/sim_panel.hpp"
 #include "vsa/widgets/stiffness_panel.hpp"
+#include "vsa/widgets/table2_view.hpp"
 
 namespace vsa::widgets {
 
@@ -112,6 +113,7 @@ void MainWindow::buildDocks() {
   sim_panel_ = new SimPanel;
   lessons_ = new LessonsPanel;
   metrics_ = new MetricsPanel;
+  table2_ = new Table2View;
 
   auto* controller =
       make_dock(this, tr("Controller"), QStringLiteral("dock.controller"), controller_, true);
@@ -124,6 +126,7 @@ void MainWindow::buildDocks() {
       make_dock(this, tr("Simulation"), QStringLiteral("dock.simulation"), sim_panel_, true);
   auto* lessons = make_dock(this, tr("Lessons"), QStringLiteral("dock.lessons"), lessons_, false);
   auto* metrics = make_dock(this, tr("Metrics"), QStringLiteral("dock.metrics"), metrics_, false);
+  auto* table2 = make_dock(this, tr("Table 2"), QStringLiteral("dock.table2"), table2_, false);
   addDockWidget(Qt::LeftDockWidgetArea, controller);
   addDockWidget(Qt::LeftDockWidgetArea, plant);
   tabifyDockWidget(plant, stiffness);
@@ -132,6 +135,8 @@ void MainWindow::buildDocks() {
   plant->raise();
   addDockWidget(Qt::RightDockWidgetArea, lessons);
   addDockWidget(Qt::RightDockWidgetArea, metrics);
+  tabifyDockWidget(metrics, table2);
+  metrics->raise();
   resizeDocks({controller, lessons}, {380, 330}, Qt::Horizontal);
 
   auto apply = [this](const ScenarioEdit& edit) { applyEdit(edit); };
@@ -142,6 +147,10 @@ void MainWindow::buildDocks() {
   connect(sim_panel_, &SimPanel::edited, this, apply);
   connect(sim_panel_, &SimPanel::speedChanged, this, &MainWindow::setSpeed);
   connect(lessons_, &LessonsPanel::lessonStarted, this, &MainWindow::startLesson);
+  connect(table2_, &Table2View::openTable2Requested, this, [this] {
+    openStudy(QString::fromStdString(
+        (resource_dir() / "studies" / "table2_step_response.json").string()));
+  });
 }
 
 void MainWindow::buildActions() {

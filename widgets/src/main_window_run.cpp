@@ -22,6 +22,7 @@
 #include "vsa/widgets/sim_panel.hpp"
 #include "vsa/widgets/stiffness_panel.hpp"
 #include "vsa/widgets/study_figure.hpp"
+#include "vsa/widgets/table2_view.hpp"
 
 namespace vsa::widgets {
 
@@ -270,6 +271,7 @@ void MainWindow::onStudyResults(const std::vector<RunResult>& results) {
   study_view_->redraw();
   if (!errors.isEmpty()) showMessage(errors.join(QStringLiteral("; ")));
   updateMetrics();
+  table2_->setResults(study_, results_);
   emit studyResultsChanged();
 }
 

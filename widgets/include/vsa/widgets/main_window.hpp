@@ -26,6 +26,7 @@ class BenchPanel;
 class ControllerPanel;
 class LessonsPanel;
 class MetricsPanel;
+class Table2View;
 class PlantPanel;
 class PlotView;
 class ReferencePanel;
@@ -81,6 +82,7 @@ class MainWindow : public QMainWindow {
   SimPanel* simPanel() const { return sim_panel_; }
   LessonsPanel* lessonsPanel() const { return lessons_; }
   MetricsPanel* metricsPanel() const { return metrics_; }
+  Table2View* table2View() const { return table2_; }
   QMenu* studiesMenu() const { return studies_menu_; }
   QLabel* readoutLabel() const { return status_readout_; }
   QAction* runAction() const { return run_action_; }
@@ -143,6 +145,7 @@ class MainWindow : public QMainWindow {
   SimPanel* sim_panel_ = nullptr;
   LessonsPanel* lessons_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
+  Table2View* table2_ = nullptr;
   QComboBox* variant_box_ = nullptr;
   QLabel* status_time_ = nullptr;
   QLabel* status_message_ = nullptr;
