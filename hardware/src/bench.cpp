@@ -329,7 +329,12 @@ struct BenchLoop::Impl {
       s.period_us = us_between(last_rx, now);
       period_hist.add(s.period_us);
       jitter_hist.add(std::abs(s.period_us - nominal_us));
-      if (s.period_us > 1.5 * nominal_us) ++stats.missed_cycles;
+      // Every nominal period that passed without telemetry is a missed cycle (as with host-timer
+      // pacing): a 50 ms gap at 1 kHz is 49 missed cycles, not one.
+      if (s.period_us > 1.5 * nominal_us) {
+        stats.missed_cycles +=
+            static_cast<std::uint64_t>(std::lround(s.period_us / nominal_us)) - 1;
+      }
       rig_time += static_cast<std::uint32_t>(tm.rig_time_us - last_rig_us) * proto::kTimeScale;
     } else {
       first_rx = now;

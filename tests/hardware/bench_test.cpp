@@ -544,3 +544,24 @@ TEST(Bench, HostTimerPacingKeepsCommandingWhenTelemetryPauses) {
   }
   EXPECT_LT(max_e, 0.05);
 }
+
+TEST(Bench, TelemetryPacingCountsEveryPeriodOfAPauseAsMissed) {
+  PtyRig r;
+  auto cfg = config();
+  cfg.watchdog_periods = 3000;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(pd_law()), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  std::this_thread::sleep_for(300ms);  // > one statistics snapshot (250 ms)
+  const auto a = bench.status();
+  r.rig->set_silent(true);
+  std::this_thread::sleep_for(300ms);
+  r.rig->set_silent(false);
+  std::this_thread::sleep_for(300ms);  // a snapshot after the first telemetry
+  const auto b = bench.status();
+  bench.stop();
+  // A 300 ms gap at 1 kHz is ~300 missed cycles (one per period without telemetry), not one.
+  EXPECT_GE(b.link.missed_cycles, a.link.missed_cycles + 290);
+  EXPECT_EQ(b.link.dropped, a.link.dropped) << "a silent rig sends nothing: no sequence gap";
+}

@@ -115,7 +115,7 @@ struct LinkStats {
   std::uint64_t crc_errors = 0;
   std::uint64_t rejected = 0;  // every rejected frame, CRC included
   std::uint64_t tx_dropped = 0;
-  std::uint64_t missed_cycles = 0;  // periods longer than 1.5 nominal periods
+  std::uint64_t missed_cycles = 0;  // nominal periods without telemetry (gaps > 1.5 periods)
   double loop_rate_hz = 0.0;        // telemetry frames per second over the run
   Percentiles period{};             // telemetry period
   Percentiles jitter{};             // |period − nominal|
