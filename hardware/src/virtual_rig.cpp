@@ -71,11 +71,15 @@ struct VirtualRig::Impl {
         return;
       }
       tick();
+      // Deadlines stay on the grid of the first one (no drift). One that passed more than half a
+      // period ago is skipped and counted (the thread was late; the host sees a missed cycle),
+      // not caught up with a burst of stale telemetry.
       next_tick += period;
-      const auto now = Clock::now();
-      if (now > next_tick + period) {  // fell behind: skip, count, do not burst
-        ++overruns;
-        next_tick = now + period;
+      const auto late = Clock::now() - next_tick;
+      if (late > period / 2) {
+        const auto skipped = (late - period / 2) / period + 1;
+        overruns += static_cast<std::uint64_t>(skipped);
+        next_tick += skipped * period;
       }
       arm_timer();
     });

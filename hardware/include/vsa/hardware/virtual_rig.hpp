@@ -47,7 +47,7 @@ struct RigStatus {
   std::uint64_t watchdog_trips = 0;
   double last_command_time = 0.0;   // rig time of the last valid command
   double last_trip_time = 0.0;      // rig time of the last watchdog trip
-  std::uint64_t overruns = 0;       // ticks that started late by more than one period
+  std::uint64_t overruns = 0;       // periods skipped: their tick would have been > ½ period late
   double max_step_compute_s = 0.0;  // slowest tick's integration time
   std::string error;                // set when the port failed
   LinkCounters link{};
