@@ -24,8 +24,9 @@ add_test(NAME vsa_sim_rig_virtual
 set_tests_properties(vsa_sim_rig_virtual PROPERTIES LABELS hardware TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "\"outcome\": \"completed\"")
 
-# Performance numbers (not run by ctest): vsa-hw-bench loop|maxrate|log|codec.
+# Performance numbers (not run by ctest): vsa-hw-bench loop|maxrate|machine|log|codec.
 if(VSA_BUILD_BENCHMARKS)
-  add_executable(vsa-hw-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/hw_bench.cpp)
+  add_executable(vsa-hw-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/hw_bench.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/machine.cpp)
   target_link_libraries(vsa-hw-bench PRIVATE vsa::hardware CLI11::CLI11 vsa_warnings)
 endif()

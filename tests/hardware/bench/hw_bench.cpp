@@ -1,6 +1,7 @@
 // vsa-hw-bench: performance numbers of bench mode (not a test; nothing here asserts).
 //   loop    — the bench loop against the virtual rig over a pty: period jitter, missed cycles
 //   maxrate — the highest telemetry rate sustained without a missed cycle or a lost frame
+//   machine — a bare SCHED_FIFO clock_nanosleep loop: what this machine allows at all
 //   log     — the CSV logger at 5 kHz × 22 channels in real time
 //   codec   — frames encoded + decoded per second
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "machine.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/crc.hpp"
 #include "vsa/hardware/log.hpp"
@@ -37,6 +39,26 @@ struct LoopResult {
   vsa::hw::BenchStatus st;
   vsa::hw::RigStatus rig;
 };
+
+// What else happened on the machine while `run` ran: steal, and the CPU time of all processes.
+template <class F>
+void with_machine_report(F&& run) {
+  const auto a = vsa::hwbench::cpu_times();
+  const double own = vsa::hwbench::process_cpu_s();
+  const std::string load = vsa::hwbench::load_average();
+  const auto t0 = Clock::now();
+  run();
+  const auto b = vsa::hwbench::cpu_times();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpus = static_cast<double>(std::thread::hardware_concurrency());
+  const double busy = std::max(0.0, wall * cpus - (b.idle_s - a.idle_s));
+  const double ours = vsa::hwbench::process_cpu_s() - own;
+  std::printf(
+      "  machine: steal %.0f ms; CPU busy %.1f s, of which this process %.1f s, others %.1f s; "
+      "load average %s -> %s\n",
+      (b.steal_s - a.steal_s) * 1e3, busy, ours, std::max(0.0, busy - ours), load.c_str(),
+      vsa::hwbench::load_average().c_str());
+}
 
 LoopResult run_loop(unsigned rate, double seconds, int rt, bool lockstep, bool quiet) {
   vsa::Scenario sc;
@@ -80,7 +102,8 @@ LoopResult run_loop(unsigned rate, double seconds, int rt, bool lockstep, bool q
         "  jitter  p50 %7.1f  p99 %7.1f  max %9.1f us   (|period - nominal|)\n"
         "  latency p50 %7.1f  p99 %7.1f  max %9.1f us   (telemetry in -> command out)\n"
         "  rtt     p50 %7.1f  p99 %7.1f  max %9.1f us   (command out -> echo in)\n"
-        "  rig: overruns %llu, slowest tick %.3f ms of integration, state %s\n",
+        "  rig: %llu periods skipped (tick > half a period late), slowest tick %.3f ms of "
+        "integration, state %s\n",
         rate, seconds, r.st.realtime ? 1 : 0, l.loop_rate_hz,
         static_cast<unsigned long long>(r.st.cycles),
         static_cast<unsigned long long>(l.missed_cycles),
@@ -165,6 +188,10 @@ int main(int argc, char** argv) {
   double per_rate = 10;
   maxrate->add_option("--seconds", per_rate, "seconds per rate");
   maxrate->add_option("--rt-priority", rt);
+  auto* machine = app.add_subcommand("machine", "bare SCHED_FIFO periodic loop (no rig, no pty)");
+  machine->add_option("--rate", rate);
+  machine->add_option("--seconds", seconds);
+  machine->add_option("--rt-priority", rt);
   auto* logc = app.add_subcommand("log", "CSV logger throughput in real time");
   unsigned log_rate = 5000;
   double log_seconds = 5;
@@ -172,11 +199,25 @@ int main(int argc, char** argv) {
   logc->add_option("--seconds", log_seconds);
   app.add_subcommand("codec", "codec throughput");
   CLI11_PARSE(app, argc, argv);
-  if (app.got_subcommand("loop")) run_loop(rate, seconds, rt, lockstep, false);
+  if (app.got_subcommand("loop")) {
+    with_machine_report([&] { run_loop(rate, seconds, rt, lockstep, false); });
+  }
+  if (app.got_subcommand("machine")) {
+    with_machine_report([&] {
+      const auto w = vsa::hwbench::bare_loop(rate, seconds, rt);
+      std::printf(
+          "machine: bare loop %u Hz %.0f s at SCHED_FIFO %d: %llu wake-ups, %llu periods skipped, "
+          "%llu wake-ups > 200 us late\n  lateness p50 %7.1f  p99 %7.1f  max %9.1f us\n",
+          rate, seconds, rt, static_cast<unsigned long long>(w.wakes),
+          static_cast<unsigned long long>(w.skipped), static_cast<unsigned long long>(w.late_200),
+          w.p50, w.p99, w.max);
+    });
+  }
   if (app.got_subcommand("maxrate")) {
     unsigned best = 0;
     for (unsigned r : {1000u, 2000u, 4000u, 5000u, 8000u, 10000u, 16000u, 20000u}) {
-      const auto res = run_loop(r, per_rate, rt, false, false);
+      LoopResult res;
+      with_machine_report([&] { res = run_loop(r, per_rate, rt, false, false); });
       const bool ok =
           res.st.link.missed_cycles == 0 && res.st.link.dropped == 0 && res.st.link.telemetry > 0;
       if (ok) best = r;
