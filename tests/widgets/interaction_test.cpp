@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QSettings>
 #include <QSignalSpy>
@@ -66,22 +67,35 @@ TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
   const QString path = dir.filePath(QStringLiteral("ctrl-e.svg"));
   bool dialog_seen = false;
-  // The save dialog is modal: answer it from the event loop it runs.
+  int ticks = 0;
+  QString shown;
+  // The save dialog is modal: answer it from the event loop it runs, once it shows our file.
   QTimer answer;
   QObject::connect(&answer, &QTimer::timeout, [&] {
     auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
     if (dialog == nullptr) return;
+    if (!dialog_seen) {
+      dialog_seen = true;
+      EXPECT_EQ(dialog->acceptMode(), QFileDialog::AcceptSave);
+    }
+    // Typed into the file name field, as a user does (selectFile leaves a focused field alone).
+    if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))) {
+      name->setText(path);
+    }
+    shown = dialog->selectedFiles().value(0);
+    if (shown != path && ++ticks < 250) return;  // 5 s, then give up rather than hang in exec()
     answer.stop();
-    dialog_seen = true;
-    EXPECT_EQ(dialog->acceptMode(), QFileDialog::AcceptSave);
-    dialog->selectFile(path);
-    static_cast<QDialog*>(dialog)
-        ->accept();  // QFileDialog::accept, reached through the public base
+    if (shown != path) {
+      dialog->reject();
+      return;
+    }
+    static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, through the public base
   });
   answer.start(20);
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
-  ASSERT_TRUE(test::wait_until([&] { return QFileInfo::exists(path); }));
-  EXPECT_TRUE(dialog_seen);
+  ASSERT_TRUE(test::wait_until([&] { return dialog_seen; }));
+  ASSERT_TRUE(test::wait_until([&] { return QFileInfo::exists(path); }))
+      << "dialog shows " << shown.toStdString() << "; " << w.lastMessage().toStdString();
   QFile svg(path);
   ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
   EXPECT_TRUE(svg.readAll().contains("<svg"));
