@@ -268,6 +268,8 @@ void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
       } else {
         static_cast<QCPGraph*>(trace.plottable)->data()->clear();
       }
+      trace.x_lo = trace.y_lo = 1.0;
+      trace.x_hi = trace.y_hi = 0.0;
     }
   }
   appendSeriesData(series, samples);
@@ -279,8 +281,19 @@ void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
   for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
     for (Trace& trace : panel) {
       for (std::size_t i = 0; i < samples.size(); ++i) {
-        xs[static_cast<int>(i)] = samples[i].*trace.x;
-        ys[static_cast<int>(i)] = samples[i].*trace.y;
+        const double x = samples[i].*trace.x, y = samples[i].*trace.y;
+        xs[static_cast<int>(i)] = x;
+        ys[static_cast<int>(i)] = y;
+        if (!std::isfinite(x) || !std::isfinite(y)) continue;  // QCustomPlot draws a gap
+        if (trace.x_lo > trace.x_hi) {
+          trace.x_lo = trace.x_hi = x;
+          trace.y_lo = trace.y_hi = y;
+        } else {
+          trace.x_lo = std::min(trace.x_lo, x);
+          trace.x_hi = std::max(trace.x_hi, x);
+          trace.y_lo = std::min(trace.y_lo, y);
+          trace.y_hi = std::max(trace.y_hi, y);
+        }
       }
       if (trace.curve) {
         static_cast<QCPCurve*>(trace.plottable)->addData(xs, ys);
@@ -371,13 +384,15 @@ void PlotView::fitValues() {
     QCPRange yr, xr;
     for (const Series& s : series_) {
       for (const Trace& trace : s.traces[pi]) {
-        bool found = false;
-        const QCPRange r = p.time_axis
-                               ? trace.plottable->getValueRange(found, QCP::sdBoth, xa->range())
-                               : trace.plottable->getValueRange(found);
-        if (!found) continue;
-        bool kfound = false;
-        const QCPRange k = trace.plottable->getKeyRange(kfound);
+        if (trace.x_lo > trace.x_hi) continue;  // no finite point
+        const QCPRange k(trace.x_lo, trace.x_hi);
+        QCPRange r(trace.y_lo, trace.y_hi);
+        // Zoomed into part of a run: scan the points in view.
+        if (p.time_axis && (xa->range().lower > k.lower || xa->range().upper < k.upper)) {
+          bool found = false;
+          r = trace.plottable->getValueRange(found, QCP::sdBoth, xa->range());
+          if (!found) continue;
+        }
         if (first) {
           yr = r;
           xr = k;

@@ -80,6 +80,9 @@ class PlotView : public QWidget {
     double Sample::*x = nullptr;
     double Sample::*y = nullptr;
     bool curve = false;
+    // Bounds of all the data, kept as it is appended: autoscale over the whole run then reads
+    // them instead of scanning every point each frame. Empty (lo > hi) without finite data.
+    double x_lo = 1.0, x_hi = 0.0, y_lo = 1.0, y_hi = 0.0;
   };
   struct Series {
     SeriesRole role = SeriesRole::kRun;
