@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
         last_print = now;
         std::fprintf(stderr,
                      "t=%.3f s  %s  T_pm=%+.3f N·m  theta=%+.4f rad  commands=%llu  "
-                     "telemetry=%llu  watchdog trips=%llu  overruns=%llu  rejected=%u\n",
+                     "telemetry=%llu  watchdog trips=%llu  skipped periods=%llu  rejected=%u\n",
                      st.rig_time, st.enabled ? "ENABLED " : "disabled", st.T_pm, st.theta,
                      static_cast<unsigned long long>(st.commands),
                      static_cast<unsigned long long>(st.telemetry_sent),
