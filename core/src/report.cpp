@@ -1,6 +1,7 @@
 #include "vsa/core/report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -45,14 +46,28 @@ double transient_skip_s(const Scenario& scenario) {
 
 namespace {
 
-nlohmann::json peak_of(std::span<const Sample> samples, double Sample::*field) {
-  const auto it =
-      std::max_element(samples.begin(), samples.end(),
-                       [field](const Sample& a, const Sample& b) { return a.*field < b.*field; });
-  const auto lo =
-      std::min_element(samples.begin(), samples.end(),
-                       [field](const Sample& a, const Sample& b) { return a.*field < b.*field; });
-  return {{"max", (*it).*field}, {"t_max", it->t}, {"min", (*lo).*field}, {"t_min", lo->t}};
+// Extremes of a few columns and their times, in one pass: a Sample spans several cache lines, so
+// one pass per column and extreme would read the whole run eight times.
+template <std::size_t N>
+std::array<nlohmann::json, N> peaks_of(std::span<const Sample> samples,
+                                       const std::array<double Sample::*, N>& fields) {
+  std::array<const Sample*, N> hi{}, lo{};
+  hi.fill(&samples.front());
+  lo.fill(&samples.front());
+  for (const Sample& s : samples) {
+    for (std::size_t k = 0; k < N; ++k) {
+      if (s.*fields[k] > (*hi[k]).*fields[k]) hi[k] = &s;
+      if (s.*fields[k] < (*lo[k]).*fields[k]) lo[k] = &s;
+    }
+  }
+  std::array<nlohmann::json, N> out;
+  for (std::size_t k = 0; k < N; ++k) {
+    out[k] = {{"max", (*hi[k]).*fields[k]},
+              {"t_max", hi[k]->t},
+              {"min", (*lo[k]).*fields[k]},
+              {"t_min", lo[k]->t}};
+  }
+  return out;
 }
 
 }  // namespace
@@ -63,10 +78,12 @@ nlohmann::json summarize(const Scenario& scenario, std::span<const Sample> sampl
   j["samples"] = samples.size();
   if (samples.empty()) return j;
   j["t_end"] = samples.back().t;
-  j["theta"] = peak_of(samples, &Sample::theta);
-  j["theta_pm"] = peak_of(samples, &Sample::theta_pm);
-  j["omega"] = peak_of(samples, &Sample::omega);
-  j["T_pm"] = peak_of(samples, &Sample::T_pm);
+  const auto peaks =
+      peaks_of<4>(samples, {&Sample::theta, &Sample::theta_pm, &Sample::omega, &Sample::T_pm});
+  j["theta"] = peaks[0];
+  j["theta_pm"] = peaks[1];
+  j["omega"] = peaks[2];
+  j["T_pm"] = peaks[3];
   if (!scenario.closed_loop()) return j;
   const double skip = transient_skip_s(scenario);
   const TrackingMetrics m = tracking_metrics(samples, skip);
