@@ -9,6 +9,7 @@
 #include <exception>
 
 #include "vsa/core/controller.hpp"
+#include "vsa/core/report.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/csv_export.hpp"
@@ -276,17 +277,12 @@ void MainWindow::onStudyResults(const std::vector<RunResult>& results) {
 }
 
 void MainWindow::updateMetrics() {
-  std::vector<Scenario> scenarios;
-  std::vector<RunResult> runs;
-  for (std::size_t i = 0; i < results_.size() && i < study_.variants.size(); ++i) {
-    scenarios.push_back(study_.variants[i].scenario);
-    runs.push_back(results_[i]);
-  }
-  if (live_samples_.size() > 1) {
-    scenarios.push_back(scenario_);
-    runs.push_back(RunResult{tr("live"), live_samples_, QString()});
-  }
-  metrics_->setRuns(scenarios, runs);
+  // The study's columns were summarised on the pool threads; only the live run is scanned here.
+  std::vector<MetricsPanel::Column> columns;
+  for (const RunResult& r : results_) columns.push_back({r.label, r.summary});
+  if (live_samples_.size() > 1)
+    columns.push_back({tr("live"), summarize(scenario_, live_samples_)});
+  metrics_->setColumns(columns);
 }
 
 void MainWindow::startLesson(const Lesson& lesson) {

@@ -6,8 +6,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "vsa/core/report.hpp"
-
 namespace vsa::widgets {
 
 namespace {
@@ -40,22 +38,21 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), table_(new QTable
   table_->setToolTip(tr("Metrics of each run (definitions in docs/model.md, \"Metrics\")"));
 }
 
-void MetricsPanel::setRuns(const std::vector<Scenario>& scenarios,
-                           const std::vector<RunResult>& runs) {
+void MetricsPanel::setColumns(const std::vector<Column>& runs) {
   std::vector<std::string> rows;
   std::vector<std::map<std::string, nlohmann::json>> columns;
   QStringList headers;
-  for (std::size_t i = 0; i < runs.size() && i < scenarios.size(); ++i) {
-    if (runs[i].samples.empty()) continue;
+  for (const Column& run : runs) {
+    if (!run.summary.is_object()) continue;
     std::vector<std::pair<std::string, nlohmann::json>> flat;
-    flatten(summarize(scenarios[i], runs[i].samples), "", flat);
+    flatten(run.summary, "", flat);
     std::map<std::string, nlohmann::json> col;
     for (auto& [k, v] : flat) {
       if (std::find(rows.begin(), rows.end(), k) == rows.end()) rows.push_back(k);
       col[k] = v;
     }
     columns.push_back(std::move(col));
-    headers << runs[i].label;
+    headers << run.label;
   }
   table_->clear();
   table_->setRowCount(static_cast<int>(rows.size()));

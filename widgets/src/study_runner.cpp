@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "vsa/core/report.hpp"
 #include "vsa/core/simulation.hpp"
 
 namespace vsa::widgets {
@@ -24,6 +25,7 @@ RunResult simulate(const Variant& v, const std::atomic<bool>& cancel) {
       }
       r.samples.push_back(sim.advance());
     }
+    r.summary = summarize(v.scenario, r.samples);
   } catch (const std::exception& e) {
     r.error = QString::fromUtf8(e.what());
   }

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "vsa/core/paper_table2.hpp"
-#include "vsa/core/report.hpp"
 
 namespace vsa::widgets {
 
@@ -80,7 +79,7 @@ void Table2View::setResults(const Study& study, const std::vector<RunResult>& ru
     }
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const nlohmann::json s = summarize(study.variants[i].scenario, runs[i].samples);
+    const nlohmann::json& s = runs[i].summary;
     if (!s.contains("step")) {
       clearModel(tr("%1 has no step reference: nothing to compare").arg(runs[i].label));
       return;

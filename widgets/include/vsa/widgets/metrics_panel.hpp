@@ -4,8 +4,8 @@
 #include <QWidget>
 #include <vector>
 
-#include "vsa/core/scenario.hpp"
-#include "vsa/widgets/study_runner.hpp"
+#include <QString>
+#include <nlohmann/json.hpp>
 
 class QTableWidget;
 
@@ -16,8 +16,12 @@ class MetricsPanel : public QWidget {
 
  public:
   explicit MetricsPanel(QWidget* parent = nullptr);
-  // One column per run; scenarios[i] is the scenario of runs[i].
-  void setRuns(const std::vector<Scenario>& scenarios, const std::vector<RunResult>& runs);
+  // One column per run: its label and its vsa::summarize.
+  struct Column {
+    QString label;
+    nlohmann::json summary;
+  };
+  void setColumns(const std::vector<Column>& columns);
   QTableWidget* table() const { return table_; }
 
  private:

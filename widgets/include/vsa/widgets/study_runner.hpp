@@ -7,6 +7,7 @@
 #include <QThreadPool>
 #include <atomic>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "vsa/core/sample.hpp"
@@ -18,6 +19,9 @@ struct RunResult {
   QString label;
   std::vector<Sample> samples;
   QString error;  // empty when the run completed
+  // vsa::summarize of the run, made where the run was (on a pool thread for a study), so that
+  // the GUI thread does not scan the samples again; null when not made.
+  nlohmann::json summary = nullptr;
 };
 
 class StudyRunner : public QObject {
