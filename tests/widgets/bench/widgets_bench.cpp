@@ -81,8 +81,15 @@ void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
 }
 BENCHMARK(BM_SliderToRedrawnStudyFastSetting)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+double percentile(std::vector<double> v, int p) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() * static_cast<std::size_t>(p) / 100];
+}
+
 // The live Figure 7 run (10 000 samples/s of chattering traces) at full speed, start to end,
-// while a 5 ms timer measures how late the GUI thread serves it.
+// while a 5 ms timer measures how late the GUI thread serves it. On the development VM the max
+// includes vCPU stalls of up to 100 ms that a bare loop sees too (docs/protocol.md, "Bench
+// performance"); perf sampling shows the GUI thread's own longest piece of work is a replot.
 void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
   MainWindow w;
   w.resize(1400, 900);
@@ -109,11 +116,9 @@ void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
     while (w.running()) QTest::qWait(20);
     tick.stop();
   }
-  std::sort(late_ms.begin(), late_ms.end());
   if (late_ms.empty()) return;
-  state.counters["p99_late_ms"] = late_ms[late_ms.size() * 99 / 100];
-  state.counters["max_late_ms"] = late_ms.back();
-  state.counters["samples"] = static_cast<double>(w.liveSamples().size());
+  state.counters["p99_late_ms"] = percentile(late_ms, 99);
+  state.counters["max_late_ms"] = *std::max_element(late_ms.begin(), late_ms.end());
 }
 BENCHMARK(BM_EventLoopLatencySimulationAtFullSpeed)
     ->Unit(benchmark::kMillisecond)
