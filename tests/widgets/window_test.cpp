@@ -289,7 +289,8 @@ TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
   w.runPause();
   ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
   EXPECT_TRUE(test::wait_until([&] { return w.runAction()->text() == QStringLiteral("Run"); }));
-  w.runPause();  // a finished run starts again from t = 0
+  w.setSpeed(0.01);  // slow enough that the new run is still going when checked
+  w.runPause();      // a finished run starts again from t = 0
   EXPECT_TRUE(w.running());
   EXPECT_LE(w.liveSamples().size(), 1u);
 }
