@@ -352,17 +352,7 @@ TEST(BenchPanel, TheEventLoopStaysResponsiveWhileArmedWithPlotsAndLog) {
   p.logBox()->setChecked(true);
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = 0, worst = 0;
-  QTimer tick;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    worst = std::max(worst, clock.elapsed() - last);
-    last = clock.elapsed();
-  });
-  tick.start(5);
-  QTest::qWait(1500);
-  tick.stop();
+  const qint64 worst = test::worst_event_loop_gap_ms(1500, 5);
   EXPECT_GT(p.samplesReceived(), 500u);
   // Generous for a loaded 2-core VM; a GUI thread waiting on the loop would show seconds.
   EXPECT_LT(worst, 500) << "worst event-loop gap " << worst << " ms";

@@ -255,20 +255,11 @@ TEST(MainWindow, EventLoopStaysResponsiveWithTheSimulationAtFullSpeed) {
   w.setSpeed(0.0);
   w.runPause();
   QTest::qWait(200);  // past the first layout and paint of the window
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = 0, worst = 0;
-  QTimer tick;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    worst = std::max(worst, clock.elapsed() - last);
-    last = clock.elapsed();
-  });
-  tick.start(10);
-  QTest::qWait(1500);
+  const qint64 worst = test::worst_event_loop_gap_ms(1500, 10);
   EXPECT_GT(w.liveSamples().size(), 1000u);
   EXPECT_GT(w.framesDrawn(), 5);
-  // Issue 4 asks for < 50 ms (measured on an idle machine; see the report). The bound here only
-  // catches a GUI thread that waits for the simulation, robustly on a loaded two-core machine.
+  // Issue 4 asks for < 50 ms: measured by BM_EventLoopLatencySimulationAtFullSpeed. The bound
+  // here only catches a GUI thread that waits for the simulation, robustly on a loaded machine.
   EXPECT_LT(worst, 1000) << "worst event-loop gap " << worst << " ms";
   std::cout << "worst event-loop gap " << worst << " ms, " << w.framesDrawn() << " frames, "
             << w.liveSamples().size() << " samples in 1.5 s\n";
