@@ -35,13 +35,18 @@ void shorten(MainWindow& w, double duration) {
       {QStringLiteral("duration"), [duration](Scenario& s) { s.sim.duration = duration; }, true}));
 }
 
-TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
-  QTemporaryDir dir;
-  MainWindow w;
+// Shows the default window and makes it the active one, so that its shortcuts receive keys.
+void show_active(MainWindow& w) {
   w.openDefault();
   w.show();
   QApplication::setActiveWindow(&w);
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+}
+
+TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
+  QTemporaryDir dir;
+  MainWindow w;
+  ASSERT_NO_FATAL_FAILURE(show_active(w));
   QTest::keyClick(&w, Qt::Key_Space);
   EXPECT_TRUE(w.running());
   ASSERT_TRUE(test::wait_until([&] { return w.liveSamples().size() > 5; }));
@@ -61,10 +66,7 @@ TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
 TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
   QTemporaryDir dir;
   MainWindow w;
-  w.openDefault();
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  ASSERT_NO_FATAL_FAILURE(show_active(w));
   const QString path = dir.filePath(QStringLiteral("ctrl-e.svg"));
   bool dialog_seen = false;
   int ticks = 0;

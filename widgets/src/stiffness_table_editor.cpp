@@ -79,8 +79,7 @@ StiffnessTableEditor::StiffnessTableEditor(QWidget* parent) : QWidget(parent) {
     }
     filling_ = true;
     grid_->insertRow(n);
-    grid_->setItem(n, 0, new QTableWidgetItem(QString::number(x, 'g', 6)));
-    grid_->setItem(n, 1, new QTableWidgetItem(QString::number(k, 'g', 6)));
+    setRow(n, x, k);
     filling_ = false;
     onEdited();
   });
@@ -97,15 +96,17 @@ void StiffnessTableEditor::setTable(const StiffnessTable& table) {
   filling_ = true;
   over_->setCurrentIndex(over_->findData(table.over_time));
   grid_->setRowCount(static_cast<int>(table.x.size()));
-  for (std::size_t i = 0; i < table.x.size(); ++i) {
-    const int row = static_cast<int>(i);
-    grid_->setItem(row, 0, new QTableWidgetItem(QString::number(table.x[i], 'g', 6)));
-    grid_->setItem(row, 1, new QTableWidgetItem(QString::number(table.K[i], 'g', 6)));
-  }
+  for (std::size_t i = 0; i < table.x.size(); ++i)
+    setRow(static_cast<int>(i), table.x[i], table.K[i]);
   filling_ = false;
   updateHeaders();
   problem_->clear();
   problem_->setVisible(false);
+}
+
+void StiffnessTableEditor::setRow(int row, double x, double K) {
+  grid_->setItem(row, 0, new QTableWidgetItem(QString::number(x, 'g', 6)));
+  grid_->setItem(row, 1, new QTableWidgetItem(QString::number(K, 'g', 6)));
 }
 
 QString StiffnessTableEditor::problem() const {

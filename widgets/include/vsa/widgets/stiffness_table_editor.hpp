@@ -30,6 +30,7 @@ class StiffnessTableEditor : public QWidget {
 
  private:
   void onEdited();
+  void setRow(int row, double x, double K);  // cells only; the caller sets filling_ and emits
   void updateHeaders();
 
   QComboBox* over_ = nullptr;
