@@ -4,6 +4,15 @@
 
 namespace vsa::cli {
 
+// Exit codes of vsa-sim (README, "Exit codes"). CLI11's own parse errors keep CLI11's codes.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInvalidInput = 1;  // a scenario, study or option that is refused
+inline constexpr int kExitBenchFault = 2;    // rig: the run did not complete (disarm, link, arm)
+inline constexpr int kExitDiverged = 3;      // a simulation diverged (the variant is named)
+inline constexpr int kExitIoError = 4;       // an output could not be written (path and reason)
+inline constexpr int kExitSigint = 130;      // rig: Ctrl+C (e-stop first)
+inline constexpr int kExitSigterm = 143;     // rig: SIGTERM (e-stop first)
+
 void register_run(CLI::App& app);     // vsa-sim run FILE.json …
 void register_bench(CLI::App& app);   // vsa-sim bench
 void register_lmi(CLI::App& app);     // vsa-sim lmi --xi --omega
