@@ -97,8 +97,11 @@ double StiffnessProfile::mechanism_integral(double angle) const {
   return angle < 0.0 ? -value : value;
 }
 
+// A NaN x (a diverged state) compares false with every point: upper_bound would return end().
+// It is answered by NaN, before any lookup, so that the divergence is reported where it began.
 double StiffnessProfile::table_k(double x) const {
   const auto& xs = table_.x;
+  if (std::isnan(x)) return x;
   if (x <= xs.front()) return table_.K.front();
   if (x >= xs.back()) return table_.K.back();
   const auto it = std::upper_bound(xs.begin(), xs.end(), x);
@@ -109,6 +112,7 @@ double StiffnessProfile::table_k(double x) const {
 
 double StiffnessProfile::table_integral(double x) const {
   const auto& xs = table_.x;
+  if (std::isnan(x)) return x;
   if (x <= xs.front()) return table_.K.front() * (x - xs.front());
   if (x >= xs.back()) return table_.area.back() + table_.K.back() * (x - xs.back());
   const auto it = std::upper_bound(xs.begin(), xs.end(), x);

@@ -1,6 +1,8 @@
 // Stiffness profiles and T_vs = ∫₀^θ K dθ'.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "vsa/core/stiffness.hpp"
@@ -68,6 +70,23 @@ TEST(Stiffness, TableInterpolatesAndIntegrates) {
   StiffnessTable bad = t;
   bad.x = {0.0, 0.0, 1.0, 2.0};
   EXPECT_THROW(StiffnessProfile::table(bad, StiffnessDrive::kLoadAngle), std::invalid_argument);
+}
+
+TEST(Stiffness, TableAtANanAngleIsNanWithoutReadingPastTheTable) {
+  // A NaN angle compares false with every point: upper_bound returned end() and table_k read
+  // x[n] and K[n] (found under ASan). K and T_vs are now NaN, read from nowhere.
+  StiffnessTable t;
+  t.over_time = false;
+  t.x = {0.0, 1.0};
+  t.K = {100.0, 200.0};
+  const auto p = StiffnessProfile::table(t, StiffnessDrive::kLoadAngle);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(p.stiffness(0, nan, 0)));
+  EXPECT_TRUE(std::isnan(p.elastic_torque(0, nan, 0)));
+  t.over_time = true;
+  const auto q = StiffnessProfile::table(t, StiffnessDrive::kLoadAngle);
+  EXPECT_TRUE(std::isnan(q.stiffness(nan, 0.1, 0)));
+  EXPECT_DOUBLE_EQ(q.stiffness(0.5, 0.1, 0), 150.0);
 }
 
 TEST(Stiffness, TableOverTimeScalesTheta) {

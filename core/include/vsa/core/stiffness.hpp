@@ -32,7 +32,8 @@ struct MechanismGeometry {
   double peak_stiffness() const { return slope() * theta0 / 2.0; }  // N·m/rad
 };
 
-// Piecewise-linear K over time or over an angle, held constant beyond its ends.
+// Piecewise-linear K over time or over an angle, held constant beyond its ends. A NaN time or
+// angle (a diverged state) gives a NaN K and T_vs, never a value read outside the table.
 struct StiffnessTable {
   bool over_time = true;     // true: K(t); false: K(angle)
   std::vector<double> x;     // s or rad, strictly increasing
