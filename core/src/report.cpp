@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "vsa/core/metrics.hpp"
@@ -44,69 +45,127 @@ double transient_skip_s(const Scenario& scenario) {
   return std::min(0.5, 0.1 * scenario.sim.duration);
 }
 
-namespace {
+RunSummary::RunSummary(const Scenario& scenario)
+    : name_(scenario.name),
+      closed_(scenario.closed_loop()),
+      step_(scenario.closed_loop() && scenario.reference.type == Reference::Type::kStep),
+      t_step_(scenario.reference.t0),
+      initial_(scenario.reference.offset),
+      target_(scenario.reference.offset + scenario.reference.amplitude),
+      skip_(transient_skip_s(scenario)) {}
 
-// Extremes of a few columns and their times, in one pass: a Sample spans several cache lines, so
-// one pass per column and extreme would read the whole run eight times.
-template <std::size_t N>
-std::array<nlohmann::json, N> peaks_of(std::span<const Sample> samples,
-                                       const std::array<double Sample::*, N>& fields) {
-  std::array<const Sample*, N> hi{}, lo{};
-  hi.fill(&samples.front());
-  lo.fill(&samples.front());
-  for (const Sample& s : samples) {
-    for (std::size_t k = 0; k < N; ++k) {
-      if (s.*fields[k] > (*hi[k]).*fields[k]) hi[k] = &s;
-      if (s.*fields[k] < (*lo[k]).*fields[k]) lo[k] = &s;
+void RunSummary::add(const Sample& s) {
+  // Peaks: the first sample, then strictly beyond (the earliest time of an extreme is kept).
+  const double v[4] = {s.theta, s.theta_pm, s.omega, s.T_pm};
+  for (std::size_t k = 0; k < 4; ++k) {
+    Extreme& e = peaks_[k];
+    if (n_ == 0 || v[k] > e.hi) {
+      e.hi = v[k];
+      e.t_hi = s.t;
+    }
+    if (n_ == 0 || v[k] < e.lo) {
+      e.lo = v[k];
+      e.t_lo = s.t;
     }
   }
-  std::array<nlohmann::json, N> out;
-  for (std::size_t k = 0; k < N; ++k) {
-    out[k] = {{"max", (*hi[k]).*fields[k]},
-              {"t_max", hi[k]->t},
-              {"min", (*lo[k]).*fields[k]},
-              {"t_min", lo[k]->t}};
+  if (closed_) {
+    // tracking_metrics and chattering_index, one sample at a time.
+    if (s.t >= skip_) {
+      sum_e_ += s.e1 * s.e1;
+      const double o = s.T_d_hat - s.T_d;
+      sum_o_ += o * o;
+      max_abs_e1_ = std::max(max_abs_e1_, std::abs(s.e1));
+      max_ref_ = std::max(max_ref_, std::abs(s.theta_d));
+      ++n_track_;
+    }
+    if (n_ > 0 && prev_t_ >= skip_) {
+      if (t0_chatter_ < 0.0) t0_chatter_ = prev_t_;
+      tv_ += std::abs(s.T_pm - prev_T_pm_);
+    }
+    prev_t_ = s.t;
+    prev_T_pm_ = s.T_pm;
   }
-  return out;
+  if (step_ && s.t >= t_step_) {
+    // step_metrics, one sample at a time.
+    const double delta = target_ - initial_;
+    const double band = 0.02 * std::abs(delta);
+    if (std::abs(s.theta - target_) > band) {
+      ever_out_ = true;
+      pending_ = true;
+    } else if (pending_) {
+      t_after_out_ = s.t;
+      pending_ = false;
+    }
+    peak_ = std::max(peak_, (s.theta - target_) / delta);
+    ++n_step_;
+    // The tail is the last tenth of [t_step, t_end]; its start only moves on as the run goes on,
+    // so what is before it now (less a margin for rounding) is never in it.
+    tail_.emplace_back(s.t, s.theta);
+    const double bound = s.t - 0.1 * (s.t - t_step_) - 1e-9 * (std::abs(s.t) + 1.0);
+    while (!tail_.empty() && tail_.front().first < bound) tail_.pop_front();
+  }
+  t_end_ = s.t;
+  ++n_;
 }
 
-}  // namespace
-
-nlohmann::json summarize(const Scenario& scenario, std::span<const Sample> samples) {
+nlohmann::json RunSummary::result() const {
   nlohmann::json j;
-  j["name"] = scenario.name;
-  j["samples"] = samples.size();
-  if (samples.empty()) return j;
-  j["t_end"] = samples.back().t;
-  const auto peaks =
-      peaks_of<4>(samples, {&Sample::theta, &Sample::theta_pm, &Sample::omega, &Sample::T_pm});
-  j["theta"] = peaks[0];
-  j["theta_pm"] = peaks[1];
-  j["omega"] = peaks[2];
-  j["T_pm"] = peaks[3];
-  if (!scenario.closed_loop()) return j;
-  const double skip = transient_skip_s(scenario);
-  const TrackingMetrics m = tracking_metrics(samples, skip);
-  j["tracking"] = {{"t_skip", skip},
+  j["name"] = name_;
+  j["samples"] = n_;
+  if (n_ == 0) return j;
+  j["t_end"] = t_end_;
+  const char* names[4] = {"theta", "theta_pm", "omega", "T_pm"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Extreme& e = peaks_[k];
+    j[names[k]] = {{"max", e.hi}, {"t_max", e.t_hi}, {"min", e.lo}, {"t_min", e.t_lo}};
+  }
+  if (!closed_) return j;
+  TrackingMetrics m;
+  if (n_track_ > 0) {
+    m.rms_e1 = std::sqrt(sum_e_ / static_cast<double>(n_track_));
+    m.rms_observer_error = std::sqrt(sum_o_ / static_cast<double>(n_track_));
+  }
+  m.max_abs_e1 = max_abs_e1_;
+  m.max_rel_e1_pct = max_ref_ > 0.0 ? 100.0 * m.max_abs_e1 / max_ref_ : 0.0;
+  const double span = t0_chatter_ < 0.0 ? 0.0 : t_end_ - t0_chatter_;
+  m.chattering_Nm_per_s = span > 0.0 ? tv_ / span : 0.0;
+  j["tracking"] = {{"t_skip", skip_},
                    {"rms_e1", m.rms_e1},
                    {"max_abs_e1", m.max_abs_e1},
                    {"max_rel_e1_pct", m.max_rel_e1_pct},
                    {"chattering_Nm_per_s", m.chattering_Nm_per_s},
                    {"rms_observer_error_Nm", m.rms_observer_error}};
-  if (scenario.reference.type == Reference::Type::kStep) {
-    std::vector<double> t, y;
-    for (const Sample& s : samples) {
-      t.push_back(s.t);
-      y.push_back(s.theta);
+  if (!step_) return j;
+  if (n_ < 2)
+    throw std::invalid_argument("step_metrics needs two equally long series of 2+ samples");
+  const double delta = target_ - initial_;
+  if (delta == 0.0) throw std::invalid_argument("step_metrics: the step has zero size");
+  StepMetrics sm;
+  sm.settled = ever_out_ ? !pending_ : n_step_ >= 2;
+  sm.response_time_s = ever_out_ && sm.settled ? t_after_out_ - t_step_ : 0.0;
+  sm.overshoot_pct = 100.0 * peak_;
+  const double t_tail = t_end_ - 0.1 * (t_end_ - t_step_);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& [t, y] : tail_) {
+    if (t >= t_tail) {
+      sum += y;
+      ++n;
     }
-    const Reference& r = scenario.reference;
-    const StepMetrics sm = step_metrics(t, y, r.t0, r.offset, r.offset + r.amplitude);
-    j["step"] = {{"response_time_s", sm.response_time_s},
-                 {"stationary_error_pct", sm.stationary_error_pct},
-                 {"overshoot_pct", sm.overshoot_pct},
-                 {"settled", sm.settled}};
   }
+  sm.stationary_error_pct =
+      100.0 * std::abs(sum / static_cast<double>(n) - target_) / std::abs(delta);
+  j["step"] = {{"response_time_s", sm.response_time_s},
+               {"stationary_error_pct", sm.stationary_error_pct},
+               {"overshoot_pct", sm.overshoot_pct},
+               {"settled", sm.settled}};
   return j;
+}
+
+nlohmann::json summarize(const Scenario& scenario, std::span<const Sample> samples) {
+  RunSummary r(scenario);
+  for (const Sample& s : samples) r.add(s);
+  return r.result();
 }
 
 }  // namespace vsa

@@ -317,10 +317,23 @@ void Simulation::update_scenario(const Scenario& s) {
 std::vector<Sample> run(const Scenario& scenario) {
   Simulation sim(scenario);
   std::vector<Sample> out;
-  out.reserve(static_cast<std::size_t>(scenario.sim.duration / scenario.sim.output_dt) + 2);
+  // A bounded guess: a duration of 1e5 s at 1 ms would otherwise reserve 14 GB before the first
+  // step (and a NaN or negative ratio converts to anything).
+  const double expected = scenario.sim.duration / scenario.sim.output_dt + 2.0;
+  out.reserve(expected >= 0.0 && expected < static_cast<double>(kRunReserveSamples)
+                  ? static_cast<std::size_t>(expected)
+                  : kRunReserveSamples);
   out.push_back(sim.current());
   while (!sim.finished()) out.push_back(sim.advance());
   return out;
+}
+
+std::size_t run_streamed(const Scenario& scenario, const SampleCallback& sink) {
+  Simulation sim(scenario);
+  std::size_t n = 1;
+  sink(sim.current());
+  for (; !sim.finished(); ++n) sink(sim.advance());
+  return n;
 }
 
 }  // namespace vsa

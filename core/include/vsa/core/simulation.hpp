@@ -1,6 +1,8 @@
 #pragma once
 // Runs a scenario: owns the state, the integrator and the controller; parameters are constant
 // during a step and replaced only between steps (update_scenario, the GUI's mailbox).
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -45,7 +47,15 @@ class Simulation {
   std::unique_ptr<Impl> impl_;
 };
 
-// Runs a whole scenario and returns every output sample, t = 0 included.
+// Runs a whole scenario and returns every output sample, t = 0 included. Reserves at most
+// kRunReserveSamples up front (the vector grows as the run goes on).
 std::vector<Sample> run(const Scenario& scenario);
+inline constexpr std::size_t kRunReserveSamples = std::size_t{1} << 16;
+
+// Runs a whole scenario and hands every output sample, t = 0 included, to `sink` in order,
+// holding none of them: memory stays bounded however long the run. Returns the number of samples.
+// A DivergenceError (or what the sink throws) ends the run; the samples handed over stay handed.
+using SampleCallback = std::function<void(const Sample&)>;
+std::size_t run_streamed(const Scenario& scenario, const SampleCallback& sink);
 
 }  // namespace vsa
