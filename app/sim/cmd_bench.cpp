@@ -55,6 +55,15 @@ Timing time_runs(const Scenario& s, int repeat) {
   return t;
 }
 
+// A divergence names the variant and the setting.
+Timing timed(const Scenario& s, int repeat, const std::string& what) {
+  try {
+    return time_runs(s, repeat);
+  } catch (const DivergenceError& e) {
+    throw DivergenceError("variant \"" + what + ": " + e.what());
+  }
+}
+
 void report(const char* label, const Scenario& s, const Timing& t) {
   const double steps = static_cast<double>(t.steps);
   std::printf(
@@ -71,10 +80,11 @@ void bench_command(const BenchOptions& o) {
   const Scenario paper = study.variants[o.variant].scenario;
   std::printf("study %s, variant \"%s\", %.3g s simulated, best of %d\n", study.name.c_str(),
               study.variants[o.variant].label.c_str(), paper.sim.duration, o.repeat);
-  const Timing ref = time_runs(paper, o.repeat);
+  const std::string& label = study.variants[o.variant].label;
+  const Timing ref = timed(paper, o.repeat, label + "\", paper setting");
   report("paper", paper, ref);
   const Scenario fast = parse_scenario(to_json(paper), "fast setting", o.fast);
-  const Timing quick = time_runs(fast, o.repeat);
+  const Timing quick = timed(fast, o.repeat, label + "\", fast setting");
   report("fast", fast, quick);
   double err = 0.0;
   const std::size_t n = std::min(ref.samples.size(), quick.samples.size());

@@ -2,9 +2,14 @@
 // Renders a study in its figure layout without a display (Qt's offscreen platform), with the same
 // plotting code as the workbench's Study tab. Built only with VSA_BUILD_GUI.
 #include <QApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
 #include <stdexcept>
+#include <string_view>
 
 #include "commands.hpp"
+#include "vsa/core/output_file.hpp"
 #include "vsa/widgets/study_figure.hpp"
 
 namespace vsa::cli {
@@ -26,10 +31,26 @@ void plot_command(const PlotOptions& o) {
   char* argv[] = {name, nullptr};
   QApplication app(argc, argv);
   const Study study = load_study(o.file, o.sets);
-  QString error;
-  if (!widgets::render_study(study, QString::fromStdString(o.out), o.width, o.height, &error)) {
-    throw std::runtime_error(error.toStdString());
+  // Rendered to a scratch file first, then copied through an OutputFile: every write checked,
+  // and the figure appears complete or not at all (a failed render leaves the old one).
+  QTemporaryDir scratch;
+  if (!scratch.isValid()) {
+    throw IoError("cannot create a scratch directory: " + scratch.errorString().toStdString());
   }
+  const QString out = QString::fromStdString(o.out);
+  const QString figure = scratch.filePath(QStringLiteral("figure.") + QFileInfo(out).suffix());
+  QString error;
+  if (!widgets::render_study(study, figure, o.width, o.height, &error)) {
+    throw std::runtime_error(error.replace(figure, out).toStdString());
+  }
+  QFile rendered(figure);
+  if (!rendered.open(QIODevice::ReadOnly)) {
+    throw IoError("cannot write " + o.out + ": " + rendered.errorString().toStdString());
+  }
+  const QByteArray bytes = rendered.readAll();
+  OutputFile file(o.out == "/dev/stdout" ? std::string("-") : o.out);
+  file.write(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  file.commit();
 }
 
 }  // namespace

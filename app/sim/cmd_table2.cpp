@@ -22,8 +22,13 @@ void table2_command(const std::string& file) {
               "overs. %", "resp. s", "stat. %", "overs. %");
   for (std::size_t i = 0; i < study.variants.size(); ++i) {
     const Variant& v = study.variants[i];
-    const std::vector<Sample> samples = run(v.scenario);
-    const nlohmann::json step = summarize(v.scenario, samples).at("step");
+    RunSummary acc(v.scenario);
+    try {
+      run_streamed(v.scenario, [&acc](const Sample& s) { acc.add(s); });
+    } catch (const DivergenceError& e) {
+      throw DivergenceError("variant \"" + v.label + "\": " + e.what());
+    }
+    const nlohmann::json step = acc.result().at("step");
     std::printf("%-34s | %8.5f %9.3f %9.2f | %8.5f %9.4f %9.4f\n", v.label.c_str(),
                 kPaperTable2[i].response_time_s, kPaperTable2[i].stationary_error_pct,
                 kPaperTable2[i].overshoot_pct, step.at("response_time_s").get<double>(),

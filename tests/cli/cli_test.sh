@@ -37,6 +37,115 @@ case "$case" in
     out=$("$sim" table2) || fail "table2 failed"
     [ "$(grep -c 'stiffness, ' <<<"$out")" -eq 4 ] || fail "rows: $out"
     ;;
+  io-errors)
+    # Every output is checked: exit 4 and a message naming the path and the reason.
+    fig7=("$res/studies/fig7_tracking_constant_k.json" --set sim.duration=0.01)
+    out=$("$sim" run "${fig7[@]}" --out /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "--out /dev/full: exit $rc: $out"
+    grep -q "cannot write /dev/full: No space left on device" <<<"$out" || fail "message: $out"
+    out=$("$sim" run "${fig7[@]}" --summary /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "--summary /dev/full: exit $rc: $out"
+    grep -q "cannot write /dev/full: No space left on device" <<<"$out" || fail "message: $out"
+    out=$("$sim" table2 2>&1 >/dev/full); rc=$?
+    [ "$rc" -eq 4 ] || fail "table2 >/dev/full: exit $rc: $out"
+    grep -q "cannot write standard output: No space left on device" <<<"$out" \
+      || fail "message: $out"
+    out=$("$sim" lmi --xi 0.5 --omega 0.1 2>&1 >/dev/full); rc=$?
+    [ "$rc" -eq 4 ] || fail "lmi >/dev/full: exit $rc: $out"
+    # A directory that does not exist.
+    out=$("$sim" run "${fig7[@]}" --out "$tmp/no/such/dir/run.csv" 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "missing directory: exit $rc: $out"
+    grep -q "cannot write $tmp/no/such/dir/run.csv: No such file or directory" <<<"$out" \
+      || fail "message: $out"
+    ;;
+  full-disk)
+    # A file size limit of 64 KiB makes write() fail with EFBIG part way through, like a full
+    # disk (SIGXFSZ ignored: a full disk sends no signal). A CSV that existed stays as it was; no
+    # cut file and no temporary are left.
+    echo "previous,run" > "$tmp/run.csv"
+    cp "$tmp/run.csv" "$tmp/before.csv"
+    out=$(trap '' XFSZ; ulimit -f 64; "$sim" run "$res/studies/fig7_tracking_constant_k.json" \
+      --set sim.duration=0.5 --out "$tmp/run.csv" --summary "$tmp/summary.json" 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "full disk: exit $rc: $out"
+    grep -q "cannot write $tmp/run.csv: File too large" <<<"$out" || fail "message: $out"
+    cmp -s "$tmp/run.csv" "$tmp/before.csv" || fail "the previous CSV was changed"
+    [ ! -e "$tmp/summary.json" ] || fail "a summary was written after a failed CSV"
+    left=$(ls -A "$tmp" | grep -v -x -e run.csv -e before.csv)
+    [ -z "$left" ] || fail "left behind: $left"
+    # Without a previous file, none appears.
+    rm "$tmp/run.csv"
+    out=$(trap '' XFSZ; ulimit -f 64; "$sim" run "$res/studies/fig7_tracking_constant_k.json" \
+      --set sim.duration=0.5 --out "$tmp/run.csv" 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "full disk, new file: exit $rc: $out"
+    [ ! -e "$tmp/run.csv" ] || fail "a cut CSV was left: $(wc -c < "$tmp/run.csv") bytes"
+    ;;
+  diverged)
+    # The second variant diverges (RK4 at 1 ms is unstable for the motor chain): exit 3, the
+    # variant and t named, no output file, and a CSV that existed before is untouched.
+    cat > "$tmp/div.json" <<'EOF'
+{
+  "study": {"name": "div", "title": "a variant that diverges"},
+  "base": {"friction": {"enabled": false}, "input": {"type": "constant", "amplitude_Nm": 1},
+           "sim": {"duration": 0.05}},
+  "variants": [
+    {"label": "calm", "set": {}},
+    {"label": "runaway", "set": {"sim.dt": 1e-3, "sim.output_dt": 1e-3}}
+  ]
+}
+EOF
+    out=$("$sim" run "$tmp/div.json" --out "$tmp/div.csv" --summary "$tmp/div_summary.json" 2>&1)
+    rc=$?
+    [ "$rc" -eq 3 ] || fail "divergence: exit $rc: $out"
+    grep -q 'variant "runaway": simulation diverged at t = [0-9.e-]* s' <<<"$out" \
+      || fail "message: $out"
+    [ ! -e "$tmp/div.csv" ] || fail "a partial CSV was left: $(head -3 "$tmp/div.csv")"
+    [ ! -e "$tmp/div_summary.json" ] || fail "a summary was left"
+    printf 't,theta\n0,1\n' > "$tmp/div.csv"
+    cp "$tmp/div.csv" "$tmp/div_before.csv"
+    out=$("$sim" run "$tmp/div.json" --out "$tmp/div.csv" 2>&1); rc=$?
+    [ "$rc" -eq 3 ] || fail "divergence over an existing CSV: exit $rc: $out"
+    cmp -s "$tmp/div.csv" "$tmp/div_before.csv" || fail "the existing CSV was changed"
+    left=$(ls -A "$tmp" | grep -v -x -e div.json -e div.csv -e div_before.csv)
+    [ -z "$left" ] || fail "left behind: $left"
+    ;;
+  same-file)
+    # --out or --summary naming the input (by any spelling, or a hard link) is refused.
+    mkdir "$tmp/d"
+    cp "$res/studies/fig7_tracking_constant_k.json" "$tmp/d/in.json"
+    cp "$tmp/d/in.json" "$tmp/orig.json"
+    ln "$tmp/d/in.json" "$tmp/hard.json"
+    ln -s "$tmp/d/in.json" "$tmp/soft.json"
+    for spelling in "$tmp/d/in.json" "$tmp/d/../d/in.json" "$tmp/hard.json" "$tmp/soft.json"; do
+      out=$("$sim" run "$tmp/d/in.json" --set sim.duration=0.01 --out "$spelling" 2>&1); rc=$?
+      [ "$rc" -eq 1 ] || fail "--out $spelling: exit $rc: $out"
+      grep -q -F -- "--out $spelling is the input $tmp/d/in.json: refusing to overwrite it" \
+        <<<"$out" || fail "message: $out"
+      cmp -s "$tmp/d/in.json" "$tmp/orig.json" || fail "the input was changed by --out $spelling"
+    done
+    out=$("$sim" run "$tmp/d/in.json" --set sim.duration=0.01 --summary "$tmp/hard.json" 2>&1)
+    [ $? -eq 1 ] || fail "--summary = input: $out"
+    cmp -s "$tmp/d/in.json" "$tmp/orig.json" || fail "the input was changed by --summary"
+    out=$("$sim" run "$tmp/d/in.json" --set sim.duration=0.01 --out "$tmp/a.csv" \
+      --summary "$tmp/a.csv" 2>&1)
+    [ $? -eq 1 ] || fail "--out = --summary: $out"
+    grep -q "same file" <<<"$out" || fail "message: $out"
+    # Both to /dev/null is fine.
+    "$sim" run "$tmp/d/in.json" --set sim.duration=0.01 --out /dev/null --summary /dev/null \
+      2>/dev/null || fail "--out /dev/null --summary /dev/null refused"
+    ;;
+  bounded-memory)
+    # A million samples streamed to the CSV: held in memory they would take 144 MB.
+    echo '{"sim": {"dt": 1e-5, "output_dt": 1e-5, "duration": 10}}' > "$tmp/long.json"
+    read -r rc kb < <(python3 -c '
+import resource, subprocess, sys
+r = subprocess.run(sys.argv[1:], stderr=subprocess.DEVNULL)
+print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' \
+      "$sim" run "$tmp/long.json" --out /dev/null --summary "$tmp/long_summary.json")
+    [ "$rc" -eq 0 ] || fail "long run: exit $rc"
+    grep -q '"samples": 1000001' "$tmp/long_summary.json" || fail "summary: no 1000001 samples"
+    [ "$kb" -lt 65536 ] || fail "max RSS $kb kB for a streamed run (bounded: < 64 MB)"
+    echo "max RSS: $kb kB"
+    ;;
   *)
     fail "unknown case $case"
     ;;
