@@ -1,14 +1,119 @@
 #include "json_reader.hpp"
 
+#include <charconv>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace vsa::detail {
+
+using nlohmann::json;
 
 std::string scenario_message(const std::string& origin, const std::string& key,
                              const std::string& what) {
   std::string msg = origin.empty() ? std::string("scenario") : origin;
   if (!key.empty()) msg += ": key '" + key + "'";
   return msg + ": " + what;
+}
+
+std::string number_text(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string range_text(const KeyRange& r) {
+  std::string s(1, r.lo_open ? '(' : '[');
+  s += number_text(r.lo);
+  s += ", ";
+  s += number_text(r.hi);
+  s += ']';
+  if (r.unit[0] != '\0') s += std::string(" ") + r.unit;
+  return s;
+}
+
+namespace {
+
+// Where the callback parser is: one frame per open object or array, for the key path.
+struct Frame {
+  bool object = false;
+  std::set<std::string> keys;  // objects: the keys seen so far
+  std::string key;             // objects: the key whose value is being read
+  std::size_t index = 0;       // arrays: the element being read
+};
+
+std::string frame_path(const std::vector<Frame>& frames) {
+  std::string path;
+  for (const Frame& f : frames) {
+    if (f.object) {
+      path += (path.empty() ? "" : ".") + f.key;
+    } else {
+      path += "[" + std::to_string(f.index) + "]";
+    }
+  }
+  return path;
+}
+
+}  // namespace
+
+bool parse_json_value(std::string_view text, const std::string& origin, json& out,
+                      std::size_t* error_byte) {
+  std::vector<Frame> frames;
+  const auto element_done = [&frames] {
+    if (!frames.empty() && !frames.back().object) ++frames.back().index;
+  };
+  const json::parser_callback_t cb = [&](int depth, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        // `depth` counts the enclosing containers: this one is at level depth + 1.
+        if (depth >= kMaxJsonDepth) {
+          throw ScenarioError(scenario_message(origin, frame_path(frames),
+                                               "objects and arrays are nested deeper than " +
+                                                   std::to_string(kMaxJsonDepth) +
+                                                   " levels (the limit)"));
+        }
+        frames.push_back(Frame{event == json::parse_event_t::object_start, {}, {}, 0});
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = frames.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) {
+          throw ScenarioError(
+              scenario_message(origin, frame_path(frames),
+                               "duplicate key (it appears more than once in the same object)"));
+        }
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames.pop_back();
+        element_done();
+        break;
+      case json::parse_event_t::value:
+        element_done();
+        break;
+    }
+    return true;
+  };
+  try {
+    out = json::parse(text.begin(), text.end(), cb);
+    return true;
+  } catch (const json::parse_error& e) {
+    if (error_byte) *error_byte = e.byte;
+    return false;
+  }
+}
+
+json parse_json_text(std::string_view text, const std::string& origin) {
+  json j;
+  std::size_t byte = 0;
+  if (!parse_json_value(text, origin, j, &byte)) {
+    throw ScenarioError((origin.empty() ? std::string("scenario") : origin) +
+                        ": not valid JSON (at byte " + std::to_string(byte) + ")");
+  }
+  return j;
 }
 
 JsonReader::JsonReader(const nlohmann::json& j, std::string path, const std::string& origin)
@@ -28,6 +133,7 @@ void JsonReader::fail(const char* key, const std::string& what) const {
 }
 
 const nlohmann::json& JsonReader::raw(const char* key) {
+  if (!has(key)) fail(key, "is required");
   used_.insert(key);
   return j_.at(key);
 }
@@ -45,6 +151,16 @@ int JsonReader::integer(const char* key, int current) {
   if (!has(key)) return current;
   const nlohmann::json& v = raw(key);
   if (!v.is_number_integer()) fail(key, "expected an integer, got " + std::string(v.type_name()));
+  const bool fits = v.is_number_unsigned()
+                        ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                        : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+  if (!fits) {
+    const KeyRange* r = key_range(key_path(key));
+    fail(key, (r ? "must be an integer in " + range_text(*r)
+                 : std::string("must be an integer in [") + std::to_string(INT_MIN) + ", " +
+                       std::to_string(INT_MAX) + "]") +
+                  " (got " + v.dump() + ")");
+  }
   return v.get<int>();
 }
 

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "vsa/core/scenario.hpp"
@@ -16,6 +17,7 @@ class JsonReader {
   JsonReader(const nlohmann::json& j, std::string path, const std::string& origin);
 
   bool has(const char* key) const { return j_.contains(key); }
+  // An absent key is `current`; a value that is not an int (or beyond int) fails with the key.
   double number(const char* key, double current);
   int integer(const char* key, int current);
   bool boolean(const char* key, bool current);
@@ -23,7 +25,7 @@ class JsonReader {
   template <class E>
   E choice(const char* key, E current, std::initializer_list<std::pair<const char*, E>> options);
   JsonReader object(const char* key);          // an absent key reads as an empty object
-  const nlohmann::json& raw(const char* key);  // marks the key used
+  const nlohmann::json& raw(const char* key);  // marks the key used; fails when it is absent
   // Throws for the first key that nothing read.
   void finish() const;
 
@@ -53,5 +55,28 @@ E JsonReader::choice(const char* key, E current,
 // "origin: key 'path': what"
 std::string scenario_message(const std::string& origin, const std::string& key,
                              const std::string& what);
+
+// The shortest text that reads back as exactly `v` ("0.1", "1e+308", "3.9493588689615936").
+std::string number_text(double v);
+
+// JSON text -> value, refusing what nlohmann would accept silently or what could exhaust the
+// stack later: objects and arrays nested deeper than kMaxJsonDepth, and duplicate keys in an
+// object (nlohmann keeps the last). Throws ScenarioError naming `origin` and the key.
+inline constexpr int kMaxJsonDepth = 64;
+nlohmann::json parse_json_text(std::string_view text, const std::string& origin);
+// The same, but text that is not JSON returns false (and where it stopped) instead of throwing.
+bool parse_json_value(std::string_view text, const std::string& origin, nlohmann::json& out,
+                      std::size_t* error_byte = nullptr);
+
+// The documented range of a numeric scenario key (docs/scenarios.md), or nullptr.
+struct KeyRange {
+  const char* key;
+  double lo, hi;
+  bool lo_open;      // (lo, hi] instead of [lo, hi]
+  const char* unit;  // for messages ("" when unitless)
+};
+const KeyRange* key_range(std::string_view key);
+// "[0, 100] kg·m²" / "(0, 1e+07] N·m/rad"
+std::string range_text(const KeyRange& r);
 
 }  // namespace vsa::detail

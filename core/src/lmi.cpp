@@ -1,5 +1,6 @@
 #include "vsa/core/lmi.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +18,20 @@ LmiRange lmi_feasible_range(double xi, double Omega) {
 bool lmi_feasible(double X, double xi, double Omega) {
   const LmiRange r = lmi_feasible_range(xi, Omega);
   return r.feasible && X >= r.lo && X <= r.hi;
+}
+
+namespace {
+std::string shortest(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+}  // namespace
+
+std::string lmi_bounds_text(const LmiRange& r) {
+  if (!r.feasible) return "no X (xi*Omega > 1)";
+  if (std::isinf(r.hi)) return "X >= " + shortest(r.lo);
+  return shortest(r.lo) + " <= X <= " + shortest(r.hi);
 }
 
 double lmi_margin(const Eigen::MatrixXd& X, double xi, const Eigen::MatrixXd& Omega) {

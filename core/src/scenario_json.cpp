@@ -1,5 +1,7 @@
 // Scenario <-> JSON in the public vocabulary of docs/scenarios.md.
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "json_reader.hpp"
 #include "vsa/core/scenario.hpp"
@@ -200,6 +202,39 @@ constexpr std::pair<const char*, StateIndex> kInitialKeys[] = {
 
 }  // namespace
 
+namespace {
+
+// Sets the dotted `key` ("plant.J") of `j` to `value`, creating objects on the way. Every part
+// must be non-empty, and every object on the way an object (or absent).
+void apply_override(json& j, const std::string& key, json value, const std::string& origin) {
+  const auto fail = [&](const std::string& what) {
+    throw ScenarioError(detail::scenario_message(origin, key, "cannot override: " + what));
+  };
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (parts.back().empty())
+      fail("a dotted key has an empty part (a leading, trailing or double dot)");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  json* cur = &j;
+  std::string path;
+  for (const std::string& part : parts) {
+    if (cur->is_null()) *cur = json::object();
+    if (!cur->is_object()) {
+      fail((path.empty() ? std::string("the scenario") : "'" + path + "'") + " is " +
+           cur->type_name() + ", not an object");
+    }
+    cur = &(*cur)[part];
+    path += (path.empty() ? "" : ".") + part;
+  }
+  *cur = std::move(value);
+}
+
+}  // namespace
+
 Scenario parse_scenario(const json& input, const std::string& origin,
                         const std::vector<std::string>& overrides) {
   json j = input;
@@ -209,15 +244,12 @@ Scenario parse_scenario(const json& input, const std::string& origin,
       throw ScenarioError(detail::scenario_message(
           origin, "", "override '" + o + "' is not of the form key=value"));
     }
-    std::string pointer(1, '/');
-    for (char c : o.substr(0, eq)) pointer.push_back(c == '.' ? '/' : c);
-    json value = json::parse(o.substr(eq + 1), nullptr, false);
-    if (value.is_discarded()) value = o.substr(eq + 1);  // a bare word is a string
-    try {
-      j[json::json_pointer(pointer)] = value;
-    } catch (const json::exception& e) {
-      throw ScenarioError(detail::scenario_message(origin, o.substr(0, eq), e.what()));
+    const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
+    json value;
+    if (!detail::parse_json_value(text, origin + " (--set " + key + ")", value)) {
+      value = text;  // a bare word is a string
     }
+    apply_override(j, key, std::move(value), origin);
   }
 
   Scenario s;

@@ -1,9 +1,12 @@
 // Studies: a base scenario, labelled variants ("set" overrides) and the plots that show them.
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
+#include <string_view>
 
 #include "json_reader.hpp"
+#include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
 
 namespace vsa {
@@ -13,11 +16,26 @@ using nlohmann::json;
 namespace {
 
 json read_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file.string() + ": cannot open the file");
-  json j = json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw ScenarioError(file.string() + ": not valid JSON");
-  return j;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(file.string() + ": cannot read the file");
+  return detail::parse_json_text(text.str(), file.string());
+}
+
+// A plot's column: one of the CSV columns (sample.hpp), or the message lists them.
+void check_column(const detail::JsonReader& p, const char* key, const std::string& name) {
+  std::string valid;
+  bool found = name == "theta1";
+  for (const auto& list : {std::span<const std::string_view>(kOpenLoopColumns),
+                           std::span<const std::string_view>(kClosedLoopColumns)}) {
+    for (std::string_view c : list) {
+      found = found || c == name;
+      valid += (valid.empty() ? "" : ", ") + std::string(c);
+    }
+  }
+  if (!found) p.fail(key, "unknown column '" + name + "' (valid: " + valid + ", theta1)");
 }
 
 // A variant's "set": {"friction.enabled": false, …} as key=value overrides.
@@ -78,11 +96,13 @@ Study parse_study(const json& j, const std::string& origin,
       PlotSpec spec;
       spec.title = p.string("title", "");
       spec.x = p.string("x", "t");
+      check_column(p, "x", spec.x);
       const json& y = p.raw("y");
       if (!y.is_array()) p.fail("y", "expected an array of column names");
       for (const json& name : y) {
         if (!name.is_string()) p.fail("y", "column names must be strings");
         spec.y.push_back(name.get<std::string>());
+        check_column(p, "y", spec.y.back());
       }
       p.finish();
       study.plots.push_back(std::move(spec));
@@ -90,6 +110,11 @@ Study parse_study(const json& j, const std::string& origin,
   }
   r.finish();
   return study;
+}
+
+Study parse_study_text(std::string_view text, const std::string& origin,
+                       const std::vector<std::string>& overrides) {
+  return parse_study(detail::parse_json_text(text, origin), origin, overrides);
 }
 
 Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

@@ -1,6 +1,7 @@
 #pragma once
 // The LMI condition of Eq. 18 for the disturbance observer gain (Eq. 10): X + Xᵀ − Xᵀ J̇ X ≥ Ω.
 #include <Eigen/Dense>
+#include <string>
 
 namespace vsa {
 
@@ -13,6 +14,9 @@ struct LmiRange {
 };
 LmiRange lmi_feasible_range(double xi, double Omega);
 bool lmi_feasible(double X, double xi, double Omega);
+// "lo <= X <= hi" (or "X >= lo" for ξ = 0) with the shortest text that reads back as exactly lo
+// and hi: a value typed as printed is feasible, by lmi_feasible, and one step beyond is not.
+std::string lmi_bounds_text(const LmiRange& r);
 
 // Smallest eigenvalue of X + Xᵀ − ξ·XᵀX − Ω: the worst case of Eq. 18 over every symmetric J̇ with
 // ‖J̇‖ ≤ ξ (Xᵀ J̇ X ≤ ξ XᵀX). Feasible when ≥ 0. X and Ω are n×n, Ω symmetric positive definite.

@@ -5,6 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vsa/core/controller.hpp"
@@ -90,6 +91,10 @@ Scenario parse_scenario(const nlohmann::json& j, const std::string& origin,
 // A study file ({"study":…, "base":…, "variants":[…]}) or a plain scenario file.
 Study parse_study(const nlohmann::json& j, const std::string& origin,
                   const std::vector<std::string>& overrides = {});
+// The same from JSON text: refuses duplicate keys and nesting deeper than 64 levels, naming the
+// key (docs/scenarios.md). load_study reads its file this way.
+Study parse_study_text(std::string_view text, const std::string& origin,
+                       const std::vector<std::string>& overrides = {});
 Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
