@@ -1,6 +1,7 @@
 #include "vsa/hardware/log.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "vsa/core/output_file.hpp"
 
 #ifdef VSA_HAVE_MATIO
 #include <matio.h>
@@ -106,7 +109,18 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
     header += name;
   }
   header += '\n';
-  write_all(header);
+  // A log that cannot even start leaves nothing behind: no CSV (if a regular file), no sidecar.
+  auto give_up = [this] {
+    struct stat st {};
+    const bool regular = ::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);
+    ::close(fd_);
+    fd_ = -1;
+    if (regular) ::unlink(csv_.c_str());
+  };
+  if (!write_rows(header)) {
+    give_up();
+    throw std::runtime_error(error());
+  }
   nlohmann::json cols = nlohmann::json::array();
   for (const auto& [name, unit] : bench_columns()) cols.push_back({{"name", name}, {"unit", unit}});
   meta_["columns"] = cols;
@@ -115,7 +129,12 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
   meta_["start_time_utc"] = utc_now();
   meta_["csv"] = csv_.filename().string();
   meta_["complete"] = false;
-  write_sidecar(meta_);
+  try {
+    write_sidecar(meta_);
+  } catch (...) {
+    give_up();
+    throw;
+  }
   writer_ = std::thread([this] { run(); });
 }
 
@@ -138,17 +157,41 @@ bool CsvLogger::push(const BenchSample& s) {
   return false;
 }
 
-void CsvLogger::write_all(const std::string& text) {
+std::string CsvLogger::error() const {
+  std::lock_guard lock(error_mutex_);
+  return error_;
+}
+
+void CsvLogger::fail(const std::string& what, int err) {
+  {
+    std::lock_guard lock(error_mutex_);
+    if (error_.empty()) error_ = what + ": " + std::strerror(err);
+  }
+  failed_ = true;
+}
+
+bool CsvLogger::write_rows(const std::string& text) {
+  if (failed_.load()) return false;
   std::size_t off = 0;
   while (off < text.size()) {
     const ssize_t r = ::write(fd_, text.data() + off, text.size() - off);
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) {
-      error_ = std::string("write failed: ") + std::strerror(errno);
-      return;
+      const int err = r < 0 ? errno : ENOSPC;
+      // Cut what did get out back to the last whole row: no torn row is left behind.
+      if (off > 0 && ::ftruncate(fd_, static_cast<off_t>(good_bytes_)) != 0) {
+        fail("cannot write " + csv_.string() +
+                 " (and cannot cut its torn last row: " + std::strerror(errno) + ")",
+             err);
+      } else {
+        fail("cannot write " + csv_.string(), err);
+      }
+      return false;
     }
     off += static_cast<std::size_t>(r);
   }
+  good_bytes_ += text.size();
+  return true;
 }
 
 void CsvLogger::run() {
@@ -160,6 +203,13 @@ void CsvLogger::run() {
   BenchSample s;
   for (;;) {
     const bool stopping = stop_.load();
+    if (failed_.load()) {
+      // The log has stopped at its last whole row; what still comes is counted, not written.
+      while (ring_.pop(s)) rows_failed_.fetch_add(1);
+      if (stopping && ring_.read_available() == 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      continue;
+    }
     while (ring_.pop(s)) {
       buf += format_row(s);
       ++pending_rows;
@@ -168,8 +218,13 @@ void CsvLogger::run() {
     const auto now = Clock::now();
     if (!buf.empty() &&
         (stopping || buf.size() > (1u << 19) || now - last_flush >= options_.flush_interval)) {
-      write_all(buf);  // whole rows only, one write() call (loops only on a short write)
-      rows_written_.fetch_add(pending_rows);
+      // Whole rows only, one write() call (loops only on a short write); a row counts once the
+      // kernel has all of it.
+      if (write_rows(buf)) {
+        rows_written_.fetch_add(pending_rows);
+      } else {
+        rows_failed_.fetch_add(pending_rows);
+      }
       pending_rows = 0;
       buf.clear();
       last_flush = now;
@@ -182,16 +237,9 @@ void CsvLogger::run() {
 }
 
 void CsvLogger::write_sidecar(const nlohmann::json& j) const {
-  // Write to a temporary and rename: the sidecar is always either the old or the new one.
-  std::filesystem::path tmp = sidecar_path();
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << j.dump(2) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, sidecar_path());
+  // A temporary, checked, fsynced and renamed: the sidecar is always either the old or the new
+  // one, and a failed write leaves no temporary behind. Throws vsa::IoError (a runtime_error).
+  write_file_atomically(sidecar_path(), j.dump(2) + '\n');
 }
 
 void CsvLogger::close(const nlohmann::json& final_info) {
@@ -200,8 +248,12 @@ void CsvLogger::close(const nlohmann::json& final_info) {
   stop_ = true;
   if (writer_.joinable()) writer_.join();
   if (fd_ >= 0) {
-    ::fsync(fd_);
-    ::close(fd_);
+    // A full disk or an I/O error may only show here (delayed allocation, NFS). A FIFO or a
+    // terminal cannot be synced, which is no error.
+    if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS && errno != ENOTSUP) {
+      fail("cannot write " + csv_.string(), errno);
+    }
+    if (::close(fd_) != 0 && errno != EINTR) fail("cannot write " + csv_.string(), errno);
     fd_ = -1;
   }
   nlohmann::json j = meta_;
@@ -210,10 +262,20 @@ void CsvLogger::close(const nlohmann::json& final_info) {
   }
   j["rows"] = rows_written_.load();
   j["rows_dropped"] = rows_dropped_.load();
+  j["rows_failed"] = rows_failed_.load();
   j["end_time_utc"] = utc_now();
-  j["complete"] = true;
-  if (!error_.empty()) j["log_error"] = error_;
-  write_sidecar(j);
+  j["complete"] = !failed_.load();  // false: the CSV stops at its last whole row before the error
+  if (failed_.load()) j["log_error"] = error();
+  try {
+    write_sidecar(j);
+  } catch (const std::exception& e) {
+    {
+      std::lock_guard lock(error_mutex_);
+      if (error_.empty()) error_ = e.what();
+    }
+    failed_ = true;
+    throw;
+  }
 }
 
 BenchLog read_bench_csv(const std::filesystem::path& csv) {

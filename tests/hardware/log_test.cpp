@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -199,6 +201,126 @@ TEST(Log, KillMinusNineLosesAtMostTheLast100MsAndNoRowIsTorn) {
   ::munmap(pushed, sizeof(std::atomic<std::uint64_t>));
   fs::remove(csv);
   fs::remove(fs::path(csv.string() + ".json"));
+}
+
+// What a child process (which ran under a file size limit) reports back through shared memory.
+struct ChildReport {
+  bool threw = false;
+  bool failed = false;
+  std::uint64_t written = 0, failed_rows = 0, dropped = 0;
+  char error[512] = {};
+};
+
+// Runs `body` in a child with RLIMIT_FSIZE = `limit` bytes: a write past it fails with EFBIG
+// part way through (SIGXFSZ ignored, as a full disk sends no signal), deterministically and
+// without root. Returns what the child reported.
+template <class Body>
+ChildReport with_file_size_limit(rlim_t limit, Body body) {
+  auto* rep = static_cast<ChildReport*>(::mmap(nullptr, sizeof(ChildReport), PROT_READ | PROT_WRITE,
+                                               MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+  EXPECT_NE(rep, MAP_FAILED);
+  new (rep) ChildReport();
+  const pid_t pid = ::fork();
+  EXPECT_GE(pid, 0);
+  if (pid == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit rl{limit, limit};
+    ::setrlimit(RLIMIT_FSIZE, &rl);
+    body(*rep);
+    ::_exit(0);
+  }
+  int status = 0;
+  EXPECT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child status " << status;
+  const ChildReport out = *rep;
+  ::munmap(rep, sizeof(ChildReport));
+  return out;
+}
+
+void copy_error(ChildReport& rep, const std::string& e) {
+  std::strncpy(rep.error, e.c_str(), sizeof rep.error - 1);
+}
+
+TEST(Log, AFailedWriteKeepsWholeRowsStopsTheLogAndCountsNoLostRow) {
+  const fs::path csv = temp("vsa_log_full.csv");
+  const ChildReport rep = with_file_size_limit(64 * 1024, [&](ChildReport& r) {
+    vsa::hw::CsvLogger log(csv, {});
+    // A first batch that fits, flushed on its own; then far more than the limit allows.
+    for (std::uint64_t i = 0; i < 100; ++i) log.push(sample(i));
+    std::this_thread::sleep_for(150ms);
+    for (std::uint64_t i = 100; i < 3000; ++i) {
+      log.push(sample(i));
+      if (i % 500 == 0) std::this_thread::sleep_for(60ms);
+    }
+    log.close({{"outcome", "completed"}});
+    r.failed = log.failed();
+    r.written = log.rows_written();
+    r.failed_rows = log.rows_failed();
+    r.dropped = log.rows_dropped();
+    copy_error(r, log.error());
+  });
+  EXPECT_TRUE(rep.failed);
+  EXPECT_NE(std::string(rep.error).find("cannot write " + csv.string() + ": File too large"),
+            std::string::npos)
+      << rep.error;
+  // No torn last row: the file ends at a whole row, and every row in it parses.
+  std::ifstream in(csv, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "torn last row";
+  EXPECT_LE(text.size(), 64u * 1024u);
+  const auto parsed = vsa::hw::read_bench_csv(csv);
+  // The rows before the failure are all there; rows_written counts exactly those (issue 19),
+  // and every pushed row is either written, lost to the failure or dropped.
+  EXPECT_GE(parsed.rows.size(), 100u);
+  EXPECT_EQ(parsed.rows.size(), rep.written);
+  EXPECT_EQ(rep.written + rep.failed_rows + rep.dropped, 3000u);
+  for (std::size_t i = 0; i < parsed.rows.size(); ++i) {
+    ASSERT_EQ(parsed.rows[i][3], static_cast<double>(i)) << "row " << i;  // seq
+  }
+  // The sidecar says so.
+  const auto j = read_json(fs::path(csv.string() + ".json"));
+  EXPECT_FALSE(j.at("complete").get<bool>());
+  EXPECT_EQ(j.at("rows").get<std::uint64_t>(), rep.written);
+  EXPECT_EQ(j.at("rows_failed").get<std::uint64_t>(), rep.failed_rows);
+  EXPECT_EQ(j.at("log_error").get<std::string>(), rep.error);
+  EXPECT_EQ(j.at("outcome"), "completed");
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
+TEST(Log, ASidecarThatCannotBeWrittenFailsTheStartAndLeavesNothing) {
+  // The header fits under 1 KiB, the sidecar does not.
+  const fs::path dir = temp("vsa_log_sidecar_dir");
+  fs::create_directories(dir);
+  const fs::path csv = dir / "bench.csv";
+  const ChildReport rep = with_file_size_limit(1024, [&](ChildReport& r) {
+    try {
+      vsa::hw::CsvLogger log(csv, {{"scenario", std::string(2000, 'x')}});
+    } catch (const std::runtime_error& e) {
+      r.threw = true;
+      copy_error(r, e.what());
+    }
+  });
+  EXPECT_TRUE(rep.threw);
+  EXPECT_NE(std::string(rep.error).find("cannot write " + csv.string() + ".json: File too large"),
+            std::string::npos)
+      << rep.error;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  EXPECT_TRUE(left.empty()) << "left behind: " << (left.empty() ? "" : left.front());
+  fs::remove_all(dir);
+}
+
+TEST(Log, DevFullIsAnErrorAtTheStartNamingThePath) {
+  try {
+    vsa::hw::CsvLogger log("/dev/full", {});
+    FAIL() << "a log on /dev/full started";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "cannot write /dev/full: No space left on device");
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));  // a device is never removed
+  EXPECT_FALSE(fs::exists("/dev/full.json"));
 }
 
 TEST(Log, FlushIntervalAbove100MsIsRefused) {
