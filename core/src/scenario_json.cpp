@@ -248,6 +248,11 @@ Scenario parse_scenario(const json& input, const std::string& origin,
     json value;
     if (!detail::parse_json_value(text, origin + " (--set " + key + ")", value)) {
       value = text;  // a bare word is a string
+      try {
+        (void)value.dump();  // what is not UTF-8 could not be written back (summary, session)
+      } catch (const json::type_error&) {
+        throw ScenarioError(detail::scenario_message(origin, key, "the value is not valid UTF-8"));
+      }
     }
     apply_override(j, key, std::move(value), origin);
   }

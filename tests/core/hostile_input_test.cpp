@@ -172,6 +172,10 @@ TEST(HostileInput, MalformedOverrideKeysNameTheKeyNotAJsonPointer) {
   EXPECT_TRUE(has(through, "key 'plant.J.x': cannot override: 'plant.J' is number, not an object"))
       << through;
   EXPECT_FALSE(has(through, "json.exception")) << through;
+  // A bare word that is not UTF-8 could not be written back to JSON (summary, session).
+  EXPECT_TRUE(
+      has(error_of(json::object(), {"name=\xff\xfe"}), "key 'name': the value is not valid UTF-8"));
+  EXPECT_EQ(error_of(json::object(), {"name=caf\xc3\xa9"}), "");
   // Pointer syntax in a name is just a (wrong) name.
   EXPECT_TRUE(has(error_of(json::object(), {"plant/J=1"}), "key 'plant/J': unknown key"));
   EXPECT_TRUE(has(error_of(json::object(), {"plant.~0=1"}), "key 'plant.~0': unknown key"));
