@@ -103,6 +103,9 @@ bool parse_json_value(std::string_view text, const std::string& origin, json& ou
   } catch (const json::parse_error& e) {
     if (error_byte) *error_byte = e.byte;
     return false;
+  } catch (const json::out_of_range&) {  // 406: a number beyond a double, such as 1e400
+    if (error_byte) *error_byte = 0;
+    return false;
   }
 }
 
@@ -110,8 +113,9 @@ json parse_json_text(std::string_view text, const std::string& origin) {
   json j;
   std::size_t byte = 0;
   if (!parse_json_value(text, origin, j, &byte)) {
-    throw ScenarioError((origin.empty() ? std::string("scenario") : origin) +
-                        ": not valid JSON (at byte " + std::to_string(byte) + ")");
+    throw ScenarioError((origin.empty() ? std::string("scenario") : origin) + ": not valid JSON " +
+                        (byte > 0 ? "(at byte " + std::to_string(byte) + ")"
+                                  : std::string("(a number beyond the range of a double)")));
   }
   return j;
 }

@@ -74,6 +74,14 @@ TEST(HostileInput, NestingUpToTheLimitIsReadAsUsual) {
   EXPECT_TRUE(has(text_error(deeper), "nested deeper than 64 levels")) << text_error(deeper);
 }
 
+TEST(HostileInput, NumbersBeyondADoubleAreInvalidJsonNotALibraryException) {
+  // nlohmann throws out_of_range.406 for 1e316 (found by the scenario fuzzer).
+  const std::string msg = text_error(R"({"plant": {"J": 1e316}})");
+  EXPECT_TRUE(has(msg, "bad.json: not valid JSON (a number beyond the range of a double)")) << msg;
+  EXPECT_TRUE(
+      has(error_of(json::object(), {"plant.J=-1e316"}), "key 'plant.J': expected a number"));
+}
+
 // --- item 12: plausible physical ranges --------------------------------------------------------
 
 TEST(HostileInput, HugeFiniteValuesAreRefusedWithKeyValueAndRange) {
