@@ -7,8 +7,12 @@
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
+
+#include "vsa/hardware/gain_check.hpp"
+#include "vsa/hardware/telemetry_check.hpp"
 
 namespace vsa::hw {
 
@@ -52,6 +56,28 @@ std::string to_string(DisarmReason r) {
       return "link error";
     case DisarmReason::kStopped:
       return "stopped";
+    case DisarmReason::kTelemetry:
+      return "implausible telemetry";
+    case DisarmReason::kRigClock:
+      return "rig clock";
+    case DisarmReason::kStale:
+      return "stale telemetry";
+    case DisarmReason::kSaturation:
+      return "sustained saturation";
+  }
+  return "?";
+}
+
+std::string to_string(GainCheckState s) {
+  switch (s) {
+    case GainCheckState::kPending:
+      return "checking";
+    case GainCheckState::kPassed:
+      return "verified";
+    case GainCheckState::kFailed:
+      return "refused";
+    case GainCheckState::kOverridden:
+      return "not verified (override)";
   }
   return "?";
 }
@@ -134,6 +160,33 @@ class Mailbox {
   std::atomic<bool> full_{false};
 };
 
+std::string hex(unsigned v) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02X", v & 0xFFu);
+  return buf;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// The wire's largest torque (int16 counts of 4 mN·m): a rig announcing more is not believed.
+constexpr double kWireTorqueMax_Nm = 32767 * proto::kTorqueScale;
+
+DisarmReason reason_of(TelemetryFault f) {
+  switch (f) {
+    case TelemetryFault::kAngle:
+      return DisarmReason::kAngleLimit;
+    case TelemetryFault::kVelocity:
+      return DisarmReason::kVelocityLimit;
+    case TelemetryFault::kImplausible:
+      return DisarmReason::kTelemetry;
+  }
+  return DisarmReason::kTelemetry;
+}
+
 }  // namespace
 
 struct BenchLoop::Impl {
@@ -150,7 +203,35 @@ struct BenchLoop::Impl {
         control_timer(io) {
     if (!controller) throw std::invalid_argument("BenchLoop needs a controller");
     if (config.watchdog_periods < 1) throw std::invalid_argument("watchdog_periods must be ≥ 1");
+    const BenchLimits& l = config.limits;
+    if (!(l.torque_Nm > 0 && l.torque_Nm <= kWireTorqueMax_Nm)) {
+      throw std::invalid_argument("the host's torque limit must be in (0, " +
+                                  num(kWireTorqueMax_Nm) + "] N·m (got " + num(l.torque_Nm) + ")");
+    }
+    if (!(l.angle_rad > 0 && l.angle_rad <= 2147.0)) {
+      throw std::invalid_argument("the host's angle limit must be in (0, 2147] rad");
+    }
+    if (!(l.velocity_rad_s > 0 && l.velocity_rad_s <= 2147.0)) {
+      throw std::invalid_argument("the host's velocity limit must be in (0, 2147] rad/s");
+    }
+    if (config.telemetry_rate_hz < 1 || config.telemetry_rate_hz > 20000) {
+      throw std::invalid_argument("telemetry_rate_hz must be in 1…20000");
+    }
     set_nominal_rate(config.telemetry_rate_hz);
+    watchdog_s = config.watchdog_periods / static_cast<double>(config.telemetry_rate_hz);
+    rig_clock = RigClock(watchdog_s);
+    bounds = telemetry_bounds(config.limits, config.model, 0);
+    status_.limits = config.limits;
+    status_.watchdog_s = watchdog_s;
+    if (config.allow_unverified_gains) {
+      gains_state = GainCheckState::kOverridden;
+      status_.gains = gains_state;
+      status_.gains_verdict = "gains not verified: the expert override is on";
+    } else if (!config.scenario) {
+      gains_state = GainCheckState::kFailed;
+      status_.gains = gains_state;
+      status_.gains_verdict = "no scenario to verify the gains with: arming is refused";
+    }
     reference = config.reference;
     sent_valid.fill(false);
   }
@@ -178,9 +259,7 @@ struct BenchLoop::Impl {
   void send_hello() {
     if (handshake) return;
     if (Clock::now() > handshake_deadline) {
-      fail("no answer to the handshake from " + transport->describe() + " within " +
-           std::to_string(config.handshake_timeout_s) +
-           " s (rig powered and connected? right port, baud, interface?)");
+      fail(handshake_failure());
       return;
     }
     proto::Hello h;
@@ -190,6 +269,89 @@ struct BenchLoop::Impl {
     handshake_timer.expires_after(std::chrono::milliseconds(100));
     handshake_timer.async_wait([this](const boost::system::error_code& ec) {
       if (!ec) send_hello();
+    });
+  }
+
+  // Why no handshake: silence, or frames that arrived and were rejected (and why).
+  std::string handshake_failure() const {
+    const proto::DecodeCounters d = transport->counters().decode;
+    const std::string within = " within " + num(config.handshake_timeout_s) + " s";
+    if (d.rejected() == 0 && d.ok == 0) {
+      return "no answer to the handshake from " + transport->describe() + within +
+             " (rig powered and connected? right port, baud, interface?)";
+    }
+    std::string why;
+    const auto add = [&why](std::uint32_t n, const std::string& what) {
+      if (n == 0) return;
+      why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    };
+    add(d.version, "of another protocol version (this host speaks version " +
+                       std::to_string(proto::kProtocolVersion) + ")");
+    add(d.crc, "with a bad CRC");
+    add(d.value, "with values out of range");
+    add(d.length + d.too_short + d.oversize + d.cobs, "malformed");
+    add(d.unknown_type, "of unknown type");
+    add(d.sequence, "out of sequence");
+    if (d.ok > 0) why += (why.empty() ? "" : ", ") + std::to_string(d.ok) + " valid but no RigInfo";
+    return "no handshake with " + transport->describe() + within + ": frames arrived but were " +
+           "rejected (" + why + ")";
+  }
+
+  // The rig's announcement, against what the host asked for and allows. Empty when acceptable.
+  std::string refuse_rig_info(const proto::RigInfo& r) const {
+    const unsigned asked = config.telemetry_rate_hz;
+    if (r.telemetry_rate_hz * 2u < asked || r.telemetry_rate_hz > 2u * asked) {
+      return "the rig announces " + std::to_string(r.telemetry_rate_hz) + " Hz; the host asked " +
+             "for " + std::to_string(asked) + " Hz and accepts half to twice that";
+    }
+    if (r.torque_limit_cNm * 0.01 > kWireTorqueMax_Nm) {
+      return "the rig announces a torque limit of " + num(r.torque_limit_cNm * 0.01) +
+             " N·m, above what the wire can carry (" + num(kWireTorqueMax_Nm) + " N·m)";
+    }
+    if (r.watchdog_ms == 0) return "the rig announces no command watchdog (0 ms)";
+    if (r.watchdog_ms * 1e-3 > config.max_rig_watchdog_s) {
+      return "the rig's command watchdog (" + std::to_string(r.watchdog_ms) +
+             " ms) is longer than the host allows (" + num(config.max_rig_watchdog_s * 1e3) +
+             " ms)";
+    }
+    if (r.encoder_bits != 0 && (r.encoder_bits < 8 || r.encoder_bits > 31)) {
+      return "the rig announces an encoder of " + std::to_string(r.encoder_bits) + " bits";
+    }
+    return {};
+  }
+
+  // The rig's limits tighten the host's, never loosen them.
+  void apply_rig_limits(const proto::RigInfo& r) {
+    BenchLimits& l = config.limits;
+    if (r.torque_limit_cNm > 0) l.torque_Nm = std::min(l.torque_Nm, r.torque_limit_cNm * 0.01);
+    if (r.angle_limit_mrad > 0) l.angle_rad = std::min(l.angle_rad, r.angle_limit_mrad * 1e-3);
+    if (r.velocity_limit_cradps > 0) {
+      l.velocity_rad_s = std::min(l.velocity_rad_s, r.velocity_limit_cradps * 0.01);
+    }
+    // The host's watchdog is its own period count at the faster of the two rates.
+    watchdog_s = config.watchdog_periods / static_cast<double>(std::max<unsigned>(
+                                               config.telemetry_rate_hz, r.telemetry_rate_hz));
+    rig_clock = RigClock(watchdog_s);
+    bounds = telemetry_bounds(l, config.model, r.encoder_bits);
+    std::lock_guard<std::mutex> lock(mu);
+    status_.limits = l;
+    status_.watchdog_s = watchdog_s;
+  }
+
+  // The pre-arm gain check runs on its own thread (tens of ms) while telemetry flows.
+  void start_gain_check() {
+    if (gains_state != GainCheckState::kPending) return;
+    const Scenario sc = *config.scenario;
+    const double rate = nominal_hz;
+    const BenchLimits limits = config.limits;
+    gain_thread = std::thread([this, sc, rate, limits] {
+      const GainCheck c = check_gains_at_rate(sc, rate, limits);
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        status_.gains = c.passed ? GainCheckState::kPassed : GainCheckState::kFailed;
+        status_.gains_verdict = c.verdict;
+      }
+      gains_state = c.passed ? GainCheckState::kPassed : GainCheckState::kFailed;
     });
   }
 
@@ -203,8 +365,8 @@ struct BenchLoop::Impl {
   }
 
   void arm_watchdog() {
-    const auto timeout = std::chrono::microseconds(
-        static_cast<long long>(std::ceil(nominal_us * config.watchdog_periods)));
+    const auto timeout =
+        std::chrono::microseconds(static_cast<long long>(std::ceil(watchdog_s * 1e6)));
     watchdog_timer.expires_after(timeout);
     watchdog_timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
@@ -216,27 +378,37 @@ struct BenchLoop::Impl {
     switch (m.type) {
       case proto::MsgType::kRigInfo:
         if (!handshake) {
+          if (const std::string why = refuse_rig_info(m.rig_info); !why.empty()) {
+            {
+              std::lock_guard<std::mutex> lock(mu);
+              status_.rig = m.rig_info;
+            }
+            fail("rig info refused: " + why);
+            return;
+          }
           handshake = true;
           rig = m.rig_info;
           set_nominal_rate(rig.telemetry_rate_hz);
-          if (!(config.limits.torque_Nm > 0)) {
-            config.limits.torque_Nm = rig.torque_limit_cNm > 0 ? rig.torque_limit_cNm * 0.01 : 10.0;
-          }
+          apply_rig_limits(rig);
           handshake_timer.cancel();
-          set_state(BenchState::kDisarmed);
+          {
+            std::lock_guard<std::mutex> lock(mu);
+            status_.handshake = true;
+            status_.rig = rig;
+          }
+          // An e-stop pressed before the handshake stays latched.
+          set_state(estop_latched ? BenchState::kEStopped : BenchState::kDisarmed);
+          start_gain_check();
           arm_watchdog();
           if (config.pacing == BenchPacing::kHostTimer) start_control_timer();
-          std::lock_guard<std::mutex> lock(mu);
-          status_.handshake = true;
-          status_.rig = rig;
         }
         break;
       case proto::MsgType::kTelemetry:
         if (handshake) cycle(m.telemetry);
         break;
       case proto::MsgType::kFault: {
-        std::string text = "rig fault code " + std::to_string(m.fault.code) + " (bits 0x" +
-                           std::to_string(m.fault.faults) + ")";
+        std::string text = "rig fault code " + std::to_string(m.fault.code) + " (bits " +
+                           hex(m.fault.faults) + ")";
         if (state_ == BenchState::kArmed) disarm_now(DisarmReason::kRigFault, text);
         break;
       }
@@ -247,9 +419,8 @@ struct BenchLoop::Impl {
 
   void on_watchdog() {
     stale = true;
-    const std::string text = "no valid telemetry for " + std::to_string(config.watchdog_periods) +
-                             " periods (" +
-                             std::to_string(nominal_us * config.watchdog_periods / 1000.0) + " ms)";
+    const std::string text = "no valid telemetry for " + num(watchdog_s * 1e3) + " ms (" +
+                             std::to_string(config.watchdog_periods) + " periods)";
     if (state_ == BenchState::kArmed) {
       disarm_now(DisarmReason::kWatchdog, text);
     } else {
@@ -262,7 +433,10 @@ struct BenchLoop::Impl {
     const bool was_armed = state_ == BenchState::kArmed;
     {
       std::lock_guard<std::mutex> lock(mu);
-      status_.reason = was_armed ? DisarmReason::kLinkError : status_.reason;
+      if (was_armed) {
+        status_.reason = DisarmReason::kLinkError;
+        status_.reason_text = e;
+      }
       status_.message = e;
     }
     set_state(BenchState::kError);
@@ -286,15 +460,18 @@ struct BenchLoop::Impl {
 
   void handle_requests() {
     if (estop_req.exchange(false)) {
+      // Latched in every state: before the handshake it takes effect when the handshake ends.
+      estop_latched = true;
+      const bool was = state_ == BenchState::kArmed;
       if (state_ == BenchState::kArmed || state_ == BenchState::kDisarmed) {
-        const bool was = state_ == BenchState::kArmed;
         set_state(BenchState::kEStopped);
-        set_reason(DisarmReason::kEStop, was ? "e-stop while armed" : "e-stop");
       }
+      set_reason(DisarmReason::kEStop, was ? "e-stop while armed" : "e-stop");
       arm_req = false;
     }
-    if (clear_estop_req.exchange(false) && state_ == BenchState::kEStopped) {
-      set_state(BenchState::kDisarmed);
+    if (clear_estop_req.exchange(false) && estop_latched) {
+      estop_latched = false;
+      if (state_ == BenchState::kEStopped) set_state(BenchState::kDisarmed);
     }
     if (disarm_req.exchange(false) && state_ == BenchState::kArmed) {
       disarm_now(DisarmReason::kUser, "disarmed by the user");
@@ -319,9 +496,6 @@ struct BenchLoop::Impl {
     const bool first = !have_seq;
     have_seq = true;
     last_seq = tm.seq;
-    stale = false;
-    arm_watchdog();
-    ++stats.telemetry;
 
     BenchSample s;
     s.host_time = std::chrono::duration<double>(now - t_start).count();
@@ -335,15 +509,10 @@ struct BenchLoop::Impl {
         stats.missed_cycles +=
             static_cast<std::uint64_t>(std::lround(s.period_us / nominal_us)) - 1;
       }
-      rig_time += static_cast<std::uint32_t>(tm.rig_time_us - last_rig_us) * proto::kTimeScale;
     } else {
       first_rx = now;
-      rig_time = tm.rig_time_us * proto::kTimeScale;
     }
-    const double dt = first ? 1.0 / nominal_hz : std::max(1e-9, rig_time - last_rig_time);
     last_rx = now;
-    last_rig_us = tm.rig_time_us;
-    last_rig_time = rig_time;
 
     if (tm.cmd_seq != last_echo && sent_valid[tm.cmd_seq]) {
       s.rtt_us = us_between(sent_at[tm.cmd_seq], now);
@@ -351,6 +520,40 @@ struct BenchLoop::Impl {
       sent_valid[tm.cmd_seq] = false;
     }
     last_echo = tm.cmd_seq;
+
+    // Nothing the control law uses is believed before it is checked: the rig's clock first, then
+    // every value's range and its consistency with the previous believed frame.
+    const TelemetryValues v{tm.theta * proto::kAngleScale, tm.omega * proto::kVelocityScale,
+                            tm.theta_pm * proto::kAngleScale, tm.omega_pm * proto::kVelocityScale};
+    const RigClock::Result clk = rig_clock.accept(s.host_time, tm.rig_time_us);
+    if (clk.verdict != RigClock::Verdict::kOk) {
+      // A stale frame keeps the baseline (the frames are old, the clock is right); any other
+      // clock fault starts a new one, and the frame before it is no reference for the next.
+      if (clk.verdict != RigClock::Verdict::kStale) {
+        rig_clock.rebase();
+        have_believed = false;
+      }
+      refuse(
+          tm, s, v, clk.rig_time_s,
+          clk.verdict == RigClock::Verdict::kStale ? DisarmReason::kStale : DisarmReason::kRigClock,
+          clk.text);
+      return;
+    }
+    const bool continuous = have_believed && clk.dt_s > 0;
+    const double since_believed = clk.rig_time_s - believed_rig_time;
+    if (auto bad = check_telemetry(v, continuous ? &believed : nullptr, since_believed, bounds)) {
+      refuse(tm, s, v, clk.rig_time_s, reason_of(bad->fault), bad->text);
+      return;
+    }
+    const double dt = continuous ? since_believed : 1.0 / nominal_hz;
+    believed = v;
+    believed_rig_time = clk.rig_time_s;
+    have_believed = true;
+    ++believed_streak;
+    rig_time = clk.rig_time_s;
+    stale = false;
+    arm_watchdog();
+    ++stats.telemetry;
 
     if (config.pacing == BenchPacing::kHostTimer) {
       pending_tm = tm;  // the newest wins; the control timer uses it
@@ -360,6 +563,33 @@ struct BenchLoop::Impl {
       return;
     }
     control(tm, s, dt, now);
+  }
+
+  // A frame the host does not believe: never controlled on. Armed, it disarms in this cycle; the
+  // rig is told zero torque, disabled, and the user why (status message, reason).
+  void refuse(const proto::Telemetry& tm, BenchSample s, const TelemetryValues& v, double t_rig,
+              DisarmReason why, const std::string& text) {
+    ++stats.refused;
+    believed_streak = 0;
+    have_pending = false;
+    handle_requests();
+    if (state_ == BenchState::kArmed) {
+      disarm_now(why, text);
+    } else {
+      set_message(text);
+    }
+    last_T = 0.0;
+    send_command(false, 0.0);
+    s.rig_time = t_rig;
+    s.seq = tm.seq;
+    s.theta = v.theta;
+    s.omega = v.omega;
+    s.theta_pm = v.theta_pm;
+    s.omega_pm = v.omega_pm;
+    s.T_meas = tm.torque_pm * proto::kTorqueScale;
+    s.status = tm.status;
+    s.faults = tm.faults;
+    emit(s);
   }
 
   // Host-timer pacing: one command per period from a steady timer, with the newest telemetry.
@@ -417,12 +647,23 @@ struct BenchLoop::Impl {
     Reference ref;
     if (reference_box.take(ref)) reference = ref;
 
-    // An arm request waits (a few cycles) until the rig has cleared latched faults: the disable
-    // commands sent while disarmed clear them.
-    if (tm.faults == 0 && arm_req.exchange(false) && state_ == BenchState::kDisarmed && !stale) {
+    // An arm request waits (a few cycles) until the rig has cleared latched faults (the disable
+    // commands sent while disarmed clear them), the link has been believable for a while and the
+    // gains have been verified at the rig's rate.
+    const GainCheckState gains = gains_state.load();
+    if (arm_req && gains == GainCheckState::kFailed) {
+      arm_req = false;
+      std::lock_guard<std::mutex> lock(mu);
+      status_.message = "arm refused: " + status_.gains_verdict;
+    }
+    const bool gains_ok = gains == GainCheckState::kPassed || gains == GainCheckState::kOverridden;
+    if (arm_req && tm.faults == 0 && gains_ok && state_ == BenchState::kDisarmed && !stale &&
+        believed_streak >= kArmAfterBelievedFrames) {
+      arm_req = false;
       controller->reset();
       t_arm = rig_time;
       rig_enabled_seen = false;
+      reset_saturation_window();
       set_state(BenchState::kArmed);
       set_reason(DisarmReason::kNone, "armed");
     }
@@ -430,15 +671,9 @@ struct BenchLoop::Impl {
     double T = 0.0;
     if (state_ == BenchState::kArmed) {
       const bool rig_on = (tm.status & proto::kStatusEnabled) != 0;
-      if (std::abs(y.theta) > config.limits.angle_rad) {
-        disarm_now(DisarmReason::kAngleLimit,
-                   "|theta| = " + std::to_string(std::abs(y.theta)) + " rad above the limit");
-      } else if (std::abs(y.omega) > config.limits.velocity_rad_s) {
-        disarm_now(DisarmReason::kVelocityLimit,
-                   "|omega| = " + std::to_string(std::abs(y.omega)) + " rad/s above the limit");
-      } else if (tm.faults != 0 || (rig_enabled_seen && !rig_on)) {
-        disarm_now(DisarmReason::kRigFault, "rig reports faults 0x" + std::to_string(tm.faults) +
-                                                (rig_on ? "" : ", drive disabled"));
+      if (tm.faults != 0 || (rig_enabled_seen && !rig_on)) {
+        disarm_now(DisarmReason::kRigFault,
+                   "rig reports faults " + hex(tm.faults) + (rig_on ? "" : ", drive disabled"));
       }
       if (rig_on) rig_enabled_seen = true;
     }
@@ -456,6 +691,9 @@ struct BenchLoop::Impl {
         } else {
           T = std::clamp(c.T_pm, -config.limits.torque_Nm, config.limits.torque_Nm);
           s.saturated = c.saturated || T != c.T_pm;
+          if (const std::string why = count_saturation(s.saturated); !why.empty()) {
+            disarm_now(DisarmReason::kSaturation, why);
+          }
         }
       } catch (const std::exception& e) {
         disarm_now(DisarmReason::kController, std::string("controller failed: ") + e.what());
@@ -483,6 +721,31 @@ struct BenchLoop::Impl {
     s.faults = tm.faults;
     emit(s);
     ++cycles;
+  }
+
+  void reset_saturation_window() {
+    const auto n = static_cast<std::size_t>(
+        std::max(10L, std::lround(kSaturationWindowS * static_cast<double>(nominal_hz))));
+    sat_window.assign(n, 0);
+    sat_next = 0;
+    sat_count = 0;
+    sat_filled = false;
+  }
+
+  // One armed cycle into the saturation window; the disarm text once it is sustained.
+  std::string count_saturation(bool saturated) {
+    if (sat_window.empty()) reset_saturation_window();
+    sat_count -= sat_window[sat_next];
+    sat_window[sat_next] = saturated ? 1 : 0;
+    sat_count += sat_window[sat_next];
+    sat_next = (sat_next + 1) % sat_window.size();
+    if (sat_next == 0) sat_filled = true;
+    const double n = static_cast<double>(sat_window.size());
+    if (!sat_filled || sat_count <= kSaturationFraction * n) return {};
+    return "the command sat at the torque limit (" + num(config.limits.torque_Nm) + " N·m) in " +
+           std::to_string(sat_count) + " of the last " + std::to_string(sat_window.size()) +
+           " cycles (" + num(kSaturationWindowS) + " s; bound " + num(100 * kSaturationFraction) +
+           " %)";
   }
 
   void emit(const BenchSample& s) {
@@ -558,6 +821,7 @@ struct BenchLoop::Impl {
   void set_reason(DisarmReason r, const std::string& text) {
     std::lock_guard<std::mutex> lock(mu);
     status_.reason = r;
+    status_.reason_text = text;
     status_.message = text;
   }
   void set_message(const std::string& text) {
@@ -598,7 +862,19 @@ struct BenchLoop::Impl {
   std::atomic<bool> arm_req{false}, disarm_req{false}, estop_req{false}, clear_estop_req{false};
 
   std::atomic<bool> stale{false};
-  bool handshake = false, have_seq = false, rig_enabled_seen = false;
+  bool handshake = false, have_seq = false, rig_enabled_seen = false, estop_latched = false;
+  double watchdog_s = 0.01;  // host watchdog period in force
+  RigClock rig_clock{0.01};
+  TelemetryBounds bounds{};
+  TelemetryValues believed{};
+  double believed_rig_time = 0.0;
+  bool have_believed = false;
+  int believed_streak = 0;
+  std::atomic<GainCheckState> gains_state{GainCheckState::kPending};
+  std::thread gain_thread;
+  std::vector<std::uint8_t> sat_window;
+  std::size_t sat_next = 0, sat_count = 0;
+  bool sat_filled = false;
   proto::RigInfo rig{};
   unsigned nominal_hz = 1000;
   double nominal_us = 1000.0;
@@ -650,12 +926,18 @@ void BenchLoop::stop() {
   // The io_context may have stopped on an error before the post ran: finish here (the control
   // thread is gone, so this thread owns everything now).
   if (state_ != BenchState::kStopped && state_ != BenchState::kError) impl_->finish();
+  if (impl_->gain_thread.joinable()) impl_->gain_thread.join();
   impl_->transport->close();
   impl_->publish_stats();
 }
 
 bool BenchLoop::arm() {
   if (state_ != BenchState::kDisarmed || impl_->stale) return false;
+  if (impl_->gains_state == GainCheckState::kFailed) {
+    std::lock_guard<std::mutex> lock(impl_->mu);
+    impl_->status_.message = "arm refused: " + impl_->status_.gains_verdict;
+    return false;
+  }
   impl_->arm_req = true;
   return true;
 }

@@ -116,6 +116,8 @@ vsa::hw::BenchConfig config() {
   // Generous: this machine is a VM that can stall every thread for ~100 ms under load, and a
   // stalled loop is rightly disarmed. The watchdog tests set their own short value.
   c.watchdog_periods = 400;
+  // The scripted laws are not a scenario the loop could simulate: the expert override arms them.
+  c.allow_unverified_gains = true;
   return c;
 }
 
@@ -211,6 +213,8 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   auto cfg = config();
   cfg.reference = sc.reference;
   cfg.limits.torque_Nm = 30.0;
+  cfg.scenario = sc;  // the real law: its gains are verified at the rig's rate before arming
+  cfg.allow_unverified_gains = false;
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
   const auto csv = std::filesystem::temp_directory_path() /
@@ -517,6 +521,7 @@ TEST(Bench, HostTimerPacingKeepsCommandingWhenTelemetryPauses) {
   auto cfg = config();
   cfg.pacing = vsa::hw::BenchPacing::kHostTimer;
   cfg.watchdog_periods = 3000;
+  cfg.max_rig_watchdog_s = 2.5;  // the rig's own watchdog is 2 s here
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
                   std::make_unique<ScriptedController>(pd_law()), cfg);
   bench.start();

@@ -69,6 +69,7 @@ TEST(RigProcess, BenchAgainstVsaRigSimAndTheRigProcessDying) {
   ASSERT_GT(pid, 0);
   ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
   vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
   cfg.watchdog_periods = 400;
   cfg.realtime_priority = 30;
   vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(path, 0), std::make_unique<PdLaw>(), cfg);
@@ -91,8 +92,11 @@ TEST(RigProcess, BenchAgainstVsaRigSimAndTheRigProcessDying) {
   bench.stop();
 }
 
-TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
-  const std::string csv = "/tmp/vsa_ctrl_c_" + std::to_string(::getpid()) + ".csv";
+// Runs vsa-sim rig against its virtual rig, sends `sig` once it runs armed, and checks the exit
+// code, the outcome's words and a log that ends disarmed with zero torque commanded.
+void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string& words) {
+  const std::string csv =
+      "/tmp/vsa_sig_" + std::to_string(sig) + "_" + std::to_string(::getpid()) + ".csv";
   int out[2];
   ASSERT_EQ(::pipe(out), 0);
   const pid_t pid = ::fork();
@@ -102,8 +106,8 @@ TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
     ::close(out[0]);
     ::close(out[1]);
     ::execl(VSA_SIM_PATH, VSA_SIM_PATH, "rig", "--virtual", "--study", VSA_FIG12_STUDY, "--variant",
-            "1", "--rate", "2000", "--watchdog-periods", "2000", "--duration", "60", "--log",
-            csv.c_str(), static_cast<char*>(nullptr));
+            "1", "--rate", "2000", "--watchdog-periods", "2000", "--duration", "60",
+            "--torque-limit", "60", "--log", csv.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(out[1]);
@@ -119,7 +123,7 @@ TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
     }
   }
   ASSERT_TRUE(running);
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  ASSERT_EQ(::kill(pid, sig), 0);
   std::string text;
   char buf[4096];
   for (ssize_t n; (n = ::read(out[0], buf, sizeof buf)) > 0;)
@@ -128,8 +132,8 @@ TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_NE(text.find("interrupted (Ctrl+C)"), std::string::npos) << text;
+  EXPECT_EQ(WEXITSTATUS(status), exit_code);
+  EXPECT_NE(text.find(words), std::string::npos) << text;
   // The log is complete, and it ends disarmed with zero torque commanded.
   const auto log = vsa::hw::read_bench_csv(csv);
   ASSERT_GT(log.rows.size(), 400u);
@@ -145,4 +149,12 @@ TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
   EXPECT_TRUE(was_armed);
   std::remove(csv.c_str());
   std::remove((csv + ".json").c_str());
+}
+
+TEST(RigProcess, CtrlCInVsaSimRigEStopsAndLeavesZeroTorqueInTheLog) {
+  signal_ends_the_run_with_an_estop(SIGINT, 130, "interrupted (Ctrl+C): e-stop");
+}
+
+TEST(RigProcess, SigtermInVsaSimRigIsReportedAsSuchAndEStops) {
+  signal_ends_the_run_with_an_estop(SIGTERM, 143, "terminated (SIGTERM): e-stop");
 }

@@ -39,6 +39,7 @@ RigRun run_disarmed(vsa::hw::RigOptions opt, std::chrono::milliseconds duration,
   sc.stiffness = vsa::StiffnessProfile::constant(5.0);
   vsa::hw::VirtualRigOnPty rig(sc, opt);
   vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
   cfg.realtime_priority = 30;
   cfg.watchdog_periods = 400;
   vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
@@ -148,6 +149,7 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
   sc.stiffness = vsa::StiffnessProfile::constant(5.0);
   vsa::hw::VirtualRigOnPty rig(sc, opt);
   vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a constant law, not a scenario
   cfg.realtime_priority = 30;
   cfg.watchdog_periods = 400;
   cfg.limits.torque_Nm = 10.0;
@@ -173,7 +175,10 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
     limited = limited || (s.status & vsa::proto::kStatusTorqueLimited) != 0;
     angle_fault = angle_fault || (s.faults & vsa::proto::kFaultAngleLimit) != 0;
   }
-  EXPECT_NEAR(max_meas, 1.0, 4e-3) << "the host asked for 5 N·m; the drive applies its limit";
-  EXPECT_TRUE(limited);
+  // The law asks for 5 N·m; the rig's announced 1 N·m tightens the host's 10 N·m, so the host
+  // already clamps to it and the drive never has to.
+  EXPECT_DOUBLE_EQ(st.limits.torque_Nm, 1.0);
+  EXPECT_NEAR(max_meas, 1.0, 4e-3);
+  EXPECT_FALSE(limited) << "the host sent more than the drive's announced limit";
   EXPECT_TRUE(angle_fault);
 }

@@ -45,6 +45,7 @@ TEST(BenchSequence, GapsAreDroppedAndOldFramesIgnored) {
   ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
   std::atomic<int> updates{0};
   vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a counting law, not a scenario
   cfg.watchdog_periods = 5000;
   vsa::hw::BenchLoop bench(vsa::hw::make_fd_transport(sv[1], "host"),
                            std::make_unique<CountingController>(updates), cfg);

@@ -52,8 +52,9 @@ BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOption
   }
   auto transport = make_transport(options, port);
   describe_ = link_name(options) + " " + transport->describe();
-  loop_ =
-      std::make_unique<hw::BenchLoop>(std::move(transport), std::move(controller), options.config);
+  hw::BenchConfig config = options.config;
+  config.scenario = scenario;  // the gains are verified at the rig's rate before arming
+  loop_ = std::make_unique<hw::BenchLoop>(std::move(transport), std::move(controller), config);
   loop_->set_sink(&sink_);
   try {
     loop_->start();

@@ -50,6 +50,14 @@ QString bench_reason_text(hw::DisarmReason reason) {
       return tr("the link failed (port closed or unplugged)");
     case hw::DisarmReason::kStopped:
       return tr("disconnected");
+    case hw::DisarmReason::kTelemetry:
+      return tr("the rig sent values no drive within the host's limits can produce");
+    case hw::DisarmReason::kRigClock:
+      return tr("the rig's clock did not advance, jumped or ran ahead of the host's");
+    case hw::DisarmReason::kStale:
+      return tr("telemetry arrived too late (a backlog: the host fell behind)");
+    case hw::DisarmReason::kSaturation:
+      return tr("the command sat at the torque limit (gains unstable at the bench rate?)");
   }
   return {};
 }
@@ -81,14 +89,15 @@ QString bench_link_text(const hw::BenchStatus& st) {
   const hw::LinkStats& l = st.link;
   return tr("loop %1 Hz · jitter p50/p99/max %2/%3/%4 µs · CRC errors %5 · dropped %6 · "
             "out of order %7 · missed cycles %8")
-      .arg(l.loop_rate_hz, 0, 'f', 0)
-      .arg(l.jitter.p50, 0, 'f', 0)
-      .arg(l.jitter.p99, 0, 'f', 0)
-      .arg(l.jitter.max, 0, 'f', 0)
-      .arg(l.crc_errors)
-      .arg(l.dropped)
-      .arg(l.out_of_order)
-      .arg(l.missed_cycles);
+             .arg(l.loop_rate_hz, 0, 'f', 0)
+             .arg(l.jitter.p50, 0, 'f', 0)
+             .arg(l.jitter.p99, 0, 'f', 0)
+             .arg(l.jitter.max, 0, 'f', 0)
+             .arg(l.crc_errors)
+             .arg(l.dropped)
+             .arg(l.out_of_order)
+             .arg(l.missed_cycles) +
+         tr(" · refused %1").arg(l.refused);
 }
 
 }  // namespace vsa::widgets

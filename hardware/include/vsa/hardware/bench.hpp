@@ -30,6 +30,7 @@
 
 #include "vsa/core/controller.hpp"
 #include "vsa/core/reference.hpp"
+#include "vsa/core/scenario.hpp"
 #include "vsa/hardware/transport.hpp"
 
 namespace vsa::hw {
@@ -54,16 +55,37 @@ enum class DisarmReason : std::uint8_t {
   kController,     // the controller returned a non-finite command or threw
   kLinkError,      // the transport failed (port gone)
   kStopped,        // stop()
+  kTelemetry,      // a frame no drive within the host's limits can produce (telemetry_check.hpp)
+  kRigClock,       // rig time did not advance, jumped or ran ahead of the host's clock
+  kStale,          // a backlog: frames older than the host watchdog period
+  kSaturation,     // the command sat at the torque limit in most cycles of a window
 };
 
 std::string to_string(BenchState s);
 std::string to_string(DisarmReason r);
 
+// The host's own limits. They always apply: the limits a rig announces can only tighten them.
 struct BenchLimits {
-  double torque_Nm = 10.0;        // |T_pm| commanded is clamped to this; 0 = the rig's (or 10 N·m)
+  double torque_Nm = 10.0;        // |T_pm| commanded is clamped to this; 0 < value ≤ 131 N·m
   double angle_rad = 3.5;         // |θ| beyond → disarm
   double velocity_rad_s = 100.0;  // |θ̇| beyond → disarm
 };
+
+// Sustained saturation while armed: the command at the torque limit in more than this fraction of
+// the cycles of a window of this length (rig time) disarms.
+inline constexpr double kSaturationWindowS = 0.25;
+inline constexpr double kSaturationFraction = 0.5;
+// Consecutive believed frames needed before an arm request takes effect.
+inline constexpr int kArmAfterBelievedFrames = 10;
+
+// Where the pre-arm gain check (gain_check.hpp) stands.
+enum class GainCheckState : std::uint8_t {
+  kPending,     // simulating (starts at the handshake, with the rig's rate)
+  kPassed,      // the sampled loop at the rig's rate holds
+  kFailed,      // refused: arm() returns false
+  kOverridden,  // not checked: allow_unverified_gains (an expert's override, logged)
+};
+std::string to_string(GainCheckState s);
 
 enum class BenchPacing : std::uint8_t {
   kTelemetry,  // one command per telemetry frame (default: the rig sets the rate)
@@ -77,9 +99,15 @@ struct BenchConfig {
   double handshake_timeout_s = 2.0;
   BenchLimits limits{};
   Reference reference{};
-  ControllerModel model{};            // for K in the samples (the controller has its own copy)
-  std::size_t sample_ring = 1 << 16;  // capacity of the SPSC ring to the GUI
-  int realtime_priority = 0;          // SCHED_FIFO priority of the control thread; 0 = normal
+  ControllerModel model{};  // nominal plant: K in the samples, the telemetry bounds
+  // The scenario whose controller the loop runs: before arming, its sampled loop is simulated at
+  // the rig's rate with the host's limits, and gains that diverge or saturate are refused.
+  // Without one, arming is refused unless allow_unverified_gains is set.
+  std::optional<Scenario> scenario{};
+  bool allow_unverified_gains = false;  // an expert's override: arm without the check (logged)
+  double max_rig_watchdog_s = 1.0;      // a rig whose own command watchdog is longer is refused
+  std::size_t sample_ring = 1 << 16;    // capacity of the SPSC ring to the GUI
+  int realtime_priority = 0;            // SCHED_FIFO priority of the control thread; 0 = normal
 };
 
 // One control cycle (one telemetry frame), as logged and plotted.
@@ -116,6 +144,7 @@ struct LinkStats {
   std::uint64_t rejected = 0;  // every rejected frame, CRC included
   std::uint64_t tx_dropped = 0;
   std::uint64_t missed_cycles = 0;  // nominal periods without telemetry (gaps > 1.5 periods)
+  std::uint64_t refused = 0;        // decoded frames the host did not believe (range, clock)
   double loop_rate_hz = 0.0;        // telemetry frames per second over the run
   Percentiles period{};             // telemetry period
   Percentiles jitter{};             // |period − nominal|
@@ -127,7 +156,12 @@ struct LinkStats {
 struct BenchStatus {
   BenchState state = BenchState::kStopped;
   DisarmReason reason = DisarmReason::kNone;  // why the last disarm happened
-  std::string message;                        // human-readable, e.g. the port error
+  std::string reason_text;                    // what that disarm said (with its numbers)
+  std::string message;                        // the latest event, e.g. the port error
+  BenchLimits limits{};                       // in force: the host's, tightened by the rig's
+  double watchdog_s = 0.0;                    // host watchdog period in force
+  GainCheckState gains = GainCheckState::kPending;
+  std::string gains_verdict;  // the gain check's one line
   bool handshake = false;
   proto::RigInfo rig{};
   std::uint64_t cycles = 0;
