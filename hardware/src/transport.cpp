@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "vsa/hardware/crc.hpp"
+#include "vsa/hardware/port_lock.hpp"
 
 namespace vsa::hw {
 
@@ -572,9 +573,15 @@ int open_serial_fd(const std::string& device, unsigned baud) {
     throw TransportError(device + ": baud " + std::to_string(baud) + " is above 3 Mbaud");
   }
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw TransportError("cannot open " + device + ": " + errno_text(errno));
+  if (fd < 0) {
+    const int err = errno;
+    // TIOCEXCL of another host refuses the open itself (for non-root processes).
+    if (err == EBUSY) throw_port_in_use(device);
+    throw TransportError("cannot open " + device + ": " + errno_text(err));
+  }
   try {
     if (::isatty(fd) == 0) throw TransportError(device + ": not a serial port");
+    lock_port_exclusively(fd, device);  // before any setting: the holder's port stays as it is
     make_raw(fd);
     if (baud != 0) {
       const speed_t sp = standard_speed(baud);
