@@ -60,26 +60,31 @@ struct VirtualRig::Impl {
     st.running = true;
   }
 
-  void arm_timer() {
-    timer.expires_at(next_tick);
+  void arm_timer() { arm_timer_at(next_tick); }
+
+  void arm_timer_at(Clock::time_point when) {
+    timer.expires_at(when);
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
       if (opt.lockstep && awaiting_command && !silent_ &&
           Clock::now() - telemetry_sent_at < std::chrono::duration<double>(opt.watchdog_s)) {
-        next_tick = Clock::now() + std::chrono::microseconds(50);
-        arm_timer();
+        // Wait for the command; the grid of deadlines stays, so that a late tick is caught up
+        // and the rig's clock keeps pace with the host's (it only lags while commands are late).
+        arm_timer_at(Clock::now() + std::chrono::microseconds(50));
         return;
       }
-      tick();
-      // Deadlines stay on the grid of the first one (no drift). One that passed more than half a
-      // period ago is skipped and counted (the thread was late; the host sees a missed cycle),
-      // not caught up with a burst of stale telemetry.
+      tick(true);
+      // Deadlines stay on the grid of the first one (no drift). In real time, one that passed
+      // more than half a period ago is skipped and counted (the thread was late; the host sees a
+      // missed cycle), not caught up with a burst of stale telemetry — but the plant and the
+      // rig's clock go on through it, as a real plant and a hardware clock would.
       next_tick += period;
       const auto late = Clock::now() - next_tick;
-      if (late > period / 2) {
+      if (!opt.lockstep && late > period / 2) {
         const auto skipped = (late - period / 2) / period + 1;
         overruns += static_cast<std::uint64_t>(skipped);
         next_tick += skipped * period;
+        for (auto i = skipped; i > 0; --i) tick(false);
       }
       arm_timer();
     });
@@ -203,7 +208,8 @@ struct VirtualRig::Impl {
     return q * std::round(v / q);
   }
 
-  void tick() {
+  // One period of the firmware: watchdog, plant, limits, and (if `report`) a telemetry frame.
+  void tick(bool report) {
     if (silent_) {
       // A hung rig: the drive stops too (it has its own watchdog), nothing is sent.
       if (enabled && ++ticks_since_command > watchdog_ticks()) {
@@ -227,7 +233,7 @@ struct VirtualRig::Impl {
       trip(proto::kFaultVelocityLimit, proto::FaultCode::kVelocityLimit,
            static_cast<std::int16_t>(std::clamp(x[kOmega] * 1e2, -32768.0, 32767.0)));
     }
-    if (connected || opt.stream_before_hello) {
+    if (report && (connected || opt.stream_before_hello)) {
       proto::Telemetry tm;
       tm.seq = tlm_seq++;
       tm.cmd_seq = last_cmd_seq;
