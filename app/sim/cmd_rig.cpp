@@ -22,9 +22,9 @@ namespace vsa::cli {
 
 namespace {
 
-volatile std::sig_atomic_t g_interrupted = 0;
-void on_sigint(int) {
-  g_interrupted = 1;
+volatile std::sig_atomic_t g_signal = 0;  // the signal that asked us to stop, 0 if none
+void on_signal(int sig) {
+  g_signal = sig;
 }
 
 struct RigCliOptions {
@@ -48,7 +48,20 @@ struct RigCliOptions {
   int rt_priority = 50;
   bool no_arm = false;
   bool lockstep = false;
+  bool allow_unverified_gains = false;
 };
+
+// Waits (bounded) for the pre-arm gain check that the loop starts at the handshake.
+hw::BenchStatus wait_for_gain_check(const hw::BenchLoop& bench) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  hw::BenchStatus st = bench.status();
+  while (st.gains == hw::GainCheckState::kPending && std::chrono::steady_clock::now() < end &&
+         g_signal == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    st = bench.status();
+  }
+  return st;
+}
 
 int rig_command(const RigCliOptions& o) {
   const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
@@ -86,8 +99,19 @@ int rig_command(const RigCliOptions& o) {
   cfg.watchdog_periods = o.watchdog_periods;
   cfg.reference = sc.reference;
   cfg.model = controller_model(sc);
-  // --torque-limit, else the scenario's, else what the rig reports in the handshake.
-  cfg.limits.torque_Nm = o.torque_limit > 0 ? o.torque_limit : sc.controller.torque_limit_Nm;
+  // --torque-limit, else the scenario's, else the host's default; the rig's can only tighten it.
+  if (o.torque_limit > 0) {
+    cfg.limits.torque_Nm = o.torque_limit;
+  } else if (sc.controller.torque_limit_Nm > 0) {
+    cfg.limits.torque_Nm = sc.controller.torque_limit_Nm;
+  }
+  cfg.scenario = sc;
+  cfg.allow_unverified_gains = o.allow_unverified_gains;
+  if (o.allow_unverified_gains) {
+    std::fprintf(stderr,
+                 "vsa-sim rig: WARNING: --allow-unverified-gains: the gains are not simulated at "
+                 "the bench rate before arming (logged)\n");
+  }
   cfg.limits.angle_rad = o.angle_limit;
   cfg.limits.velocity_rad_s = o.velocity_limit;
   cfg.realtime_priority = o.rt_priority;
@@ -105,14 +129,15 @@ int rig_command(const RigCliOptions& o) {
                             {{"torque_Nm", cfg.limits.torque_Nm},
                              {"angle_rad", cfg.limits.angle_rad},
                              {"velocity_rad_s", cfg.limits.velocity_rad_s}}},
-                           {"watchdog_periods", cfg.watchdog_periods}};
+                           {"watchdog_periods", cfg.watchdog_periods},
+                           {"allow_unverified_gains", cfg.allow_unverified_gains}};
     log = std::make_unique<hw::CsvLogger>(o.log, meta);
     bench.set_sink(log.get());
   }
 
-  g_interrupted = 0;
-  auto old_handler = std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
+  g_signal = 0;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
   bench.start();
   int rc = 0;
   std::string outcome = "completed";
@@ -120,7 +145,7 @@ int rig_command(const RigCliOptions& o) {
   const auto st0 = bench.wait_for({hw::BenchState::kDisarmed, hw::BenchState::kError}, 5.0);
   if (st0 != hw::BenchState::kDisarmed) {
     outcome = "no connection: " + bench.status().message;
-    rc = 1;
+    rc = kExitBenchFault;
   } else {
     const auto info = bench.status().rig;
     std::fprintf(stderr,
@@ -128,19 +153,31 @@ int rig_command(const RigCliOptions& o) {
                  "watchdog %u ms\n",
                  where.c_str(), info.version, info.telemetry_rate_hz, info.encoder_bits,
                  info.watchdog_ms);
-    if (!o.no_arm && !bench.arm()) {
-      outcome = "could not arm";
-      rc = 2;
+    const hw::BenchStatus checked = wait_for_gain_check(bench);
+    std::fprintf(stderr, "vsa-sim rig: gains %s: %s\n", hw::to_string(checked.gains).c_str(),
+                 checked.gains_verdict.c_str());
+    if (!o.no_arm && checked.gains == hw::GainCheckState::kFailed) {
+      outcome = "arm refused: " + checked.gains_verdict;
+      rc = kExitBenchFault;
+    } else if (!o.no_arm &&
+               (!bench.arm() || bench.wait_for({hw::BenchState::kArmed, hw::BenchState::kError,
+                                                hw::BenchState::kEStopped},
+                                               5.0) != hw::BenchState::kArmed)) {
+      // The arm request waits for believable telemetry: say what the loop last refused.
+      outcome = "could not arm: " + bench.status().message;
+      rc = kExitBenchFault;
     }
     const auto t0 = std::chrono::steady_clock::now();
     bool armed_seen = false;
     hw::BenchSample s;
-    for (;;) {
-      if (g_interrupted != 0) {
+    while (rc == 0) {
+      if (g_signal != 0) {
         bench.estop();
         bench.wait_for({hw::BenchState::kEStopped, hw::BenchState::kError}, 1.0);
-        outcome = "interrupted (Ctrl+C): e-stop, rig disarmed";
-        rc = 130;
+        const bool term = g_signal == SIGTERM;
+        outcome = std::string(term ? "terminated (SIGTERM)" : "interrupted (Ctrl+C)") +
+                  ": e-stop, rig disarmed";
+        rc = term ? kExitSigterm : kExitSigint;
         break;
       }
       while (bench.pop_sample(s)) {
@@ -153,11 +190,12 @@ int rig_command(const RigCliOptions& o) {
       if (rc == 0 &&
           (state == hw::BenchState::kError || (armed_seen && state != hw::BenchState::kArmed))) {
         const auto st = bench.status();
-        outcome = to_string(st.reason) + ": " + st.message;
-        rc = 2;
+        outcome = st.state == hw::BenchState::kError ? "link error: " + st.message
+                                                     : to_string(st.reason) + ": " + st.reason_text;
+        rc = kExitBenchFault;
         break;
       }
-      if (o.no_arm || rc != 0) {
+      if (o.no_arm) {
         if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(o.duration)) {
           break;
         }
@@ -168,14 +206,15 @@ int rig_command(const RigCliOptions& o) {
       if (std::chrono::steady_clock::now() - t0 >
           std::chrono::duration<double>(o.duration * 3 + 5)) {
         outcome = "timed out waiting for rig time to reach --duration";
-        rc = 2;
+        rc = kExitBenchFault;
         break;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
   bench.stop();
-  std::signal(SIGINT, old_handler);
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
   const hw::BenchStatus st = bench.status();
   if (vrig) vrig->stop();
   const nlohmann::json stats = hw::link_stats_json(st);
@@ -227,6 +266,9 @@ void register_rig(CLI::App& app) {
   cmd->add_option("--velocity-limit", opts->velocity_limit, "disarm above this |omega| in rad/s");
   cmd->add_option("--rt-priority", opts->rt_priority, "SCHED_FIFO priority of the loop (0 = off)");
   cmd->add_flag("--no-arm", opts->no_arm, "connect and log without arming (zero torque)");
+  cmd->add_flag("--allow-unverified-gains", opts->allow_unverified_gains,
+                "expert override: arm without simulating the gains at the bench rate first "
+                "(logged; the sustained-saturation disarm still applies)");
   cmd->add_flag("--lockstep", opts->lockstep,
                 "with --virtual: the rig waits for each command (a deterministic sampled loop)");
   cmd->callback([opts] {

@@ -15,14 +15,38 @@ if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
 endif()
 
 # The command line end to end: vsa-sim rig against its in-process virtual rig (lockstep, so the
-# outcome does not depend on the machine's load), with the CSV log and the .mat export.
+# outcome does not depend on the machine's load), with the CSV log and the .mat export. Each case
+# checks the exit code and the outcome's words (rig_cli_case.sh).
+set(VSA_RIG_CLI ${CMAKE_CURRENT_SOURCE_DIR}/rig_cli_case.sh)
+set(VSA_STUDIES ${VSA_RESOURCE_DIR}/studies)
 add_test(NAME vsa_sim_rig_virtual
-         COMMAND vsa-sim rig --virtual --lockstep --study
-                 ${VSA_RESOURCE_DIR}/studies/fig12_experiment.json --variant 1 --rate 2000
-                 --watchdog-periods 400 --duration 1 --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.csv
+         COMMAND bash ${VSA_RIG_CLI} 0 "\"outcome\": \"completed\"" $<TARGET_FILE:vsa-sim> rig
+                 --virtual --lockstep --study ${VSA_STUDIES}/fig12_experiment.json --variant 1
+                 --rate 2000 --watchdog-periods 400 --duration 1 --torque-limit 60
+                 --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.csv
                  --mat ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.mat)
-set_tests_properties(vsa_sim_rig_virtual PROPERTIES LABELS hardware TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "\"outcome\": \"completed\"")
+# Figure 7's gains through a 1 kHz loop saturate 100 N·m in most instants: refused before arming.
+add_test(NAME vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
+         COMMAND bash ${VSA_RIG_CLI} 2 "arm refused: the gains saturate the torque limit"
+                 $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
+                 --study ${VSA_STUDIES}/fig7_tracking_constant_k.json --rate 1000
+                 --watchdog-periods 400 --duration 1 --torque-limit 100)
+# The expert override arms them anyway; the sustained-saturation disarm then ends the run.
+add_test(NAME vsa_sim_rig_override_still_disarms_on_sustained_saturation
+         COMMAND bash ${VSA_RIG_CLI} 2 "sustained saturation: the command sat at the torque limit"
+                 $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
+                 --study ${VSA_STUDIES}/fig7_tracking_constant_k.json --rate 1000
+                 --watchdog-periods 400 --duration 1 --torque-limit 100 --allow-unverified-gains)
+# A torque limit the reference cannot be tracked with: refused with the key, nothing armed.
+add_test(NAME vsa_sim_rig_refuses_a_reference_beyond_the_host_torque_limit
+         COMMAND bash ${VSA_RIG_CLI} 2 "more than controller.torque_limit_Nm"
+                 $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
+                 --study ${VSA_STUDIES}/fig12_experiment.json --variant 1 --rate 2000
+                 --watchdog-periods 400 --duration 1)
+set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
+                     vsa_sim_rig_override_still_disarms_on_sustained_saturation
+                     vsa_sim_rig_refuses_a_reference_beyond_the_host_torque_limit
+                     PROPERTIES LABELS hardware TIMEOUT 60)
 
 # Performance numbers (not run by ctest): vsa-hw-bench loop|maxrate|machine|log|codec.
 if(VSA_BUILD_BENCHMARKS)

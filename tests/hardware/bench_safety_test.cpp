@@ -1,0 +1,451 @@
+// The host against a rig that lies (issue 9): the virtual rig on a pty, its link wrapped so that
+// it answers the handshake truthfully and then lies in scripted ways — absurd values, a twist no
+// drive can produce, clocks that step, jump, freeze or race, an implausible RigInfo — and a host
+// that stalls. Every test asserts on the commands the host actually sent, as the rig decoded them
+// from the wire: from the first lying frame on, never an enabled or non-zero command (the bound:
+// the reply to the first lying frame is already zero torque, disabled).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <boost/asio/post.hpp>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "vsa/core/simulation.hpp"
+#include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/pty.hpp"
+#include "vsa/hardware/virtual_rig.hpp"
+
+namespace proto = vsa::proto;
+using namespace std::chrono_literals;
+using vsa::hw::BenchLoop;
+using vsa::hw::BenchState;
+using vsa::hw::DisarmReason;
+
+namespace {
+
+// What one command looked like when it reached the rig.
+struct Received {
+  proto::Command command{};
+  bool after_lie = false;  // the rig had already sent a lying frame
+};
+
+// The rig's side of the link, lying on request: `lie` rewrites each telemetry frame (from the
+// moment it is set), `lie_info` the RigInfo of the handshake. Records every command received.
+class LyingLink : public vsa::hw::Transport {
+ public:
+  using Lie = std::function<void(proto::Telemetry&)>;
+  using InfoLie = std::function<void(proto::RigInfo&)>;
+  LyingLink(std::unique_ptr<vsa::hw::Transport> inner, InfoLie info_lie)
+      : inner_(std::move(inner)), info_lie_(std::move(info_lie)) {}
+
+  void open(boost::asio::io_context& io) override { inner_->open(io); }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const proto::Message& m) override {
+    proto::Message out = m;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (out.type == proto::MsgType::kTelemetry && lie_) {
+        lie_(out.telemetry);
+        lied_ = true;
+      }
+      if (out.type == proto::MsgType::kRigInfo && info_lie_) info_lie_(out.rig_info);
+    }
+    inner_->write(out);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(
+        [this, on_message](const proto::Message& m) {
+          if (m.type == proto::MsgType::kCommand) {
+            std::lock_guard<std::mutex> lock(mu_);
+            received_.push_back({m.command, lied_});
+          }
+          on_message(m);
+        },
+        std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return "lying " + inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+
+  void lie(Lie f) {
+    std::lock_guard<std::mutex> lock(mu_);
+    lie_ = std::move(f);
+  }
+  std::vector<Received> received() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return received_;
+  }
+
+ private:
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  InfoLie info_lie_;
+  mutable std::mutex mu_;
+  Lie lie_;
+  bool lied_ = false;
+  std::vector<Received> received_;
+};
+
+// The host's side of the link with a stall on request: a handler that blocks the host's control
+// thread, as a descheduled process would. Records every command the host wrote, and whether the
+// stall had ended.
+class StallingLink : public vsa::hw::Transport {
+ public:
+  explicit StallingLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
+  void open(boost::asio::io_context& io) override {
+    io_ = &io;
+    inner_->open(io);
+  }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const proto::Message& m) override {
+    if (m.type == proto::MsgType::kCommand) {
+      std::lock_guard<std::mutex> lock(mu_);
+      written_.push_back({m.command, stalled_});
+    }
+    inner_->write(m);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(std::move(on_message), std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+
+  void stall(std::chrono::milliseconds d) {
+    boost::asio::post(*io_, [this, d] {
+      std::this_thread::sleep_for(d);
+      std::lock_guard<std::mutex> lock(mu_);
+      stalled_ = true;
+    });
+  }
+  std::vector<Received> written() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return written_;
+  }
+
+ private:
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  boost::asio::io_context* io_ = nullptr;
+  mutable std::mutex mu_;
+  bool stalled_ = false;
+  std::vector<Received> written_;
+};
+
+// Low stiffness and the real DOB+SMC law with gains that hold at 1 kHz (a tenth of Table 2's).
+vsa::Scenario scenario() {
+  vsa::Scenario s;
+  s.name = "bench-safety";
+  s.stiffness = vsa::StiffnessProfile::constant(5.0);
+  s.controller = vsa::ControllerGains{};
+  s.controller.kp1 = 150.0;
+  s.controller.kp2 = 5.0;
+  s.sim.duration = 3.0;
+  return s;
+}
+
+vsa::hw::BenchConfig config(const vsa::Scenario& sc) {
+  vsa::hw::BenchConfig c;
+  c.model = vsa::controller_model(sc);
+  c.reference = sc.reference;
+  c.scenario = sc;
+  c.limits.torque_Nm = 20.0;
+  c.watchdog_periods = 400;  // generous: the machine stalls; the clock tests need their own
+  return c;
+}
+
+struct LyingBench {
+  vsa::hw::PtyPair pty;
+  LyingLink* link = nullptr;
+  std::unique_ptr<vsa::hw::VirtualRig> rig;
+  std::unique_ptr<BenchLoop> bench;
+
+  using HostWrap =
+      std::function<std::unique_ptr<vsa::hw::Transport>(std::unique_ptr<vsa::hw::Transport>)>;
+
+  explicit LyingBench(LyingLink::InfoLie info_lie = {}, bool lockstep = true,
+                      vsa::hw::BenchConfig cfg = config(scenario()), double rig_watchdog_s = 0.5,
+                      const HostWrap& wrap_host = {}) {
+    vsa::hw::RigOptions o;
+    o.lockstep = lockstep;  // each command answers the frame before it, however loaded we are
+    o.watchdog_s = rig_watchdog_s;
+    auto l = std::make_unique<LyingLink>(
+        vsa::hw::make_fd_transport(pty.release_master(), "lying-rig"), std::move(info_lie));
+    link = l.get();
+    rig = std::make_unique<vsa::hw::VirtualRig>(scenario(), std::move(l), o);
+    rig->start();
+    auto host = vsa::hw::make_serial_transport(pty.slave_path(), 0);
+    if (wrap_host) host = wrap_host(std::move(host));
+    const vsa::Scenario sc = scenario();
+    bench = std::make_unique<BenchLoop>(
+        std::move(host), vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
+  }
+  ~LyingBench() {
+    bench->stop();
+    rig->stop();
+  }
+
+  // Connects, arms and runs armed for `seconds` of rig time.
+  void arm_and_run(double seconds) {
+    bench->start();
+    ASSERT_EQ(bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
+              BenchState::kDisarmed)
+        << bench->status().message;
+    ASSERT_TRUE(bench->arm()) << bench->status().message;
+    ASSERT_EQ(bench->wait_for({BenchState::kArmed}, 10), BenchState::kArmed)
+        << bench->status().message;
+    const double t0 = rig->status().rig_time;
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    while (rig->status().rig_time < t0 + seconds && std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(5ms);
+    }
+    ASSERT_EQ(bench->state(), BenchState::kArmed) << bench->status().message;
+  }
+
+  // Lies from now on; waits for the disarm and 50 more commands. Returns the disarm status.
+  vsa::hw::BenchStatus lie_and_wait(LyingLink::Lie lie) {
+    link->lie(std::move(lie));
+    EXPECT_EQ(bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
+              BenchState::kDisarmed);
+    const auto status = bench->status();
+    const std::size_t n = link->received().size();
+    const auto end = std::chrono::steady_clock::now() + 10s;
+    while (link->received().size() < n + 50 && std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(5ms);
+    }
+    return status;
+  }
+};
+
+// From the first lying frame on: zero torque, disabled; and enabled commands before it.
+void expect_no_torque_on_lies(const std::vector<Received>& rx) {
+  std::size_t before = 0, after = 0;
+  for (const Received& r : rx) {
+    if (!r.after_lie) {
+      before += (r.command.flags & proto::kCmdEnable) != 0 ? 1 : 0;
+      continue;
+    }
+    ++after;
+    EXPECT_EQ(r.command.flags & proto::kCmdEnable, 0) << "command " << r.command.seq;
+    EXPECT_EQ(r.command.torque_pm, 0) << "command " << r.command.seq;
+  }
+  EXPECT_GT(before, 100u) << "the loop ran armed before the lie";
+  EXPECT_GE(after, 50u) << "commands after the lie were seen";
+}
+
+constexpr std::int32_t kMicro = 1'000'000;  // counts per rad (and per rad/s)
+
+}  // namespace
+
+TEST(BenchSafety, AMotorAngleOfAThousandRadiansDisarmsInThatCycle) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.theta_pm = 1000 * kMicro; });
+  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
+  EXPECT_NE(st.reason_text.find("twist"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, AMotorVelocityAtTheInt32MaximumDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.omega_pm = INT32_MAX; });
+  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
+  EXPECT_NE(st.reason_text.find("omega_pm"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, ATwistNoDriveWithinTheTorqueLimitCanProduceDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  // 20 mrad through K_a = 13752 N·m/rad would take 275 N·m; the host's limit is 20 N·m.
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.theta_pm = t.theta + 20'000; });
+  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
+  EXPECT_NE(st.reason_text.find("twist"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, ALoadAngleThatTeleportsWithinTheLimitDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  // Both angles move 1 rad in one 1 ms frame (the twist stays plausible): 1000 rad/s.
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) {
+    t.theta += kMicro;
+    t.theta_pm += kMicro;
+  });
+  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
+  EXPECT_NE(st.reason_text.find("theta moved"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, ARigClockThatStepsBackAFewMillisecondsDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.rig_time_us -= 3000; });
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
+  EXPECT_NE(st.reason_text.find("stepped back"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, ARigClockThatJumpsForwardDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.rig_time_us += 2'000'000; });
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
+  EXPECT_NE(st.reason_text.find("jumped forward"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, AFrozenRigClockDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  std::uint32_t frozen = 0;
+  const auto st = s.lie_and_wait([&frozen](proto::Telemetry& t) {
+    if (frozen == 0) frozen = t.rig_time_us - 1000;  // the previous frame's stamp (lockstep)
+    t.rig_time_us = frozen;
+  });
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
+  EXPECT_NE(st.reason_text.find("frozen"), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
+TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
+  auto cfg = config(scenario());
+  cfg.watchdog_periods = 50;  // W = 50 ms: the lie is caught once the rig is 50 ms ahead
+  LyingBench s({}, true, cfg);
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  std::uint32_t base = 0;
+  const auto st = s.lie_and_wait([&base](proto::Telemetry& t) {
+    if (base == 0) base = t.rig_time_us;
+    t.rig_time_us = base + 2 * (t.rig_time_us - base);
+  });
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
+  EXPECT_NE(st.reason_text.find("ahead of the host"), std::string::npos) << st.reason_text;
+  // Each frame is plausible on its own until the clock is W ahead: the rig may have been obeyed
+  // for up to W of host time, but never beyond; after the disarm, nothing but zero.
+  const auto rx = s.link->received();
+  std::size_t enabled_after = 0;
+  for (const auto& r : rx) {
+    if (r.after_lie && (r.command.flags & proto::kCmdEnable) != 0) ++enabled_after;
+  }
+  EXPECT_LE(enabled_after, 60u) << "W = 50 frames at 1 kHz (plus the disarming one)";
+}
+
+TEST(BenchSafety, ABacklogAfterAHostStallIsNotControlledOn) {
+  auto cfg = config(scenario());
+  cfg.watchdog_periods = 200;    // W = 200 ms
+  cfg.max_rig_watchdog_s = 3.0;  // the rig's own watchdog (2 s) outlasts the stall: only the host
+                                 // can keep the motor from obeying stale frames
+  StallingLink* host = nullptr;
+  // The rig runs in real time: it goes on sending while the host is stalled.
+  LyingBench s({}, false, cfg, 2.0, [&host](std::unique_ptr<vsa::hw::Transport> inner) {
+    auto h = std::make_unique<StallingLink>(std::move(inner));
+    host = h.get();
+    return std::unique_ptr<vsa::hw::Transport>(std::move(h));
+  });
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  host->stall(1500ms);  // ~1500 frames pile up
+  ASSERT_EQ(s.bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
+            BenchState::kDisarmed);
+  std::this_thread::sleep_for(300ms);
+  const auto st = s.bench->status();
+  // Whichever the host handles first after the stall, its expired watchdog or the backlog, it
+  // disarms, and the backlog is refused rather than controlled on.
+  EXPECT_TRUE(st.reason == DisarmReason::kStale || st.reason == DisarmReason::kWatchdog)
+      << to_string(st.reason) << ": " << st.reason_text;
+  // ~1500 frames were sent during the stall; those more than W old when read are refused (the
+  // rig itself skips periods when this machine stalls it, so fewer may arrive).
+  EXPECT_GT(st.link.refused, 300u) << "the stale frames were refused";
+  std::size_t after = 0;
+  for (const auto& w : host->written()) {
+    if (!w.after_lie) continue;  // here: written after the stall
+    ++after;
+    EXPECT_EQ(w.command.flags & proto::kCmdEnable, 0);
+    EXPECT_EQ(w.command.torque_pm, 0);
+  }
+  EXPECT_GT(after, 100u);
+}
+
+TEST(BenchSafety, ARigAnnouncingOneHertzIsRefusedAndTheHostWatchdogStaysItsOwn) {
+  LyingBench s([](proto::RigInfo& r) { r.telemetry_rate_hz = 1; });
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kError, BenchState::kDisarmed}, 10), BenchState::kError);
+  const auto st = s.bench->status();
+  EXPECT_NE(st.message.find("rig info refused: the rig announces 1 Hz"), std::string::npos)
+      << st.message;
+  EXPECT_DOUBLE_EQ(st.watchdog_s, 0.4) << "400 periods of the host's 1 kHz";
+  for (const auto& r : s.link->received()) EXPECT_EQ(r.command.flags & proto::kCmdEnable, 0);
+}
+
+TEST(BenchSafety, ARigTorqueLimitAboveTheWireMaximumIsRefused) {
+  LyingBench s([](proto::RigInfo& r) { r.torque_limit_cNm = 65535; });
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kError, BenchState::kDisarmed}, 10), BenchState::kError);
+  EXPECT_NE(s.bench->status().message.find("torque limit of 655.4 N·m"), std::string::npos)
+      << s.bench->status().message;
+}
+
+TEST(BenchSafety, ARigInfoTheDecoderRejectsIsReportedAsRejectedNotAsSilence) {
+  // watchdog_ms = 0 is outside the wire's range: the frames arrive and are rejected.
+  LyingBench s([](proto::RigInfo& r) { r.watchdog_ms = 0; });
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kError, BenchState::kDisarmed}, 10), BenchState::kError);
+  const std::string m = s.bench->status().message;
+  EXPECT_NE(m.find("frames arrived but were rejected"), std::string::npos) << m;
+  EXPECT_NE(m.find("with values out of range"), std::string::npos) << m;
+  EXPECT_EQ(m.find("right port, baud"), std::string::npos) << m;
+}
+
+TEST(BenchSafety, TheRigsTorqueLimitOnlyTightensTheHosts) {
+  // The rig announces 5 N·m (the host allows 20): no command above 5 N·m, ever.
+  LyingBench s([](proto::RigInfo& r) { r.torque_limit_cNm = 500; });
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.5));
+  EXPECT_DOUBLE_EQ(s.bench->status().limits.torque_Nm, 5.0);
+  const auto rx = s.link->received();
+  ASSERT_GT(rx.size(), 300u);
+  int max_counts = 0;
+  for (const auto& r : rx) max_counts = std::max(max_counts, std::abs(int{r.command.torque_pm}));
+  EXPECT_LE(max_counts * proto::kTorqueScale, 5.0 + 1e-9);
+  EXPECT_GT(max_counts * proto::kTorqueScale, 1.0) << "the loop did drive the rig";
+}
+
+TEST(BenchSafety, ASecondHostOnTheSamePortIsRefusedAndNamesTheHolder) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.2));
+  const vsa::Scenario sc = scenario();
+  try {
+    BenchLoop second(vsa::hw::make_serial_transport(s.pty.slave_path(), 0),
+                     vsa::make_controller(sc.controller, vsa::controller_model(sc)), config(sc));
+    second.start();
+    ADD_FAILURE() << "the second host opened the port";
+  } catch (const vsa::hw::TransportError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("in use by another host"), std::string::npos) << what;
+    EXPECT_NE(what.find("pid " + std::to_string(::getpid())), std::string::npos) << what;
+  }
+  EXPECT_EQ(s.bench->state(), BenchState::kArmed) << "the first host is undisturbed";
+}
+
+TEST(BenchSafety, AnEStopBeforeTheHandshakeStaysLatched) {
+  LyingBench s;
+  s.bench->estop();  // before start(): nothing to talk to yet
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kEStopped, BenchState::kDisarmed}, 10),
+            BenchState::kEStopped);
+  EXPECT_FALSE(s.bench->arm()) << "latched until clear_estop()";
+  s.bench->clear_estop();
+  EXPECT_EQ(s.bench->wait_for({BenchState::kDisarmed}, 10), BenchState::kDisarmed);
+}
+
+TEST(BenchSafety, ARigWhoseOwnWatchdogIsLongerThanTheHostAllowsIsRefused) {
+  LyingBench s([](proto::RigInfo& r) { r.watchdog_ms = 5000; });
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kError, BenchState::kDisarmed}, 10), BenchState::kError);
+  EXPECT_NE(s.bench->status().message.find("longer than the host allows (1000 ms)"),
+            std::string::npos)
+      << s.bench->status().message;
+}
