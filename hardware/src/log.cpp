@@ -373,8 +373,22 @@ std::vector<BenchSample> samples_from_log(const BenchLog& log) {
 
 void export_mat(const BenchLog& log, const std::filesystem::path& mat) {
 #ifdef VSA_HAVE_MATIO
-  mat_t* f = Mat_CreateVer(mat.c_str(), "VSA Workbench bench log", MAT_FT_MAT5);
-  if (f == nullptr) throw std::runtime_error("cannot create " + mat.string());
+  // matio writes by name and seeks, so the .mat is built in a scratch file first and then copied
+  // through an OutputFile: every write checked, and the destination appears complete or not at all.
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() /
+      ("vsa-mat-" + std::to_string(::getpid()) + "-" + mat.filename().string());
+  struct Scratch {
+    const std::filesystem::path& p;
+    ~Scratch() { ::unlink(p.c_str()); }
+  } cleanup{scratch};
+  auto fail = [&](const std::string& what, int err) {
+    throw IoError("cannot write " + mat.string() + ": " + what +
+                  (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+  };
+  errno = 0;
+  mat_t* f = Mat_CreateVer(scratch.c_str(), "VSA Workbench bench log", MAT_FT_MAT5);
+  if (f == nullptr) fail("cannot create the scratch file " + scratch.string(), errno);
   const std::size_t n = log.rows.size();
   std::vector<double> col(n);
   for (std::size_t c = 0; c < log.columns.size(); ++c) {
@@ -382,14 +396,50 @@ void export_mat(const BenchLog& log, const std::filesystem::path& mat) {
     std::size_t dims[2] = {n, 1};
     matvar_t* v = Mat_VarCreate(log.columns[c].c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                                 col.data(), MAT_F_DONT_COPY_DATA);
+    errno = 0;
     if (v == nullptr || Mat_VarWrite(f, v, MAT_COMPRESSION_NONE) != 0) {
+      const int err = errno;
       if (v != nullptr) Mat_VarFree(v);
       Mat_Close(f);
-      throw std::runtime_error("cannot write variable " + log.columns[c] + " to " + mat.string());
+      fail("cannot write variable " + log.columns[c], err);
     }
     Mat_VarFree(v);
   }
-  Mat_Close(f);
+  errno = 0;
+  if (Mat_Close(f) != 0) fail("cannot close the scratch file", errno);
+  // matio does not report every failed write (a full disk, a file size limit): read each
+  // variable back in full before the file is trusted.
+  mat_t* back = Mat_Open(scratch.c_str(), MAT_ACC_RDONLY);
+  if (back == nullptr) fail("the scratch file " + scratch.string() + " is unreadable", EIO);
+  for (const std::string& name : log.columns) {
+    matvar_t* v = Mat_VarRead(back, name.c_str());
+    const bool whole = v != nullptr && v->rank == 2 && v->dims[0] == n && v->dims[1] == 1 &&
+                       (n == 0 || v->data != nullptr);
+    if (v != nullptr) Mat_VarFree(v);
+    if (!whole) {
+      Mat_Close(back);
+      // The scratch file is short: the reason is the one a write of it would give.
+      const int fd = ::open(scratch.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+      int err = EIO;
+      if (fd >= 0) {
+        const std::vector<char> probe(1 << 16, 0);
+        if (::write(fd, probe.data(), probe.size()) < 0) err = errno;
+        ::close(fd);
+      }
+      fail("cannot write variable " + name, err);
+    }
+  }
+  Mat_Close(back);
+  std::ifstream in(scratch, std::ios::binary);
+  if (!in) fail("cannot read back the scratch file " + scratch.string(), errno);
+  OutputFile out(mat);
+  std::vector<char> chunk(1 << 20);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    out.write(std::string_view(chunk.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) fail("cannot read back the scratch file " + scratch.string(), errno);
+  out.commit();
 #else
   (void)log;
   throw std::runtime_error("built without libmatio: cannot write " + mat.string());

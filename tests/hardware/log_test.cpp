@@ -15,6 +15,8 @@
 #include <fstream>
 #include <thread>
 
+#include "vsa/core/output_file.hpp"
+
 #ifdef VSA_HAVE_MATIO
 #include <matio.h>
 #endif
@@ -347,5 +349,42 @@ TEST(Log, ExportsEveryColumnToMat) {
   Mat_VarFree(v);
   Mat_Close(f);
   fs::remove(mat);
+}
+
+TEST(Log, AMatExportThatFailsNamesThePathAndLeavesThePreviousFile) {
+  vsa::hw::BenchLog log;
+  log.columns = {"t", "theta"};
+  for (int i = 0; i < 20000; ++i) log.rows.push_back({1e-3 * i, 0.5 * i});  // 320 kB of data
+  const fs::path dir = temp("vsa_mat_dir");
+  fs::create_directories(dir);
+  const fs::path mat = dir / "bench.mat";
+  { std::ofstream(mat) << "previous"; }
+  const ChildReport rep = with_file_size_limit(64 * 1024, [&](ChildReport& r) {
+    try {
+      vsa::hw::export_mat(log, mat);
+    } catch (const vsa::IoError& e) {
+      r.threw = true;
+      copy_error(r, e.what());
+    }
+  });
+  EXPECT_TRUE(rep.threw);
+  const std::string error = rep.error;
+  EXPECT_EQ(error.rfind("cannot write " + mat.string() + ": ", 0), 0u) << error;
+  EXPECT_NE(error.find("File too large"), std::string::npos) << error;
+  std::ifstream in(mat);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "previous");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"bench.mat"});
+  try {
+    vsa::hw::export_mat(log, "/dev/full");
+    ADD_FAILURE() << "a .mat export to /dev/full succeeded";
+  } catch (const vsa::IoError& e) {
+    EXPECT_STREQ(e.what(), "cannot write /dev/full: No space left on device");
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  fs::remove_all(dir);
 }
 #endif

@@ -90,7 +90,8 @@ BenchLog read_bench_csv(const std::filesystem::path& csv);
 std::vector<BenchSample> samples_from_log(const BenchLog& log);
 
 // Writes every column of a bench CSV as a double vector of that name to a MATLAB .mat file
-// (MAT 5, libmatio). Throws std::runtime_error; throws if built without libmatio.
+// (MAT 5, libmatio); the file appears complete or not at all. Throws vsa::IoError (a
+// std::runtime_error) naming the path and the reason; throws if built without libmatio.
 void export_mat(const BenchLog& log, const std::filesystem::path& mat);
 
 }  // namespace vsa::hw
