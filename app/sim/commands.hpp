@@ -5,6 +5,9 @@
 namespace vsa::cli {
 
 // Exit codes of vsa-sim (README, "Exit codes"). CLI11's own parse errors keep CLI11's codes.
+// main.cpp maps what a command throws: vsa::DivergenceError → kExitDiverged, vsa::IoError
+// (vsa/core/output_file.hpp) → kExitIoError, any other std::exception → kExitInvalidInput; a
+// failed write to standard output is kExitIoError too.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalidInput = 1;  // a scenario, study or option that is refused
 inline constexpr int kExitBenchFault = 2;    // rig: the run did not complete (disarm, link, arm)

@@ -1,6 +1,9 @@
 # The vsa-sim command line end to end (exit codes, messages, CSV layout).
-foreach(case bad-scenario csv lmi table2 io-errors full-disk diverged same-file
-             bounded-memory)
+set(VSA_CLI_CASES bad-scenario csv lmi table2 io-errors full-disk diverged same-file bounded-memory)
+if(VSA_BUILD_GUI)
+  list(APPEND VSA_CLI_CASES plot-io-errors)  # vsa-sim plot exists only in GUI builds
+endif()
+foreach(case ${VSA_CLI_CASES})
   add_test(NAME VsaSim.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
                                        $<TARGET_FILE:vsa-sim> ${case} ${VSA_RESOURCE_DIR})
   set_tests_properties(VsaSim.${case} PROPERTIES LABELS cli)

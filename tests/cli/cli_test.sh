@@ -146,6 +146,37 @@ print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' \
     [ "$kb" -lt 65536 ] || fail "max RSS $kb kB for a streamed run (bounded: < 64 MB)"
     echo "max RSS: $kb kB"
     ;;
+  plot-io-errors)
+    # vsa-sim plot (GUI builds): the figure is checked and appears complete or not at all.
+    ln -s /dev/full "$tmp/fig.svg"
+    out=$("$sim" plot "$res/studies/fig7_tracking_constant_k.json" --set sim.duration=0.01 \
+      --out "$tmp/fig.svg" 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "plot to /dev/full: exit $rc: $out"
+    grep -q "cannot write $tmp/fig.svg: No space left on device" <<<"$out" || fail "message: $out"
+    [ -c /dev/full ] || fail "/dev/full is no longer a device"
+    # A study that diverges leaves the previous figure as it was, and no temporary.
+    cat > "$tmp/div.json" <<'EOF'
+{
+  "study": {"name": "div", "title": "a variant that diverges"},
+  "base": {"friction": {"enabled": false}, "input": {"type": "constant", "amplitude_Nm": 1},
+           "sim": {"duration": 0.05}},
+  "variants": [
+    {"label": "calm", "set": {}},
+    {"label": "runaway", "set": {"sim.dt": 1e-3, "sim.output_dt": 1e-3}}
+  ],
+  "plots": [{"title": "angle", "y": ["theta"], "x": "t"}]
+}
+EOF
+    echo "previous figure" > "$tmp/div.svg"
+    out=$("$sim" plot "$tmp/div.json" --out "$tmp/div.svg" 2>&1) && fail "a diverging plot succeeded"
+    grep -q "runaway: simulation diverged at t = " <<<"$out" || fail "message: $out"
+    [ "$(cat "$tmp/div.svg")" = "previous figure" ] || fail "the previous figure was changed"
+    "$sim" plot "$tmp/div.json" --set sim.duration=0.002 --out "$tmp/ok.svg" 2>/dev/null \
+      || fail "a short plot failed"
+    grep -q "<svg" "$tmp/ok.svg" || fail "ok.svg is no SVG"
+    left=$(ls -A "$tmp" | grep -v -x -e fig.svg -e div.json -e div.svg -e ok.svg)
+    [ -z "$left" ] || fail "left behind: $left"
+    ;;
   *)
     fail "unknown case $case"
     ;;
