@@ -120,6 +120,21 @@ json parse_json_text(std::string_view text, const std::string& origin) {
   return j;
 }
 
+void check_json_depth(const json& j, const std::string& origin) {
+  std::vector<std::pair<const json*, int>> todo{{&j, 1}};  // a container and its level
+  while (!todo.empty()) {
+    const auto [node, level] = todo.back();
+    todo.pop_back();
+    if (!node->is_structured()) continue;
+    if (level > kMaxJsonDepth) {
+      throw ScenarioError((origin.empty() ? std::string("scenario") : origin) +
+                          ": objects and arrays are nested deeper than " +
+                          std::to_string(kMaxJsonDepth) + " levels (the limit)");
+    }
+    for (const json& child : *node) todo.emplace_back(&child, level + 1);
+  }
+}
+
 JsonReader::JsonReader(const nlohmann::json& j, std::string path, const std::string& origin)
     : j_(j), path_(std::move(path)), origin_(origin) {
   if (!j_.is_object()) {

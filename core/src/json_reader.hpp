@@ -64,6 +64,10 @@ std::string number_text(double v);
 // object (nlohmann keeps the last). Throws ScenarioError naming `origin` and the key.
 inline constexpr int kMaxJsonDepth = 64;
 nlohmann::json parse_json_text(std::string_view text, const std::string& origin);
+// For JSON built elsewhere (a session file, a bench log's sidecar): throws ScenarioError when `j`
+// nests deeper than kMaxJsonDepth, walking it without recursion (copying or dumping it would
+// recurse once per level).
+void check_json_depth(const nlohmann::json& j, const std::string& origin);
 // The same, but text that is not JSON returns false (and where it stopped) instead of throwing.
 bool parse_json_value(std::string_view text, const std::string& origin, nlohmann::json& out,
                       std::size_t* error_byte = nullptr);

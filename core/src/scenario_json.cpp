@@ -237,6 +237,7 @@ void apply_override(json& j, const std::string& key, json value, const std::stri
 
 Scenario parse_scenario(const json& input, const std::string& origin,
                         const std::vector<std::string>& overrides) {
+  detail::check_json_depth(input, origin);  // before the copy, which recurses once per level
   json j = input;
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');

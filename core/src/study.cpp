@@ -53,6 +53,7 @@ std::vector<std::string> set_overrides(const json& set, const std::string& origi
 
 Study parse_study(const json& j, const std::string& origin,
                   const std::vector<std::string>& overrides) {
+  detail::check_json_depth(j, origin);  // variants' "set" values are dumped (recursively)
   Study study;
   if (!j.is_object() || !j.contains("base")) {
     Scenario s = parse_scenario(j, origin, overrides);

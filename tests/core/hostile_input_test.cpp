@@ -66,6 +66,30 @@ TEST(HostileInput, DeepNestingIsRefusedBeforeAnythingRecurses) {
   EXPECT_TRUE(has(set_msg, "nested deeper than 64 levels")) << set_msg.substr(0, 300);
 }
 
+TEST(HostileInput, DeepJsonBuiltElsewhereIsRefusedToo) {
+  // A session file or a bench log's sidecar is parsed by other code and handed over as JSON.
+  json deep = json::array();
+  for (int i = 0; i < 300000; ++i) deep = json::array({std::move(deep)});
+  json j = json::object();
+  j["plant"] = std::move(deep);
+  try {
+    parse_scenario(j, "session.json");
+    ADD_FAILURE() << "a deeply nested scenario parsed";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(has(e.what(), "session.json: objects and arrays are nested deeper than 64"))
+        << e.what();
+  }
+  json study = {{"base", json::object()}, {"variants", json::array({{{"set", json::object()}}})}};
+  study["variants"][0]["set"]["plant.J"] = std::move(j["plant"]);
+  try {
+    parse_study(study, "study.json");
+    ADD_FAILURE() << "a deeply nested study parsed";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(has(e.what(), "study.json: objects and arrays are nested deeper than 64"))
+        << e.what();
+  }
+}
+
 TEST(HostileInput, NestingUpToTheLimitIsReadAsUsual) {
   // 64 levels in all (the top object is level 1) parse, and fail only as an unknown key.
   const std::string ok = "{\"x\": " + std::string(63, '[') + std::string(63, ']') + "}";
