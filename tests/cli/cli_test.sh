@@ -134,17 +134,26 @@ EOF
       2>/dev/null || fail "--out /dev/null --summary /dev/null refused"
     ;;
   bounded-memory)
-    # A million samples streamed to the CSV: held in memory they would take 144 MB.
-    echo '{"sim": {"dt": 1e-5, "output_dt": 1e-5, "duration": 10}}' > "$tmp/long.json"
-    read -r rc kb < <(python3 -c '
+    # Samples stream to the CSV: a run four times as long needs no more memory. Held in memory,
+    # the extra 750000 samples would take 108 MB. (The quarantine of ASan builds, which keeps
+    # freed memory for a while, is turned off for the measurement.)
+    maxrss() {
+      ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0" python3 -c '
 import resource, subprocess, sys
 r = subprocess.run(sys.argv[1:], stderr=subprocess.DEVNULL)
-print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' \
-      "$sim" run "$tmp/long.json" --out /dev/null --summary "$tmp/long_summary.json")
-    [ "$rc" -eq 0 ] || fail "long run: exit $rc"
-    grep -q '"samples": 1000001' "$tmp/long_summary.json" || fail "summary: no 1000001 samples"
-    [ "$kb" -lt 65536 ] || fail "max RSS $kb kB for a streamed run (bounded: < 64 MB)"
-    echo "max RSS: $kb kB"
+print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$@"
+    }
+    for d in 2.5 10; do
+      echo "{\"sim\": {\"dt\": 1e-5, \"output_dt\": 1e-5, \"duration\": $d}}" > "$tmp/run_$d.json"
+    done
+    read -r rc1 kb1 < <(maxrss "$sim" run "$tmp/run_2.5.json" --out /dev/null)
+    read -r rc2 kb2 < <(maxrss "$sim" run "$tmp/run_10.json" --out /dev/null \
+      --summary "$tmp/long_summary.json")
+    [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] || fail "long runs: exit $rc1, $rc2"
+    grep -q '"samples": 1000001' "$tmp/long_summary.json" || fail "summary: not 1000001 samples"
+    [ $((kb2 - kb1)) -lt 32768 ] \
+      || fail "max RSS $kb1 kB for 250001 samples but $kb2 kB for 1000001: not bounded"
+    echo "max RSS: $kb1 kB for 250001 samples, $kb2 kB for 1000001"
     ;;
   plot-io-errors)
     # vsa-sim plot (GUI builds): the figure is checked and appears complete or not at all.
