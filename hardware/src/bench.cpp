@@ -742,10 +742,10 @@ struct BenchLoop::Impl {
     if (sat_next == 0) sat_filled = true;
     const double n = static_cast<double>(sat_window.size());
     if (!sat_filled || sat_count <= kSaturationFraction * n) return {};
-    return "the command sat at the torque limit (" + num(config.limits.torque_Nm) + " N·m) in " +
-           std::to_string(sat_count) + " of the last " + std::to_string(sat_window.size()) +
-           " cycles (" + num(kSaturationWindowS) + " s; bound " + num(100 * kSaturationFraction) +
-           " %)";
+    // The limit may be the controller's own (a live gain), below the host's.
+    return "the command sat at the torque limit in " + std::to_string(sat_count) + " of the last " +
+           std::to_string(sat_window.size()) + " cycles (" + num(kSaturationWindowS) +
+           " s; bound " + num(100 * kSaturationFraction) + " %)";
   }
 
   void emit(const BenchSample& s) {

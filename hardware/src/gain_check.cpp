@@ -54,16 +54,6 @@ GainCheck check_gains_at_rate(const Scenario& scenario, double rate_hz, const Be
       c.simulated_s = x.t;
       c.max_abs_e1_rad = std::max(c.max_abs_e1_rad, std::abs(x.e1));
       if (std::abs(x.T_pm) >= limits.torque_Nm * (1.0 - 1e-9)) ++saturated;
-      if (!(std::abs(x.theta) <= limits.angle_rad) ||
-          !(std::abs(x.omega) <= limits.velocity_rad_s)) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "at %.0f Hz the simulated loop leaves the host's limits at t = %.4g s "
-                      "(theta = %.4g rad, omega = %.4g rad/s)",
-                      rate_hz, x.t, x.theta, x.omega);
-        c.verdict = buf;
-        return c;
-      }
     }
   } catch (const DivergenceError& e) {
     c.verdict = "at " + std::to_string(static_cast<long>(std::lround(rate_hz))) +

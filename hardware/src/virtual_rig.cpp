@@ -167,7 +167,7 @@ struct VirtualRig::Impl {
     f.faults = faults;
     f.rig_time_us = rig_time_us();
     f.detail = detail;
-    if (connected) send(proto::make_message(f));
+    if (connected && !silent_) send(proto::make_message(f));  // a hung rig says nothing
   }
 
   std::uint32_t rig_time_us() const {

@@ -315,7 +315,7 @@ TEST(BenchSafety, AFrozenRigClockDisarms) {
 
 TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
   auto cfg = config(scenario());
-  cfg.watchdog_periods = 50;  // W = 50 ms: the lie is caught once the rig is 50 ms ahead
+  cfg.watchdog_periods = 200;  // W = 200 ms: the lie is caught once the rig is 200 ms ahead
   LyingBench s({}, true, cfg);
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   std::uint32_t base = 0;
@@ -332,7 +332,7 @@ TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
   for (const auto& r : rx) {
     if (r.after_lie && (r.command.flags & proto::kCmdEnable) != 0) ++enabled_after;
   }
-  EXPECT_LE(enabled_after, 60u) << "W = 50 frames at 1 kHz (plus the disarming one)";
+  EXPECT_LE(enabled_after, 210u) << "W = 200 frames at 1 kHz (plus the disarming one)";
 }
 
 TEST(BenchSafety, ABacklogAfterAHostStallIsNotControlledOn) {

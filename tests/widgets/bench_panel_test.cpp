@@ -16,6 +16,7 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,27 @@ TEST(BenchPanel, TheVirtualRigOverSlcanConnectsToo) {
   EXPECT_NE(p.connection()->describe().find("SLCAN"), std::string::npos);
   EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() > 100; }, kTimeoutMs));
   EXPECT_EQ(p.lastStatus().link.crc_errors, 0u);
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
+TEST(BenchPanel, GainsThatDoNotHoldAtTheRigRateAreRefusedWithTheReason) {
+  BenchPanel p;
+  Scenario sc = BenchPanel::defaultScenario();
+  sc.controller.kp1 = 1500.0;  // Table 2's gains: they do not hold through a 1 kHz loop
+  sc.controller.kp2 = 50.0;
+  p.setScenario(sc);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().gains != hw::GainCheckState::kPending; },
+                               kTimeoutMs));
+  EXPECT_EQ(p.lastStatus().gains, hw::GainCheckState::kFailed) << p.lastStatus().gains_verdict;
+  ASSERT_TRUE(p.armButton()->isEnabled());
+  QTest::mouseClick(p.armButton(), Qt::LeftButton);
+  const std::string banner = p.bannerText().toStdString();
+  EXPECT_EQ(banner.rfind("Cannot arm: ", 0), 0u) << banner;
+  EXPECT_NE(banner.find("1000 Hz"), std::string::npos) << "the rig's rate is named: " << banner;
+  QTest::qWait(200);
+  EXPECT_NE(p.state(), BenchState::kArmed);
+  EXPECT_EQ(p.lastSample().T_cmd, 0.0);
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
@@ -267,26 +289,30 @@ TEST(BenchPanel, TorqueLimitAndReferenceChangeLive) {
   amp->findChild<QDoubleSpinBox*>()->setValue(0.1);  // rad, as typed by a user
   const double a = p.scenario().reference.amplitude, off = p.scenario().reference.offset;
   ASSERT_LT(a, BenchPanel::defaultScenario().reference.amplitude);
-  // Then a torque limit of 0.5 N·m, below what the reference needs: the command is clamped.
-  p.torqueLimit()->setValue(0.5);
-  // Eventually (the GUI thread may lag the loop on a loaded machine) the last 200 cycles all
-  // hold both; without the limit the reference needs ≈ 2 N·m.
-  double max_T = 0.0, max_dev = 0.0;
-  const bool held = test::wait_until(
+  // Eventually (the GUI thread may lag the loop on a loaded machine) the last 200 cycles follow
+  // the new amplitude.
+  double max_dev = 0.0;
+  const bool follows = test::wait_until(
       [&] {
         const auto& w = p.plotted();
         if (w.size() < 200) return false;
-        max_T = max_dev = 0.0;
+        max_dev = 0.0;
         for (auto it = w.rbegin(); it != w.rbegin() + 200; ++it) {
-          max_T = std::max(max_T, std::abs(it->T_pm));
           max_dev = std::max(max_dev, std::abs(it->theta_d - off));
         }
-        return max_T <= 0.5 + 1e-9 && max_dev <= a + 1e-9;
+        return max_dev <= a + 1e-9;
       },
       kTimeoutMs);
-  EXPECT_TRUE(held) << "max |T_cmd| = " << max_T << " N·m, max |θd − offset| = " << max_dev
-                    << " rad; " << p.lastStatus().message;
-  EXPECT_EQ(p.state(), BenchState::kArmed);
+  EXPECT_TRUE(follows) << "max |θd − offset| = " << max_dev << " rad";
+  // Then a torque limit of 0.5 N·m, below what the reference needs (≈ 2 N·m): the command is
+  // clamped to it, and sitting at the limit for most of 0.25 s disarms (sustained saturation).
+  p.torqueLimit()->setValue(0.5);
+  ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
+  const auto st = p.lastStatus();
+  EXPECT_EQ(st.reason, hw::DisarmReason::kSaturation) << st.reason_text;
+  EXPECT_NE(st.reason_text.find("sat at the torque limit"), std::string::npos) << st.reason_text;
+  EXPECT_TRUE(p.bannerText().contains(QStringLiteral("torque limit")))
+      << p.bannerText().toStdString();
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 

@@ -148,7 +148,13 @@ bool BenchPanel::arm() {
   if (ok) {
     showBanner(QString(), false);
   } else {
-    showBanner(tr("Cannot arm while %1").arg(bench_state_text(conn_->loop().state())), true);
+    const hw::BenchStatus st = conn_->loop().status();
+    if (st.gains == hw::GainCheckState::kFailed) {
+      // The host simulated these gains at the rig's rate and refused them: say why.
+      showBanner(tr("Cannot arm: %1").arg(QString::fromStdString(st.gains_verdict)), true);
+    } else {
+      showBanner(tr("Cannot arm while %1").arg(bench_state_text(conn_->loop().state())), true);
+    }
   }
   return ok;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Before arming, the host simulates the scenario's sampled loop at the bench's actual rate, with
-// the host's torque limit, and refuses gains that diverge, leave the host's limits or saturate
+// the host's torque limit, and refuses gains that diverge or saturate
 // (docs/protocol.md, "What the host checks"). The fast integrator setting keeps it to tens of ms.
 #include <string>
 
