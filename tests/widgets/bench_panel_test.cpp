@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
@@ -12,8 +13,10 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -122,6 +126,67 @@ TEST(BenchPanel, GainsThatDoNotHoldAtTheRigRateAreRefusedWithTheReason) {
   EXPECT_NE(p.state(), BenchState::kArmed);
   EXPECT_EQ(p.lastSample().T_cmd, 0.0);
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
+// Answers the next modal QMessageBox by clicking `which` (from the event loop it runs); false if
+// none showed within 5 s.
+bool answer_message_box(QMessageBox::StandardButton which, const std::function<void()>& open) {
+  bool seen = false;
+  int ticks = 0;
+  QTimer answer;
+  QObject::connect(&answer, &QTimer::timeout, [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (box == nullptr) {
+      if (++ticks > 250) answer.stop();
+      return;
+    }
+    seen = true;
+    answer.stop();
+    QTest::mouseClick(box->button(which), Qt::LeftButton);
+  });
+  answer.start(20);
+  open();
+  return seen;
+}
+
+TEST(BenchPanel, TheExpertOverrideAsksFirstThenArmsUnverifiedGainsAndLogsIt) {
+  BenchPanel p;
+  Scenario sc = BenchPanel::defaultScenario();
+  sc.controller.kp1 = 1500.0;  // refused by the gain check at 1 kHz (test above)
+  sc.controller.kp2 = 50.0;
+  p.setScenario(sc);
+  p.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&p));
+  QCheckBox* box = p.unverifiedGainsBox();
+  // It lives on the Limits tab: click that tab first, as a user does.
+  for (QTabWidget* tabs : p.findChildren<QTabWidget*>()) {
+    for (int i = 0; i < tabs->count(); ++i) {
+      if (tabs->tabText(i) == QStringLiteral("Limits")) {
+        QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(i).center());
+      }
+    }
+  }
+  ASSERT_TRUE(box->isVisible()) << "the user can see it";
+  // Cancel in the confirmation: the box stays off.
+  EXPECT_TRUE(
+      answer_message_box(QMessageBox::Cancel, [&] { QTest::mouseClick(box, Qt::LeftButton); }));
+  EXPECT_FALSE(box->isChecked());
+  // Yes: on, and the loop arms what the check would refuse; the sidecar says so.
+  EXPECT_TRUE(
+      answer_message_box(QMessageBox::Yes, [&] { QTest::mouseClick(box, Qt::LeftButton); }));
+  ASSERT_TRUE(box->isChecked());
+  QTemporaryDir dir;
+  p.logPath()->setText(dir.filePath(QStringLiteral("override.csv")));
+  p.logBox()->setChecked(true);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  EXPECT_FALSE(box->isEnabled()) << "set at Connect";
+  EXPECT_EQ(p.lastStatus().gains, hw::GainCheckState::kOverridden);
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  std::ifstream sidecar(dir.filePath(QStringLiteral("override.csv.json")).toStdString());
+  ASSERT_TRUE(sidecar.good());
+  const auto meta = nlohmann::json::parse(sidecar);
+  EXPECT_EQ(meta.at("allow_unverified_gains"), true) << meta.dump();
 }
 
 TEST(BenchPanel, ConnectAndArmArmsOnceTheHandshakeIsDone) {

@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
@@ -224,7 +225,24 @@ QWidget* BenchPanel::buildLimitsBox() {
   form->addRow(tr("Torque |T_pm| ≤"), torque_limit_);
   form->addRow(tr("Angle |θ| ≤"), angle_limit_);
   form->addRow(tr("Velocity |dθ/dt| ≤"), velocity_limit_);
+  unverified_gains_ = new QCheckBox(tr("Arm without verifying the gains (expert)"));
+  unverified_gains_->setToolTip(
+      tr("Before arming, the host simulates the gains at the rig's rate and refuses those that "
+         "diverge or saturate. This skips that check (set at Connect, written to the log); the "
+         "sustained-saturation disarm still applies."));
+  form->addRow(QString(), unverified_gains_);
   connect(torque_limit_, &QDoubleSpinBox::valueChanged, this, [this] { pushGains(); });
+  connect(unverified_gains_, &QCheckBox::toggled, this, [this](bool on) {
+    if (!on) return;
+    const auto answer = QMessageBox::warning(
+        this, tr("Arm without verifying the gains?"),
+        tr("The host will not simulate these gains through the sampled loop at the rig's rate "
+           "before arming. Gains that diverge there drive the motor to its torque limit until "
+           "the sustained-saturation disarm trips (0.25 s).\n\nUse this only with the rig "
+           "restrained and the E-STOP at hand. The choice is written to the log."),
+        QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Yes) unverified_gains_->setChecked(false);
+  });
   return w;
 }
 

@@ -65,6 +65,7 @@ BenchLinkOptions BenchPanel::linkOptions() const {
   c.limits.torque_Nm = torque_limit_->value();
   c.limits.angle_rad = angle_limit_->value();
   c.limits.velocity_rad_s = velocity_limit_->value();
+  c.allow_unverified_gains = unverified_gains_->isChecked();
   c.reference = scenario_.reference;
   c.model = controller_model(scenario_);
   return o;
@@ -237,7 +238,9 @@ bool BenchPanel::setLogging(bool on) {
                                           {{"torque_Nm", torque_limit_->value()},
                                            {"angle_rad", angle_limit_->value()},
                                            {"velocity_rad_s", velocity_limit_->value()}}},
-                                         {"watchdog_periods", watchdog_->value()}});
+                                         {"watchdog_periods", watchdog_->value()},
+                                         {"allow_unverified_gains", unverified_gains_->isChecked()},
+                                         {"gains", conn_->loop().status().gains_verdict}});
   } catch (const std::exception& e) {
     log_->setChecked(false);
     showBanner(tr("Log: %1").arg(QString::fromUtf8(e.what())), true);

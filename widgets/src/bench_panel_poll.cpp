@@ -154,6 +154,7 @@ void BenchPanel::updateEnabled() {
   lockstep_->setEnabled(idle && kind == BenchLinkKind::kVirtualRig);
   angle_limit_->setEnabled(idle);
   velocity_limit_->setEnabled(idle);
+  unverified_gains_->setEnabled(idle);
   connect_->setEnabled(idle);
   disconnect_->setEnabled(live);
   arm_->setEnabled(live && state_ == hw::BenchState::kDisarmed);

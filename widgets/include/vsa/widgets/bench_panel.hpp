@@ -93,6 +93,8 @@ class BenchPanel : public QWidget {
   QPushButton* estopButton() const { return estop_; }
   QPushButton* armButton() const { return arm_; }
   QCheckBox* logBox() const { return log_; }
+  // Expert override: arm without the pre-arm gain check (asks for confirmation; set at Connect).
+  QCheckBox* unverifiedGainsBox() const { return unverified_gains_; }
   QLineEdit* logPath() const { return log_path_; }
   QDoubleSpinBox* torqueLimit() const { return torque_limit_; }
   QDoubleSpinBox* angleLimit() const { return angle_limit_; }
@@ -158,6 +160,7 @@ class BenchPanel : public QWidget {
   QSpinBox* rate_ = nullptr;
   QSpinBox* watchdog_ = nullptr;
   QCheckBox* lockstep_ = nullptr;
+  QCheckBox* unverified_gains_ = nullptr;
   QPushButton* refresh_ = nullptr;
   QPushButton* connect_ = nullptr;
   QPushButton* disconnect_ = nullptr;
