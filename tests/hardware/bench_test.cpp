@@ -423,6 +423,117 @@ TEST(Bench, EStopLatchesZeroTorqueUntilCleared) {
   bench.stop();
 }
 
+namespace {
+
+struct Disarmed {
+  vsa::hw::BenchStatus status;
+  std::vector<vsa::hw::BenchSample> samples;
+  bool rig_enabled_after = true;  // the rig's drive, once the host had disarmed
+};
+
+// Arms `law` against the virtual rig and returns how the loop ended (10 s at most), with every
+// cycle it emitted and whether the rig's drive was still enabled afterwards.
+Disarmed run_until_disarmed(ScriptedController::Law law, vsa::hw::BenchConfig cfg = config(),
+                            const std::function<void(BenchLoop&)>& while_armed = {}) {
+  PtyRig r;
+  Disarmed d;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
+                  std::make_unique<ScriptedController>(std::move(law)), cfg);
+  bench.start();
+  EXPECT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  EXPECT_TRUE(bench.arm());
+  EXPECT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
+  EXPECT_TRUE(eventually([&] { return r.rig->status().enabled; }));
+  if (while_armed) while_armed(bench);
+  EXPECT_NE(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 10), BenchState::kArmed);
+  d.status = bench.status();
+  d.rig_enabled_after = !eventually([&] { return !r.rig->status().enabled; }, 2000ms);
+  bench.stop();
+  d.samples = drain(bench);
+  return d;
+}
+
+}  // namespace
+
+TEST(Bench, DisarmByTheUserZeroesTheTorqueAndDisablesTheDrive) {
+  const auto d = run_until_disarmed(pd_law(), config(), [](BenchLoop& b) {
+    std::this_thread::sleep_for(200ms);
+    b.disarm();
+  });
+  EXPECT_EQ(d.status.reason, DisarmReason::kUser) << d.status.reason_text;
+  EXPECT_FALSE(d.rig_enabled_after);
+  ASSERT_FALSE(d.samples.empty());
+  EXPECT_EQ(d.samples.back().T_cmd, 0.0);
+}
+
+TEST(Bench, TheVelocityLimitDisarms) {
+  auto cfg = config();
+  cfg.limits.velocity_rad_s = 0.2;  // the reference moves at up to 2.4 rad/s
+  const auto d = run_until_disarmed(pd_law(), cfg);
+  EXPECT_EQ(d.status.reason, DisarmReason::kVelocityLimit) << d.status.reason_text;
+  EXPECT_NE(d.status.reason_text.find("|omega| ="), std::string::npos) << d.status.reason_text;
+  EXPECT_FALSE(d.rig_enabled_after);
+}
+
+TEST(Bench, ANonFiniteCommandDisarms) {
+  const auto d =
+      run_until_disarmed([n = 0](const vsa::Measurement& y, const vsa::ReferenceSample& r) mutable {
+        return ++n > 100 ? std::nan("") : pd_law()(y, r);  // after 100 good cycles
+      });
+  EXPECT_EQ(d.status.reason, DisarmReason::kController);
+  EXPECT_NE(d.status.reason_text.find("non-finite"), std::string::npos) << d.status.reason_text;
+  EXPECT_FALSE(d.rig_enabled_after);
+  for (const auto& s : d.samples) EXPECT_TRUE(std::isfinite(s.T_cmd));
+}
+
+TEST(Bench, AControllerThatThrowsDisarms) {
+  const auto d =
+      run_until_disarmed([n = 0](const vsa::Measurement& y, const vsa::ReferenceSample& r) mutable {
+        if (++n > 100) throw std::runtime_error("observer state lost");
+        return pd_law()(y, r);
+      });
+  EXPECT_EQ(d.status.reason, DisarmReason::kController);
+  EXPECT_NE(d.status.reason_text.find("controller failed: observer state lost"), std::string::npos)
+      << d.status.reason_text;
+  EXPECT_FALSE(d.rig_enabled_after);
+}
+
+TEST(Bench, ANegativeRunawayIsClampedAndSustainedSaturationDisarms) {
+  auto cfg = config();
+  cfg.limits.torque_Nm = 0.5;  // holds the load well inside the angle limit
+  const auto d = run_until_disarmed(
+      [](const vsa::Measurement&, const vsa::ReferenceSample&) { return -50.0; }, cfg);
+  EXPECT_EQ(d.status.reason, DisarmReason::kSaturation) << d.status.reason_text;
+  double min_cmd = 0.0;
+  for (const auto& s : d.samples) min_cmd = std::min(min_cmd, s.T_cmd);
+  EXPECT_DOUBLE_EQ(min_cmd, -0.5);
+  EXPECT_FALSE(d.rig_enabled_after);
+}
+
+TEST(Bench, TheConstructorRefusesLimitsThatCannotProtect) {
+  const auto make = [](const vsa::hw::BenchConfig& c) {
+    BenchLoop b(vsa::hw::make_fd_transport(::dup(0), "none"),
+                std::make_unique<ScriptedController>(pd_law()), c);
+  };
+  for (double torque : {0.0, -1.0, std::nan(""), 200.0}) {
+    auto c = config();
+    c.limits.torque_Nm = torque;
+    EXPECT_THROW(make(c), std::invalid_argument) << "torque limit " << torque;
+  }
+  auto c = config();
+  c.limits.angle_rad = 0.0;
+  EXPECT_THROW(make(c), std::invalid_argument);
+  c = config();
+  c.limits.velocity_rad_s = std::nan("");
+  EXPECT_THROW(make(c), std::invalid_argument);
+  c = config();
+  c.watchdog_periods = 0;
+  EXPECT_THROW(make(c), std::invalid_argument);
+  c = config();
+  c.telemetry_rate_hz = 0;
+  EXPECT_THROW(make(c), std::invalid_argument);
+}
+
 TEST(Bench, TorqueIsClampedAndTheAngleLimitDisarms) {
   PtyRig r;
   auto cfg = config();
