@@ -11,6 +11,7 @@
 
 #include "test_util.hpp"
 #include "vsa/core/lmi.hpp"
+#include "vsa/core/simulation.hpp"
 
 namespace vsa {
 namespace {
@@ -290,3 +291,24 @@ TEST(HostileInput, EveryShippedStudyIsStillValid) {
 
 }  // namespace
 }  // namespace vsa
+
+// Issue 9, item 9, end to end (the sanitizer build runs it): RK4 at h = 1 ms is unstable on the
+// 2.6 kHz transmission mode, so the state runs away to inf and NaN while K(θ) is read from an
+// angle table. The run ends with a DivergenceError, and the table is never read past its end.
+TEST(HostileInput, ADivergingRunOnAnAngleTableEndsInADivergenceErrorNotAnOverread) {
+  vsa::StiffnessTable t;
+  t.over_time = false;
+  t.x = {-1.0, 0.0, 1.0};
+  t.K = {50.0, 100.0, 150.0};
+  vsa::Scenario s;
+  s.stiffness = vsa::StiffnessProfile::table(t, vsa::StiffnessDrive::kLoadAngle);
+  s.sim.dt = 1e-3;
+  s.sim.output_dt = 1e-3;
+  s.sim.duration = 1.0;
+  try {
+    vsa::run(s);
+    ADD_FAILURE() << "the run did not diverge";
+  } catch (const vsa::DivergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
+  }
+}
