@@ -239,84 +239,66 @@ void expect_no_torque_on_lies(const std::vector<Received>& rx) {
 
 constexpr std::int32_t kMicro = 1'000'000;  // counts per rad (and per rad/s)
 
+// Runs armed for 0.3 s, then lies with `lie`: the loop must disarm for `reason`, say `words`, and
+// never command torque on a lying frame.
+void expect_lie_disarms(LyingLink::Lie lie, DisarmReason reason, const std::string& words) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st = s.lie_and_wait(std::move(lie));
+  EXPECT_EQ(st.reason, reason) << to_string(st.reason) << ": " << st.reason_text;
+  EXPECT_NE(st.reason_text.find(words), std::string::npos) << st.reason_text;
+  expect_no_torque_on_lies(s.link->received());
+}
+
 }  // namespace
 
 TEST(BenchSafety, AMotorAngleOfAThousandRadiansDisarmsInThatCycle) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.theta_pm = 1000 * kMicro; });
-  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
-  EXPECT_NE(st.reason_text.find("twist"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms([](proto::Telemetry& t) { t.theta_pm = 1000 * kMicro; },
+                     DisarmReason::kTelemetry, "twist");
 }
 
 TEST(BenchSafety, AMotorVelocityAtTheInt32MaximumDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.omega_pm = INT32_MAX; });
-  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
-  EXPECT_NE(st.reason_text.find("omega_pm"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms([](proto::Telemetry& t) { t.omega_pm = INT32_MAX; }, DisarmReason::kTelemetry,
+                     "omega_pm");
 }
 
 TEST(BenchSafety, ATwistNoDriveWithinTheTorqueLimitCanProduceDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   // 20 mrad through K_a = 13752 N·m/rad would take 275 N·m; the host's limit is 20 N·m.
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.theta_pm = t.theta + 20'000; });
-  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
-  EXPECT_NE(st.reason_text.find("twist"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms([](proto::Telemetry& t) { t.theta_pm = t.theta + 20'000; },
+                     DisarmReason::kTelemetry, "twist");
 }
 
 TEST(BenchSafety, ALoadAngleThatTeleportsWithinTheLimitDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   // Both angles move 1 rad in one 1 ms frame (the twist stays plausible): 1000 rad/s.
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) {
-    t.theta += kMicro;
-    t.theta_pm += kMicro;
-  });
-  EXPECT_EQ(st.reason, DisarmReason::kTelemetry);
-  EXPECT_NE(st.reason_text.find("theta moved"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms(
+      [](proto::Telemetry& t) {
+        t.theta += kMicro;
+        t.theta_pm += kMicro;
+      },
+      DisarmReason::kTelemetry, "theta moved");
 }
 
 TEST(BenchSafety, ARigClockThatStepsBackAFewMillisecondsDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.rig_time_us -= 3000; });
-  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
-  EXPECT_NE(st.reason_text.find("stepped back"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms([](proto::Telemetry& t) { t.rig_time_us -= 3000; }, DisarmReason::kRigClock,
+                     "stepped back");
 }
 
 TEST(BenchSafety, ARigClockThatJumpsForwardDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
-  const auto st = s.lie_and_wait([](proto::Telemetry& t) { t.rig_time_us += 2'000'000; });
-  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
-  EXPECT_NE(st.reason_text.find("jumped forward"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms([](proto::Telemetry& t) { t.rig_time_us += 2'000'000; },
+                     DisarmReason::kRigClock, "jumped forward");
 }
 
 TEST(BenchSafety, AFrozenRigClockDisarms) {
-  LyingBench s;
-  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
-  std::uint32_t frozen = 0;
-  const auto st = s.lie_and_wait([&frozen](proto::Telemetry& t) {
-    if (frozen == 0) frozen = t.rig_time_us - 1000;  // the previous frame's stamp (lockstep)
-    t.rig_time_us = frozen;
-  });
-  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
-  EXPECT_NE(st.reason_text.find("frozen"), std::string::npos) << st.reason_text;
-  expect_no_torque_on_lies(s.link->received());
+  expect_lie_disarms(
+      [frozen = std::uint32_t{0}](proto::Telemetry& t) mutable {
+        if (frozen == 0) frozen = t.rig_time_us - 1000;  // the previous frame's stamp (lockstep)
+        t.rig_time_us = frozen;
+      },
+      DisarmReason::kRigClock, "frozen");
 }
 
 TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
-  auto cfg = config(scenario());
-  cfg.watchdog_periods = 200;  // W = 200 ms: the lie is caught once the rig is 200 ms ahead
-  LyingBench s({}, true, cfg);
+  LyingBench s;  // W = 400 ms: the lie is caught once the rig is 400 ms ahead
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   std::uint32_t base = 0;
   const auto st = s.lie_and_wait([&base](proto::Telemetry& t) {
@@ -332,7 +314,7 @@ TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
   for (const auto& r : rx) {
     if (r.after_lie && (r.command.flags & proto::kCmdEnable) != 0) ++enabled_after;
   }
-  EXPECT_LE(enabled_after, 210u) << "W = 200 frames at 1 kHz (plus the disarming one)";
+  EXPECT_LE(enabled_after, 410u) << "W = 400 frames at 1 kHz (plus the disarming one)";
 }
 
 TEST(BenchSafety, ABacklogAfterAHostStallIsNotControlledOn) {
