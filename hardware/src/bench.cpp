@@ -64,6 +64,8 @@ std::string to_string(DisarmReason r) {
       return "stale telemetry";
     case DisarmReason::kSaturation:
       return "sustained saturation";
+    case DisarmReason::kSharedLink:
+      return "another host";
   }
   return "?";
 }
@@ -406,6 +408,10 @@ struct BenchLoop::Impl {
       case proto::MsgType::kTelemetry:
         if (handshake) cycle(m.telemetry);
         break;
+      case proto::MsgType::kCommand:
+      case proto::MsgType::kHello:
+        on_other_host(m);
+        break;
       case proto::MsgType::kFault: {
         std::string text = "rig fault code " + std::to_string(m.fault.code) + " (bits " +
                            hex(m.fault.faults) + ")";
@@ -414,6 +420,23 @@ struct BenchLoop::Impl {
       }
       default:
         break;
+    }
+  }
+
+  // Only hosts send Commands and Hellos: one that reaches us comes from another host on the same
+  // bus (CAN, or a shared adapter). Two controllers would fight over the rig: never arm again.
+  void on_other_host(const proto::Message& m) {
+    shared_link = true;
+    const std::string text =
+        "another host is on this link (its " +
+        (m.type == proto::MsgType::kCommand ? "Command seq " + std::to_string(m.command.seq)
+                                            : std::string("Hello")) +
+        " arrived): one host per rig";
+    if (state_ == BenchState::kArmed) {
+      disarm_now(DisarmReason::kSharedLink, text);
+      send_command(false, 0.0);
+    } else {
+      set_message(text);
     }
   }
 
@@ -657,6 +680,10 @@ struct BenchLoop::Impl {
       status_.message = "arm refused: " + status_.gains_verdict;
     }
     const bool gains_ok = gains == GainCheckState::kPassed || gains == GainCheckState::kOverridden;
+    if (arm_req && shared_link) {
+      arm_req = false;
+      set_message("arm refused: another host is on this link");
+    }
     if (arm_req && tm.faults == 0 && gains_ok && state_ == BenchState::kDisarmed && !stale &&
         believed_streak >= kArmAfterBelievedFrames) {
       arm_req = false;
@@ -863,7 +890,8 @@ struct BenchLoop::Impl {
 
   std::atomic<bool> stale{false};
   bool handshake = false, have_seq = false, rig_enabled_seen = false, estop_latched = false;
-  double watchdog_s = 0.01;  // host watchdog period in force
+  std::atomic<bool> shared_link{false};  // another host's message was seen: arming is refused
+  double watchdog_s = 0.01;              // host watchdog period in force
   RigClock rig_clock{0.01};
   TelemetryBounds bounds{};
   TelemetryValues believed{};
@@ -932,7 +960,7 @@ void BenchLoop::stop() {
 }
 
 bool BenchLoop::arm() {
-  if (state_ != BenchState::kDisarmed || impl_->stale) return false;
+  if (state_ != BenchState::kDisarmed || impl_->stale || impl_->shared_link) return false;
   if (impl_->gains_state == GainCheckState::kFailed) {
     std::lock_guard<std::mutex> lock(impl_->mu);
     impl_->status_.message = "arm refused: " + impl_->status_.gains_verdict;

@@ -5,6 +5,7 @@
 // from the wire: from the first lying frame on, never an enabled or non-zero command (the bound:
 // the reply to the first lying frame is already zero torque, disabled).
 #include <gtest/gtest.h>
+#include <sys/socket.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +13,9 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/bench.hpp"
@@ -56,6 +59,13 @@ class LyingLink : public vsa::hw::Transport {
       if (out.type == proto::MsgType::kRigInfo && info_lie_) info_lie_(out.rig_info);
     }
     inner_->write(out);
+    std::optional<proto::Message> extra;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (out.type == proto::MsgType::kTelemetry) extra = std::exchange(inject_, std::nullopt);
+      if (extra) lied_ = true;
+    }
+    if (extra) inner_->write(*extra);
   }
   void async_read(MessageHandler on_message, ErrorHandler on_error) override {
     inner_->async_read(
@@ -72,6 +82,11 @@ class LyingLink : public vsa::hw::Transport {
   std::string describe() const override { return "lying " + inner_->describe(); }
   void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
 
+  // Sends `m` after the next telemetry frame (on the rig's thread), as another node would.
+  void inject(const proto::Message& m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    inject_ = m;
+  }
   void lie(Lie f) {
     std::lock_guard<std::mutex> lock(mu_);
     lie_ = std::move(f);
@@ -86,6 +101,7 @@ class LyingLink : public vsa::hw::Transport {
   InfoLie info_lie_;
   mutable std::mutex mu_;
   Lie lie_;
+  std::optional<proto::Message> inject_;
   bool lied_ = false;
   std::vector<Received> received_;
 };
@@ -430,4 +446,51 @@ TEST(BenchSafety, ARigWhoseOwnWatchdogIsLongerThanTheHostAllowsIsRefused) {
   EXPECT_NE(s.bench->status().message.find("longer than the host allows (1000 ms)"),
             std::string::npos)
       << s.bench->status().message;
+}
+
+TEST(BenchSafety, AnotherHostsCommandOnTheCanBusDisarmsAndArmingIsRefused) {
+  // A socket pair carries struct can_frame records as SocketCAN does; the rig side also sends
+  // what another host on the bus would: its Command (a host's socket sees the others' frames).
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  vsa::hw::RigOptions o;
+  o.lockstep = true;
+  o.watchdog_s = 0.5;
+  auto l = std::make_unique<LyingLink>(vsa::hw::make_can_fd_transport(sv[0], "rig-can"),
+                                       LyingLink::InfoLie{});
+  LyingLink* link = l.get();
+  vsa::hw::VirtualRig rig(scenario(), std::move(l), o);
+  rig.start();
+  const vsa::Scenario sc = scenario();
+  BenchLoop bench(vsa::hw::make_can_fd_transport(sv[1], "host-can"),
+                  vsa::make_controller(sc.controller, vsa::controller_model(sc)), config(sc));
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 10), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 10), BenchState::kArmed);
+  std::this_thread::sleep_for(200ms);
+  proto::Command other;
+  other.seq = 7;
+  other.flags = proto::kCmdEnable;
+  other.torque_pm = 2500;  // 10 N·m
+  link->inject(proto::make_message(other));
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 10), BenchState::kDisarmed);
+  const auto st = bench.status();
+  EXPECT_EQ(st.reason, DisarmReason::kSharedLink);
+  EXPECT_NE(st.reason_text.find("another host is on this link (its Command seq 7"),
+            std::string::npos)
+      << st.reason_text;
+  EXPECT_FALSE(bench.arm()) << "never again on a shared link";
+  std::this_thread::sleep_for(100ms);
+  bench.stop();
+  rig.stop();
+  // The reply to the frame before the intruder's Command may still be enabled; none after it.
+  std::size_t enabled_after = 0, after = 0;
+  for (const auto& r : link->received()) {
+    if (!r.after_lie) continue;
+    ++after;
+    if ((r.command.flags & proto::kCmdEnable) != 0) ++enabled_after;
+  }
+  EXPECT_LE(enabled_after, 1u);
+  EXPECT_GT(after, 20u);
 }

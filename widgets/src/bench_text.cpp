@@ -56,6 +56,8 @@ QString bench_reason_text(hw::DisarmReason reason) {
       return tr("the rig's clock did not advance, jumped or ran ahead of the host's");
     case hw::DisarmReason::kStale:
       return tr("telemetry arrived too late (a backlog: the host fell behind)");
+    case hw::DisarmReason::kSharedLink:
+      return tr("another host is commanding this rig (one host per rig)");
     case hw::DisarmReason::kSaturation:
       return tr("the command sat at the torque limit (gains unstable at the bench rate?)");
   }

@@ -59,6 +59,7 @@ enum class DisarmReason : std::uint8_t {
   kRigClock,       // rig time did not advance, jumped or ran ahead of the host's clock
   kStale,          // a backlog: frames older than the host watchdog period
   kSaturation,     // the command sat at the torque limit in most cycles of a window
+  kSharedLink,     // another host's Command or Hello arrived: two hosts on one rig
 };
 
 std::string to_string(BenchState s);
