@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "vsa/core/output_file.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/bench_json.hpp"
@@ -218,21 +219,38 @@ int rig_command(const RigCliOptions& o) {
   const hw::BenchStatus st = bench.status();
   if (vrig) vrig->stop();
   const nlohmann::json stats = hw::link_stats_json(st);
+  // The run's result is printed even when the log could not be completed; the log's failure is
+  // its own exit code (when the run itself succeeded) and is named with its path.
+  std::string log_error;
   if (log) {
-    log->close({{"outcome", outcome},
-                {"link", stats},
-                {"rig", hw::rig_info_json(st.rig)},
-                {"max_abs_e1_after_0_5s", max_e1}});
-    if (!o.mat.empty()) hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+    try {
+      log->close({{"outcome", outcome},
+                  {"link", stats},
+                  {"rig", hw::rig_info_json(st.rig)},
+                  {"gains", st.gains_verdict},
+                  {"max_abs_e1_after_0_5s", max_e1}});
+      if (log->failed()) log_error = log->error();
+      if (log_error.empty() && !o.mat.empty()) {
+        hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+      }
+    } catch (const IoError& e) {
+      log_error = e.what();
+    }
+    if (!log_error.empty()) {
+      std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
+      if (rc == 0) rc = kExitIoError;
+    }
   }
   std::printf("%s\n", nlohmann::json{{"outcome", outcome},
                                      {"port", where},
                                      {"rig_time_s", t_run},
                                      {"max_abs_e1_after_0_5s", max_e1},
                                      {"cycles", st.cycles},
+                                     {"gains", st.gains_verdict},
                                      {"link", stats},
                                      {"log", o.log},
-                                     {"log_rows", log ? log->rows_written() : 0}}
+                                     {"log_rows", log ? log->rows_written() : 0},
+                                     {"log_error", log_error}}
                           .dump(2)
                           .c_str());
   return rc;

@@ -101,7 +101,7 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
   }
   fd_ = ::open(csv_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw std::runtime_error("cannot create log " + csv_.string() + ": " + std::strerror(errno));
+    throw IoError("cannot create log " + csv_.string() + ": " + std::strerror(errno));
   }
   std::string header;
   for (const auto& [name, unit] : bench_columns()) {
@@ -119,7 +119,7 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
   };
   if (!write_rows(header)) {
     give_up();
-    throw std::runtime_error(error());
+    throw IoError(error());
   }
   nlohmann::json cols = nlohmann::json::array();
   for (const auto& [name, unit] : bench_columns()) cols.push_back({{"name", name}, {"unit", unit}});

@@ -43,7 +43,13 @@ add_test(NAME vsa_sim_rig_refuses_a_reference_beyond_the_host_torque_limit
                  $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
                  --study ${VSA_STUDIES}/fig12_experiment.json --variant 1 --rate 2000
                  --watchdog-periods 400 --duration 1)
-set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
+# A log that cannot be written is an I/O error naming the path (exit 4), before anything arms.
+add_test(NAME vsa_sim_rig_unwritable_log_is_an_io_error
+         COMMAND bash ${VSA_RIG_CLI} 4 "/dev/full" $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
+                 --study ${VSA_STUDIES}/fig12_experiment.json --variant 1 --rate 2000
+                 --watchdog-periods 400 --duration 1 --torque-limit 60 --log /dev/full)
+set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_unwritable_log_is_an_io_error
+                     vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
                      vsa_sim_rig_override_still_disarms_on_sustained_saturation
                      vsa_sim_rig_refuses_a_reference_beyond_the_host_torque_limit
                      PROPERTIES LABELS hardware TIMEOUT 60)
