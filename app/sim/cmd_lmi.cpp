@@ -23,7 +23,7 @@ void lmi_command(const LmiOptions& o) {
                 o.omega);
     return;
   }
-  std::printf("xi = %g, Omega = %g: feasible %.4f <= X <= %.4f\n", o.xi, o.omega, r.lo, r.hi);
+  std::printf("xi = %g, Omega = %g: feasible %s\n", o.xi, o.omega, lmi_bounds_text(r).c_str());
   if (o.X > 0.0) {
     std::printf(
         "X = %g is %s; observer rate 1/(X*J) = %.3f 1/s (J = %g kg m^2), "

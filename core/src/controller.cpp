@@ -1,7 +1,6 @@
 #include "vsa/core/controller.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,8 +56,7 @@ void validate_gains(const ControllerGains& g) {
   if (g.X < range.lo || g.X > range.hi) {
     std::ostringstream msg;
     msg << "controller.X = " << g.X << " is LMI-infeasible for xi = " << g.xi
-        << ", Omega = " << g.Omega << ": Eq. 18 needs " << std::fixed << std::setprecision(4)
-        << range.lo << " <= X <= " << range.hi;
+        << ", Omega = " << g.Omega << ": Eq. 18 needs " << lmi_bounds_text(range);
     throw std::invalid_argument(msg.str());
   }
 }

@@ -31,7 +31,7 @@ case "$case" in
     ;;
   lmi)
     out=$("$sim" lmi --xi 0.5 --omega 0.1 --X 3.9) || fail "lmi failed"
-    grep -q "feasible 0.0506 <= X <= 3.9494" <<<"$out" || fail "range: $out"
+    grep -q "feasible 0.05064113103820733 <= X <= 3.9493588689617924" <<<"$out" || fail "range: $out"
     ;;
   table2)
     out=$("$sim" table2) || fail "table2 failed"

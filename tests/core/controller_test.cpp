@@ -57,7 +57,8 @@ TEST(Gains, InvalidGainsAreRefusedNamingTheGain) {
   EXPECT_EQ(message(g), "");
   g.X = 5.0;
   EXPECT_NE(message(g).find("controller.X = 5 is LMI-infeasible"), std::string::npos) << message(g);
-  EXPECT_NE(message(g).find("3.9494"), std::string::npos);
+  // The bounds as text that reads back exactly (a value typed as printed is accepted).
+  EXPECT_NE(message(g).find("<= X <= 3.9493588689617924"), std::string::npos) << message(g);
   g = {};
   g.kp1 = -1;
   EXPECT_NE(message(g).find("controller.kp1"), std::string::npos);
