@@ -51,15 +51,14 @@ std::optional<TelemetryViolation> check_telemetry(const TelemetryValues& now,
   }
   const double twist = std::abs(now.theta_pm - now.theta);
   if (!(twist <= b.twist_rad)) {
-    return TelemetryViolation{
-        TelemetryFault::kImplausible,
-        fmt("implausible telemetry: twist |theta_pm - theta| = %.6g rad, more than the drive's "
-            "torque limit can produce through K_a (bound %.6g rad)",
-            twist, b.twist_rad)};
+    return TelemetryViolation{TelemetryFault::kImplausible,
+                              fmt("twist |theta_pm - theta| = %.6g rad, more than the drive's "
+                                  "torque limit can produce through K_a (bound %.6g rad)",
+                                  twist, b.twist_rad)};
   }
   if (!(std::abs(now.omega_pm) <= b.motor_velocity_rad_s)) {
     return TelemetryViolation{TelemetryFault::kImplausible,
-                              fmt("implausible telemetry: |omega_pm| = %.6g rad/s above the bound "
+                              fmt("|omega_pm| = %.6g rad/s above the bound "
                                   "%.6g rad/s",
                                   std::abs(now.omega_pm), b.motor_velocity_rad_s)};
   }
@@ -67,20 +66,18 @@ std::optional<TelemetryViolation> check_telemetry(const TelemetryValues& now,
     const double step = std::abs(now.theta - prev->theta);
     const double allowed = b.velocity_rad_s * dt_s + b.angle_step_tol_rad;
     if (!(step <= allowed)) {
-      return TelemetryViolation{
-          TelemetryFault::kImplausible,
-          fmt("implausible telemetry: theta moved %.6g rad in one frame, more than |omega|max·dt "
-              "allows (%.6g rad)",
-              step, allowed)};
+      return TelemetryViolation{TelemetryFault::kImplausible,
+                                fmt("theta moved %.6g rad in one frame, more than |omega|max·dt "
+                                    "allows (%.6g rad)",
+                                    step, allowed)};
     }
     const double step_pm = std::abs(now.theta_pm - prev->theta_pm);
     const double allowed_pm = b.motor_velocity_rad_s * dt_s + b.angle_step_tol_rad;
     if (!(step_pm <= allowed_pm)) {
-      return TelemetryViolation{
-          TelemetryFault::kImplausible,
-          fmt("implausible telemetry: theta_pm moved %.6g rad in one frame, more than "
-              "|omega_pm|max·dt allows (%.6g rad)",
-              step_pm, allowed_pm)};
+      return TelemetryViolation{TelemetryFault::kImplausible,
+                                fmt("theta_pm moved %.6g rad in one frame, more than "
+                                    "|omega_pm|max·dt allows (%.6g rad)",
+                                    step_pm, allowed_pm)};
     }
   }
   return std::nullopt;
@@ -101,12 +98,11 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   if (step_us <= 0) {
     r.verdict = Verdict::kNotAdvancing;
     r.rig_time_s = rig_s_;
-    r.text = step_us == 0 ? std::string(
-                                "rig clock did not advance: a new frame with the same "
-                                "stamp (frozen clock)")
-                          : fmt("rig clock stepped back: a new frame stamped %.6g ms before the "
-                                "previous one",
-                                -step_us * 1e-3);
+    r.text = step_us == 0
+                 ? std::string("did not advance: a new frame with the same stamp (frozen clock)")
+                 : fmt("stepped back: a new frame stamped %.6g ms before the "
+                       "previous one",
+                       -step_us * 1e-3);
     return r;
   }
   const double dt = step_us * 1e-6;
@@ -114,7 +110,7 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
     r.verdict = Verdict::kJumped;
     r.rig_time_s = rig_s_;
     r.text =
-        fmt("rig clock jumped forward by %.6g ms in one frame (more than the host watchdog, "
+        fmt("jumped forward by %.6g ms in one frame (more than the host watchdog, "
             "%.6g ms)",
             dt * 1e3, max_age_s_ * 1e3);
     return r;
@@ -128,34 +124,18 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   const double ahead = first_offset_ - offset - kDriftAllowance * elapsed;
   if (ahead > max_age_s_) {
     r.verdict = Verdict::kAhead;
-    r.text = fmt("rig clock ran %.6g ms ahead of the host's (bound %.6g ms)", ahead * 1e3,
-                 max_age_s_ * 1e3);
+    r.text =
+        fmt("ran %.6g ms ahead of the host's clock (bound %.6g ms)", ahead * 1e3, max_age_s_ * 1e3);
     return r;
   }
   min_offset_ = std::min(min_offset_ + kDriftAllowance * dt, offset);
   r.age_s = offset - min_offset_;
   if (r.age_s > max_age_s_) {
     r.verdict = Verdict::kStale;
-    r.text = fmt("stale telemetry: a frame %.6g ms old (the host fell behind; bound %.6g ms)",
-                 r.age_s * 1e3, max_age_s_ * 1e3);
+    r.text = fmt("a frame %.6g ms old (the host fell behind; bound %.6g ms)", r.age_s * 1e3,
+                 max_age_s_ * 1e3);
   }
   return r;
-}
-
-std::string to_string(RigClock::Verdict v) {
-  switch (v) {
-    case RigClock::Verdict::kOk:
-      return "ok";
-    case RigClock::Verdict::kNotAdvancing:
-      return "rig clock not advancing";
-    case RigClock::Verdict::kJumped:
-      return "rig clock jumped";
-    case RigClock::Verdict::kAhead:
-      return "rig clock ahead";
-    case RigClock::Verdict::kStale:
-      return "stale telemetry";
-  }
-  return "?";
 }
 
 }  // namespace vsa::hw

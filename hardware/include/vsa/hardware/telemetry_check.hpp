@@ -81,7 +81,6 @@ class RigClock {
   Result accept(double host_s, std::uint32_t rig_us);
   // Forgets the baseline: the next frame starts a new one (after a clock fault).
   void rebase() { have_ = false; }
-  double max_age_s() const { return max_age_s_; }
 
  private:
   double max_age_s_;
@@ -92,7 +91,5 @@ class RigClock {
   double first_offset_ = 0.0;  // host − rig at the baseline's start
   double min_offset_ = 0.0;  // least host − rig seen (the link's latency), creeping by the drift
 };
-
-std::string to_string(RigClock::Verdict v);
 
 }  // namespace vsa::hw
