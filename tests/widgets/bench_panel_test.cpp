@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -23,6 +24,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -187,6 +189,42 @@ TEST(BenchPanel, TheExpertOverrideAsksFirstThenArmsUnverifiedGainsAndLogsIt) {
   ASSERT_TRUE(sidecar.good());
   const auto meta = nlohmann::json::parse(sidecar);
   EXPECT_EQ(meta.at("allow_unverified_gains"), true) << meta.dump();
+}
+
+TEST(BenchPanel, ALogThatFailsMidRunIsReportedAndTheRunGoesOn) {
+  QTemporaryDir dir;
+  const QString csv = dir.filePath(QStringLiteral("full.csv"));
+  BenchPanel p;
+  p.logPath()->setText(csv);
+  ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
+  ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
+  // A file-size limit stands in for a full disk: writes past 32 KiB fail (EFBIG, not a signal).
+  struct FileSizeLimit {
+    rlimit old{};
+    explicit FileSizeLimit(rlim_t bytes) {
+      std::signal(SIGXFSZ, SIG_IGN);
+      ::getrlimit(RLIMIT_FSIZE, &old);
+      rlimit lim = old;
+      lim.rlim_cur = bytes;
+      ::setrlimit(RLIMIT_FSIZE, &lim);
+    }
+    ~FileSizeLimit() { ::setrlimit(RLIMIT_FSIZE, &old); }
+  };
+  {
+    FileSizeLimit limit(32 * 1024);
+    ASSERT_TRUE(p.setLogging(true)) << p.bannerText().toStdString();
+    EXPECT_TRUE(test::wait_until(
+        [&] { return p.bannerText().startsWith(QStringLiteral("Log stopped, the run goes on")); },
+        kTimeoutMs))
+        << p.bannerText().toStdString();
+  }
+  EXPECT_TRUE(p.bannerText().contains(csv))
+      << "the path is named: " << p.bannerText().toStdString();
+  EXPECT_EQ(p.state(), BenchState::kArmed) << "a failed log does not stop the run";
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  // What was written is whole rows.
+  const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
+  EXPECT_GT(log.rows.size(), 10u);
 }
 
 TEST(BenchPanel, ConnectAndArmArmsOnceTheHandshakeIsDone) {

@@ -80,6 +80,10 @@ std::string BenchConnection::logPath() const {
   return logger_ ? logger_->csv_path().string() : std::string();
 }
 
+std::string BenchConnection::logError() const {
+  return logger_ && logger_->failed() ? logger_->error() : std::string();
+}
+
 std::unique_ptr<hw::CsvLogger> BenchConnection::takeLog() {
   sink_.detach();
   return std::move(logger_);

@@ -246,6 +246,7 @@ bool BenchPanel::setLogging(bool on) {
     showBanner(tr("Log: %1").arg(QString::fromUtf8(e.what())), true);
     return false;
   }
+  log_error_shown_ = false;
   log_label_->setText(tr("Logging to %1").arg(path));
   updateEnabled();
   return true;

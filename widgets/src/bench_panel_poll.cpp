@@ -51,11 +51,22 @@ void BenchPanel::poll() {
     QString text = st.state == hw::BenchState::kError ? tr("Link lost, rig disarmed: %1")
                                                       : tr("Rig disarmed: %1");
     text = text.arg(bench_reason_text(st.reason));
-    if (!st.message.empty())
-      text += QStringLiteral(" — %1").arg(QString::fromStdString(st.message));
+    // The disarm's own words (a later event may have replaced the latest message).
+    const std::string& why =
+        st.state == hw::BenchState::kError || st.reason_text.empty() ? st.message : st.reason_text;
+    if (!why.empty()) text += QStringLiteral(" — %1").arg(QString::fromStdString(why));
     if (st.state == hw::BenchState::kError) text += tr(". Disconnect, then Connect again.");
     showBanner(text, true);
     emit alarm(text);
+  }
+  if (conn_->logging() && !log_error_shown_) {
+    // A log that fails (a full disk) stops; the run goes on, and the user is told at once.
+    if (const std::string e = conn_->logError(); !e.empty()) {
+      log_error_shown_ = true;
+      const QString text = tr("Log stopped, the run goes on: %1").arg(QString::fromStdString(e));
+      log_label_->setText(text);
+      showBanner(text, true);
+    }
   }
   updateStatus(st);
   if (state_ != before) emit stateChanged(state_);

@@ -53,6 +53,8 @@ class BenchConnection {
   void startLog(const std::string& csv, const nlohmann::json& meta);
   bool logging() const { return logger_ != nullptr; }
   std::string logPath() const;
+  // Why the log stopped writing (path and reason), or empty while it is fine (any thread).
+  std::string logError() const;
   // Detaches the logger (GUI thread, wait-free). Close it with closeLog() off the GUI thread.
   std::unique_ptr<hw::CsvLogger> takeLog();
   // Waits for the push in flight, drains and closes the log with the link statistics.

@@ -180,6 +180,7 @@ class BenchPanel : public QWidget {
   QPushButton* log_browse_ = nullptr;
   QPushButton* log_open_ = nullptr;
   QLabel* log_label_ = nullptr;
+  bool log_error_shown_ = false;  // the current log's failure has been reported
   ControllerPanel* controller_ = nullptr;
   ReferencePanel* reference_ = nullptr;
   PlotView* plot_ = nullptr;
