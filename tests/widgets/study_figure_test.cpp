@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
 
@@ -53,6 +54,24 @@ TEST(StudyFigure, RendersPngSvgAndPdfHeadless) {
   QString error;
   EXPECT_FALSE(render_study(st, dir.filePath(QStringLiteral("f.gif")), 900, 0, &error));
   EXPECT_TRUE(error.contains(QStringLiteral("gif")));
+}
+
+TEST(StudyFigure, ADivergingVariantThrowsItsOwnErrorNamingTheVariantAndWritesNothing) {
+  QTemporaryDir dir;
+  Study st;
+  Scenario s;
+  s.sim.dt = 1e-3;  // RK4 is unstable on the 2.6 kHz transmission mode at this step
+  s.sim.output_dt = 1e-3;
+  s.sim.duration = 1.0;
+  st.variants.push_back({"runaway", s});
+  const QString path = dir.filePath(QStringLiteral("f.png"));
+  try {
+    render_study(st, path, 900, 0, nullptr);
+    ADD_FAILURE() << "no DivergenceError";
+  } catch (const DivergenceError& e) {
+    EXPECT_NE(std::string(e.what()).find("variant \"runaway\""), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(QFileInfo::exists(path));
 }
 
 TEST(StudyFigure, OpenLoopStudyWithoutPlotsGetsTheLivePanels) {

@@ -45,6 +45,9 @@ bool render_study(const Study& study, const QString& path, int width, int height
   for (const Variant& v : study.variants) {
     try {
       runs.push_back({QString::fromStdString(v.label), run(v.scenario), QString()});
+    } catch (const DivergenceError& e) {
+      // Its own kind (vsa-sim exits 3 for it), with the variant named.
+      throw DivergenceError("variant \"" + v.label + "\": " + e.what());
     } catch (const std::exception& e) {
       if (error != nullptr)
         *error = QStringLiteral("%1: %2").arg(QString::fromStdString(v.label), e.what());

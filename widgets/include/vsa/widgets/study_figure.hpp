@@ -20,7 +20,8 @@ std::vector<PlotSpec> live_panels(const Scenario& s);
 void show_study(PlotView& view, const Study& study, const std::vector<RunResult>& runs);
 
 // Simulates every variant and writes the figure as PNG, SVG or PDF (by suffix). Needs a
-// QApplication (the offscreen platform is enough). False with a message on failure.
+// QApplication (the offscreen platform is enough). False with a message on failure; a variant
+// that diverges throws DivergenceError naming the variant (and nothing is written).
 bool render_study(const Study& study, const QString& path, int width, int height, QString* error);
 
 }  // namespace vsa::widgets
