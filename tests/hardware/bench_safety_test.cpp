@@ -273,6 +273,17 @@ TEST(BenchSafety, AMotorAngleOfAThousandRadiansDisarmsInThatCycle) {
                      DisarmReason::kTelemetry, "twist");
 }
 
+// Cases that held before issue 9, now against the lying rig too.
+TEST(BenchSafety, AnAbsurdLoadAngleDisarmsInThatCycle) {
+  expect_lie_disarms([](proto::Telemetry& t) { t.theta = 1000 * kMicro; },
+                     DisarmReason::kAngleLimit, "|theta| = 1000 rad above the limit");
+}
+
+TEST(BenchSafety, AnAbsurdLoadVelocityDisarmsInThatCycle) {
+  expect_lie_disarms([](proto::Telemetry& t) { t.omega = 500 * kMicro; },
+                     DisarmReason::kVelocityLimit, "|omega| = 500 rad/s above the limit");
+}
+
 TEST(BenchSafety, AMotorVelocityAtTheInt32MaximumDisarms) {
   expect_lie_disarms([](proto::Telemetry& t) { t.omega_pm = INT32_MAX; }, DisarmReason::kTelemetry,
                      "omega_pm");
