@@ -132,8 +132,7 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   r.age_s = offset - min_offset_;
   if (r.age_s > max_age_s_) {
     r.verdict = Verdict::kStale;
-    r.text = fmt("a frame %.6g ms old (the host fell behind; bound %.6g ms)", r.age_s * 1e3,
-                 max_age_s_ * 1e3);
+    r.text = fmt("a frame %.6g ms old (bound %.6g ms)", r.age_s * 1e3, max_age_s_ * 1e3);
   }
   return r;
 }
