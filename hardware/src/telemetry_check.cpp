@@ -63,21 +63,21 @@ std::optional<TelemetryViolation> check_telemetry(const TelemetryValues& now,
                                   std::abs(now.omega_pm), b.motor_velocity_rad_s)};
   }
   if (prev != nullptr) {
-    const double step = std::abs(now.theta - prev->theta);
-    const double allowed = b.velocity_rad_s * dt_s + b.angle_step_tol_rad;
-    if (!(step <= allowed)) {
-      return TelemetryViolation{TelemetryFault::kImplausible,
-                                fmt("theta moved %.6g rad in one frame, more than |omega|max·dt "
-                                    "allows (%.6g rad)",
-                                    step, allowed)};
-    }
-    const double step_pm = std::abs(now.theta_pm - prev->theta_pm);
-    const double allowed_pm = b.motor_velocity_rad_s * dt_s + b.angle_step_tol_rad;
-    if (!(step_pm <= allowed_pm)) {
-      return TelemetryViolation{TelemetryFault::kImplausible,
-                                fmt("theta_pm moved %.6g rad in one frame, more than "
-                                    "|omega_pm|max·dt allows (%.6g rad)",
-                                    step_pm, allowed_pm)};
+    // Neither angle may move further since the previous believed frame than its velocity bound
+    // allows over the rig time between them.
+    const auto moved_too_far = [&](const char* name, double now_rad, double prev_rad,
+                                   double velocity_bound) -> std::optional<TelemetryViolation> {
+      const double step = std::abs(now_rad - prev_rad);
+      const double allowed = velocity_bound * dt_s + b.angle_step_tol_rad;
+      if (step <= allowed) return std::nullopt;
+      return TelemetryViolation{
+          TelemetryFault::kImplausible,
+          fmt("%s moved %.6g rad in one frame, more than its velocity bound allows (%.6g rad)",
+              name, step, allowed)};
+    };
+    if (auto v = moved_too_far("theta", now.theta, prev->theta, b.velocity_rad_s)) return v;
+    if (auto v = moved_too_far("theta_pm", now.theta_pm, prev->theta_pm, b.motor_velocity_rad_s)) {
+      return v;
     }
   }
   return std::nullopt;

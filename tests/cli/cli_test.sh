@@ -7,6 +7,21 @@ res=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# A study whose second variant diverges (RK4 at 1 ms is unstable for the motor chain).
+write_diverging_study() {
+  cat > "$1" <<'EOF'
+{
+  "study": {"name": "div", "title": "a variant that diverges"},
+  "base": {"friction": {"enabled": false}, "input": {"type": "constant", "amplitude_Nm": 1},
+           "sim": {"duration": 0.05}},
+  "variants": [
+    {"label": "calm", "set": {}},
+    {"label": "runaway", "set": {"sim.dt": 1e-3, "sim.output_dt": 1e-3}}
+  ],
+  "plots": [{"title": "angle", "y": ["theta"], "x": "t"}]
+}
+EOF
+}
 
 case "$case" in
   bad-scenario)
@@ -82,17 +97,7 @@ case "$case" in
   diverged)
     # The second variant diverges (RK4 at 1 ms is unstable for the motor chain): exit 3, the
     # variant and t named, no output file, and a CSV that existed before is untouched.
-    cat > "$tmp/div.json" <<'EOF'
-{
-  "study": {"name": "div", "title": "a variant that diverges"},
-  "base": {"friction": {"enabled": false}, "input": {"type": "constant", "amplitude_Nm": 1},
-           "sim": {"duration": 0.05}},
-  "variants": [
-    {"label": "calm", "set": {}},
-    {"label": "runaway", "set": {"sim.dt": 1e-3, "sim.output_dt": 1e-3}}
-  ]
-}
-EOF
+    write_diverging_study "$tmp/div.json"
     out=$("$sim" run "$tmp/div.json" --out "$tmp/div.csv" --summary "$tmp/div_summary.json" 2>&1)
     rc=$?
     [ "$rc" -eq 3 ] || fail "divergence: exit $rc: $out"
@@ -164,21 +169,11 @@ print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$@
     grep -q "cannot write $tmp/fig.svg: No space left on device" <<<"$out" || fail "message: $out"
     [ -c /dev/full ] || fail "/dev/full is no longer a device"
     # A study that diverges leaves the previous figure as it was, and no temporary.
-    cat > "$tmp/div.json" <<'EOF'
-{
-  "study": {"name": "div", "title": "a variant that diverges"},
-  "base": {"friction": {"enabled": false}, "input": {"type": "constant", "amplitude_Nm": 1},
-           "sim": {"duration": 0.05}},
-  "variants": [
-    {"label": "calm", "set": {}},
-    {"label": "runaway", "set": {"sim.dt": 1e-3, "sim.output_dt": 1e-3}}
-  ],
-  "plots": [{"title": "angle", "y": ["theta"], "x": "t"}]
-}
-EOF
+    write_diverging_study "$tmp/div.json"
     echo "previous figure" > "$tmp/div.svg"
-    out=$("$sim" plot "$tmp/div.json" --out "$tmp/div.svg" 2>&1) && fail "a diverging plot succeeded"
-    grep -q "runaway: simulation diverged at t = " <<<"$out" || fail "message: $out"
+    out=$("$sim" plot "$tmp/div.json" --out "$tmp/div.svg" 2>&1); rc=$?
+    [ "$rc" -eq 3 ] || fail "a diverging plot: exit $rc (3 expected): $out"
+    grep -q 'variant "runaway": simulation diverged at t = ' <<<"$out" || fail "message: $out"
     [ "$(cat "$tmp/div.svg")" = "previous figure" ] || fail "the previous figure was changed"
     "$sim" plot "$tmp/div.json" --set sim.duration=0.002 --out "$tmp/ok.svg" 2>/dev/null \
       || fail "a short plot failed"

@@ -28,14 +28,7 @@ std::string text_error(const std::string& text, const std::vector<std::string>& 
   return "";
 }
 
-std::string error_of(const json& j, const std::vector<std::string>& sets = {}) {
-  try {
-    parse_scenario(j, "bad.json", sets);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 bool has(const std::string& message, const std::string& part) {
   return message.find(part) != std::string::npos;

@@ -14,15 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-// The message of the ScenarioError that parsing `j` throws ("" when it parses).
-std::string error_of(const json& j, const std::vector<std::string>& sets = {}) {
-  try {
-    parse_scenario(j, "bad.json", sets);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(Scenario, DefaultsAreThePapersTable1) {
   const Scenario s = parse_scenario(json::object(), "empty.json");

@@ -2,6 +2,7 @@
 // Helpers shared by the core test suites.
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,16 @@
 #include "vsa/core/scenario.hpp"
 
 namespace vsa::test {
+
+// The message of the ScenarioError that parsing `j` throws ("" when it parses).
+inline std::string error_of(const nlohmann::json& j, const std::vector<std::string>& sets = {}) {
+  try {
+    parse_scenario(j, "bad.json", sets);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline std::string study_path(const std::string& name) {
   return (resource_dir() / "studies" / name).string();

@@ -55,6 +55,11 @@ bool wait_state(BenchPanel& p, std::initializer_list<BenchState> wanted, int ms 
 }
 
 void connect_disarmed(BenchPanel& p) {
+  // A host watchdog of 1 s instead of 200 ms: under load this VM stalls the test process for
+  // 200 ms and more, and the host then rightly disarms on stale telemetry; that is not what these
+  // tests are about (the watchdog test below still sees the watchdog, 1 s after the rig falls
+  // silent).
+  p.watchdogPeriods()->setValue(1000);
   ASSERT_TRUE(p.connectLink()) << p.bannerText().toStdString();
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
   ASSERT_EQ(p.state(), BenchState::kDisarmed) << p.lastStatus().message;
