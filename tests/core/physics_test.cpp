@@ -33,7 +33,7 @@ double energy_drift(const Scenario& s) {
 TEST(Physics, EnergyIsConservedWithoutFrictionGravityAndDamping) {
   Scenario s = test::conservative_scenario();
   s.sim.duration = 1.0;
-  s.initial[kTheta] = s.initial[kThetaPm] = 0.1;  // the 11.7 Hz load mode: √(K/J)/2π, K = 100, J = 0.018433
+  s.initial[kTheta] = s.initial[kThetaPm] = 0.1;  // the 11.7 Hz load mode, √(K/J)/2π
   EXPECT_LT(energy_drift(s), 1e-10);
 }
 
