@@ -69,7 +69,7 @@ TEST(Section4, BothSmcVariantsTrackWithBoundedError) {
 // SMC whose switching gain dominates the disturbance (η1 = 0.5 > T_s). With the paper's η1 = 0.1,
 // below the 0.28 N·m Coulomb friction, plain SMC never reaches the sliding surface's switching
 // regime, so its torque is smoother than the observer-based law, which does reach it.
-TEST(Section4, ObserverLetsTheSwitchingGainStaySmallAndTheTorqueCalmer) {
+TEST(Section4, ObserverTorqueIsCalmerThanRobustSmcButBusierThanPlainSmc) {
   for (const char* file :
        {"fig8_motor_torque_constant_k.json", "fig10_motor_torque_variable_k.json"}) {
     const Runs& r = runs_of(file);
