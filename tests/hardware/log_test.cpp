@@ -137,19 +137,24 @@ TEST(Log, ReaderRejectsMalformedRowsAndIgnoresAnUnfinishedLastLine) {
 }
 
 TEST(Log, KeepsUpWithFiveKilohertzWithoutDroppingRows) {
-  // 5 kHz × 22 channels for 2 s of samples, pushed in real-time-sized bursts.
+  // 2 s of a 5 kHz loop, paced as the control thread would push it (50 rows every 10 ms), into a
+  // ring of only 2048 rows (0.4 s): the writer must keep up, or rows are dropped. A writer that
+  // stopped would drop ~8000 of the 10 000; the ring outlasts this machine's ~250 ms stalls.
   const fs::path csv = temp("vsa_log_5k.csv");
-  vsa::hw::CsvLogger log(csv, {});
-  const auto t0 = std::chrono::steady_clock::now();
+  vsa::hw::LogOptions opt;
+  opt.ring = 2048;
+  vsa::hw::CsvLogger log(csv, {}, opt);
+  auto next = std::chrono::steady_clock::now();
   for (std::uint64_t i = 0; i < 10000; ++i) {
-    ASSERT_TRUE(log.push(sample(i)));
-    if (i % 500 == 499) std::this_thread::sleep_for(1ms);
+    log.push(sample(i));
+    if (i % 50 == 49) {
+      next += 10ms;
+      std::this_thread::sleep_until(next);
+    }
   }
   log.close();
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(log.rows_dropped(), 0u);
   EXPECT_EQ(vsa::hw::read_bench_csv(csv).rows.size(), 10000u);
-  RecordProperty("seconds_for_10000_rows", std::to_string(s));
   fs::remove(csv);
   fs::remove(fs::path(csv.string() + ".json"));
 }
