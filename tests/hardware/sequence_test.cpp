@@ -55,7 +55,11 @@ TEST(BenchSequence, GapsAreDroppedAndOldFramesIgnored) {
   send(sv[0], proto::make_message(info));
   ASSERT_EQ(bench.wait_for({vsa::hw::BenchState::kDisarmed}, 5), vsa::hw::BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());
-  const std::vector<std::uint16_t> seqs = {0, 1, 2, 5, 4, 5, 6, 65535, 7};
+  // Twelve clean frames first: an arm request takes effect after ten believed ones.
+  std::vector<std::uint16_t> seqs;
+  for (std::uint16_t q = 0; q < 12; ++q) seqs.push_back(q);
+  // Then 12 13 14 | 17 (gap of 2) | 16, 17 old | 18 | 11 old (65535 behind) | 19.
+  for (std::uint16_t q : {12, 13, 14, 17, 16, 17, 18, 11, 19}) seqs.push_back(q);
   for (std::uint16_t q : seqs) {
     proto::Telemetry t;
     t.seq = q;
@@ -63,20 +67,27 @@ TEST(BenchSequence, GapsAreDroppedAndOldFramesIgnored) {
     send(sv[0], proto::make_message(t));
     std::this_thread::sleep_for(2ms);
   }
-  // 0 1 2 | 5 (gap of 2) | 4, 5 old | 6 | 65535 old | 7 → 6 used, 2 dropped, 3 out of order.
+  const std::vector<std::uint16_t> expected = {0, 1,  2,  3,  4,  5,  6,  7,  8,
+                                               9, 10, 11, 12, 13, 14, 17, 18, 19};
   const auto end = std::chrono::steady_clock::now() + 5s;
   vsa::hw::BenchSample s;
   std::vector<std::uint16_t> used;
-  while (used.size() < 6 && std::chrono::steady_clock::now() < end) {
-    while (bench.pop_sample(s)) used.push_back(s.seq);
+  int armed_cycles = 0;
+  while (used.size() < expected.size() && std::chrono::steady_clock::now() < end) {
+    while (bench.pop_sample(s)) {
+      used.push_back(s.seq);
+      armed_cycles += s.armed ? 1 : 0;
+    }
     std::this_thread::sleep_for(1ms);
   }
   bench.stop();
   const auto st = bench.status();
-  EXPECT_EQ(used, (std::vector<std::uint16_t>{0, 1, 2, 5, 6, 7}));
-  EXPECT_EQ(st.link.telemetry, 6u);
+  EXPECT_EQ(used, expected);
+  EXPECT_EQ(st.link.telemetry, expected.size());
   EXPECT_EQ(st.link.dropped, 2u);
   EXPECT_EQ(st.link.out_of_order, 3u);
-  EXPECT_LE(updates.load(), 6) << "old frames never reach the controller";
+  // Armed from the tenth believed frame on; every armed cycle, and nothing else, reached the law.
+  EXPECT_GE(armed_cycles, 6) << "the gapped frames ran armed";
+  EXPECT_EQ(updates.load(), armed_cycles) << "old frames never reach the controller";
   ::close(sv[0]);
 }
