@@ -676,8 +676,7 @@ struct BenchLoop::Impl {
     const GainCheckState gains = gains_state.load();
     if (arm_req && gains == GainCheckState::kFailed) {
       arm_req = false;
-      std::lock_guard<std::mutex> lock(mu);
-      status_.message = "arm refused: " + status_.gains_verdict;
+      say_gains_refused();
     }
     const bool gains_ok = gains == GainCheckState::kPassed || gains == GainCheckState::kOverridden;
     if (arm_req && shared_link) {
@@ -759,9 +758,9 @@ struct BenchLoop::Impl {
     sat_filled = false;
   }
 
-  // One armed cycle into the saturation window; the disarm text once it is sustained.
+  // One armed cycle into the saturation window (reset at every arm); the disarm text once it is
+  // sustained.
   std::string count_saturation(bool saturated) {
-    if (sat_window.empty()) reset_saturation_window();
     sat_count -= sat_window[sat_next];
     sat_window[sat_next] = saturated ? 1 : 0;
     sat_count += sat_window[sat_next];
@@ -851,6 +850,11 @@ struct BenchLoop::Impl {
     status_.reason_text = text;
     status_.message = text;
   }
+  // The gain check's verdict as the latest message (arm() and the control thread).
+  void say_gains_refused() {
+    std::lock_guard<std::mutex> lock(mu);
+    status_.message = "arm refused: " + status_.gains_verdict;
+  }
   void set_message(const std::string& text) {
     std::lock_guard<std::mutex> lock(mu);
     status_.message = text;
@@ -907,8 +911,7 @@ struct BenchLoop::Impl {
   unsigned nominal_hz = 1000;
   double nominal_us = 1000.0;
   std::uint16_t last_seq = 0, cmd_seq = 0, last_echo = 0xFFFF;
-  std::uint32_t last_rig_us = 0;
-  double rig_time = 0.0, last_rig_time = 0.0, t_arm = 0.0;
+  double rig_time = 0.0, t_arm = 0.0;
   Reference reference{};
   std::array<Clock::time_point, 65536> sent_at{};
   std::array<bool, 65536> sent_valid{};
@@ -962,8 +965,7 @@ void BenchLoop::stop() {
 bool BenchLoop::arm() {
   if (state_ != BenchState::kDisarmed || impl_->stale || impl_->shared_link) return false;
   if (impl_->gains_state == GainCheckState::kFailed) {
-    std::lock_guard<std::mutex> lock(impl_->mu);
-    impl_->status_.message = "arm refused: " + impl_->status_.gains_verdict;
+    impl_->say_gains_refused();
     return false;
   }
   impl_->arm_req = true;
