@@ -181,7 +181,10 @@ class FdTransport : public Transport {
       }
       const int e = r < 0 ? errno : EIO;
       failed_ = true;
-      throw TransportError(name_ + ": write failed: " + errno_text(e));
+      // A port that is gone fails a write as it fails a read: say the same, whichever is first.
+      const bool gone = e == EIO || e == ENXIO || e == ENODEV || e == EPIPE;
+      throw TransportError(name_ + ": write failed (" + errno_text(e) + ")" +
+                           (gone ? " — the port has closed or disappeared" : ""));
     }
     counters_.bytes_tx += n;
     return true;

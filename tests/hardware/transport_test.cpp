@@ -119,6 +119,24 @@ TEST(TransportSerial, PortDisappearingReportsAClearError) {
   EXPECT_THROW(host->write(command(1)), vsa::hw::TransportError);
 }
 
+TEST(TransportSerial, APortThatDisappearsUnderAWriteSaysSoToo) {
+  // The bench may write before it reads once the port is gone: the message is the same.
+  boost::asio::io_context io;
+  vsa::hw::PtyPair pty;
+  auto host = vsa::hw::make_serial_transport(pty.slave_path(), 0);
+  host->open(io);
+  pty.close_master();
+  try {
+    host->write(command(1));
+    ADD_FAILURE() << "a write to a vanished port succeeded";
+  } catch (const vsa::hw::TransportError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("write failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
+    EXPECT_NE(what.find(pty.slave_path()), std::string::npos) << what;
+  }
+}
+
 TEST(TransportSerial, InjectedCorruptionIsCaughtByTheReceiver) {
   boost::asio::io_context io;
   vsa::hw::PtyPair pty;
