@@ -2,7 +2,8 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Svg Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
 
-file(GLOB VSA_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+# One sub-folder per room (docs/architecture.md): plots/, panels/, bench/, window/.
+file(GLOB_RECURSE VSA_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/include/vsa/widgets/*.hpp)
 add_library(vsa_widgets STATIC ${VSA_WIDGETS_SOURCES})
 add_library(vsa::widgets ALIAS vsa_widgets)

@@ -8,9 +8,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
+#include "vsa/core/mailbox.hpp"
 #include "vsa/hardware/gain_check.hpp"
 #include "vsa/hardware/telemetry_check.hpp"
 
@@ -135,31 +137,6 @@ class Histogram {
   std::vector<std::uint32_t> bins_ = std::vector<std::uint32_t>(kBins, 0);
   std::uint64_t count_ = 0;
   double max_ = 0.0;
-};
-
-// Latest-value mailbox: writers overwrite, the control thread takes the newest (or nothing).
-template <class T>
-class Mailbox {
- public:
-  void put(const T& v) {
-    std::lock_guard<std::mutex> lock(mu_);
-    value_ = v;
-    full_.store(true, std::memory_order_release);
-  }
-  bool take(T& out) {
-    if (!full_.load(std::memory_order_acquire)) return false;
-    std::lock_guard<std::mutex> lock(mu_);
-    if (!value_) return false;
-    out = *value_;
-    value_.reset();
-    full_.store(false, std::memory_order_release);
-    return true;
-  }
-
- private:
-  std::mutex mu_;
-  std::optional<T> value_;
-  std::atomic<bool> full_{false};
 };
 
 std::string hex(unsigned v) {
@@ -651,8 +628,8 @@ struct BenchLoop::Impl {
     y.omega_pm = tm.omega_pm * proto::kVelocityScale;
 
     handle_requests();
-    ControllerGains g;
-    if (gains_box.take(g)) {
+    if (const std::optional<ControllerGains> taken = gains_box.take()) {
+      const ControllerGains& g = *taken;
       try {
         controller->set_gains(g);
         ++gain_updates;
@@ -667,8 +644,7 @@ struct BenchLoop::Impl {
         set_message(std::string("gains rejected: ") + e.what());
       }
     }
-    Reference ref;
-    if (reference_box.take(ref)) reference = ref;
+    if (const std::optional<Reference> ref = reference_box.take()) reference = *ref;
 
     // An arm request waits (a few cycles) until the rig has cleared latched faults (the disable
     // commands sent while disarmed clear them), the link has been believable for a while and the
@@ -888,7 +864,7 @@ struct BenchLoop::Impl {
   BenchSample last_sample{};
   Clock::time_point t_start{}, handshake_deadline{}, last_rx{}, first_rx{};
 
-  Mailbox<ControllerGains> gains_box;
+  Mailbox<ControllerGains> gains_box;  // the GUI's live gains, taken once per cycle
   Mailbox<Reference> reference_box;
   std::atomic<bool> arm_req{false}, disarm_req{false}, estop_req{false}, clear_estop_req{false};
 
@@ -990,11 +966,11 @@ void BenchLoop::clear_estop() {
 }
 
 void BenchLoop::set_gains(const ControllerGains& gains) {
-  impl_->gains_box.put(gains);
+  impl_->gains_box.post(gains);
 }
 
 void BenchLoop::set_reference(const Reference& reference) {
-  impl_->reference_box.put(reference);
+  impl_->reference_box.post(reference);
 }
 
 bool BenchLoop::pop_sample(BenchSample& out) {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "vsa/widgets/mailbox.hpp"
+#include "vsa/core/mailbox.hpp"
 
 namespace vsa::widgets {
 namespace {

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "vsa/core/scenario.hpp"
-#include "vsa/widgets/mailbox.hpp"
+#include "vsa/core/mailbox.hpp"
 #include "vsa/widgets/sample_ring.hpp"
 
 namespace vsa::widgets {

@@ -1,12 +1,13 @@
 #pragma once
 // A latest-value mailbox: the writer replaces the value, the reader takes the newest one. Used for
-// live tuning — a slider dragged fast posts many scenarios; the simulation applies only the last.
+// live tuning (a slider dragged fast posts many scenarios; the simulation applies only the last)
+// and the bench loop's gains and reference (read once per control cycle).
 #include <atomic>
 #include <mutex>
 #include <optional>
 #include <utility>
 
-namespace vsa::widgets {
+namespace vsa {
 
 template <class T>
 class Mailbox {
@@ -32,4 +33,4 @@ class Mailbox {
   std::atomic<bool> full_{false};
 };
 
-}  // namespace vsa::widgets
+}  // namespace vsa
