@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   register_lmi(app);
   register_table2(app);
   register_rig(app);
+  register_keys(app);
 #ifdef VSA_SIM_PLOT
   register_plot(app);
 #endif

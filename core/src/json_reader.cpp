@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "vsa/core/keys.hpp"
+
 namespace vsa::detail {
 
 using nlohmann::json;
@@ -21,16 +23,6 @@ std::string number_text(double v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
-}
-
-std::string range_text(const KeyRange& r) {
-  std::string s(1, r.lo_open ? '(' : '[');
-  s += number_text(r.lo);
-  s += ", ";
-  s += number_text(r.hi);
-  s += ']';
-  if (r.unit[0] != '\0') s += std::string(" ") + r.unit;
-  return s;
 }
 
 namespace {
@@ -174,8 +166,8 @@ int JsonReader::integer(const char* key, int current) {
                         ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
                         : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
   if (!fits) {
-    const KeyRange* r = key_range(key_path(key));
-    fail(key, (r ? "must be an integer in " + range_text(*r)
+    const ScenarioKey* k = find_scenario_key(key_path(key));
+    fail(key, (k ? "must be an integer in " + key_range_text(*k)
                  : std::string("must be an integer in [") + std::to_string(INT_MIN) + ", " +
                        std::to_string(INT_MAX) + "]") +
                   " (got " + v.dump() + ")");
@@ -195,6 +187,18 @@ std::string JsonReader::string(const char* key, const std::string& current) {
   const nlohmann::json& v = raw(key);
   if (!v.is_string()) fail(key, "expected a string, got " + std::string(v.type_name()));
   return v.get<std::string>();
+}
+
+std::size_t JsonReader::choice_index(const char* key, std::size_t current,
+                                     std::span<const std::string_view> options) {
+  if (!has(key)) return current;
+  const std::string value = string(key, "");
+  std::string names;
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    if (value == options[i]) return i;
+    names += (names.empty() ? "" : ", ") + std::string(options[i]);
+  }
+  fail(key, "unknown value \"" + value + "\" (expected one of: " + names + ")");
 }
 
 JsonReader JsonReader::object(const char* key) {

@@ -1,8 +1,8 @@
 #pragma once
 // Strict reading of a JSON object: typed, finite, and every key accounted for (private to core).
-#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,8 +22,9 @@ class JsonReader {
   int integer(const char* key, int current);
   bool boolean(const char* key, bool current);
   std::string string(const char* key, const std::string& current);
-  template <class E>
-  E choice(const char* key, E current, std::initializer_list<std::pair<const char*, E>> options);
+  // The index of the value among `options`; an unknown value fails naming them.
+  std::size_t choice_index(const char* key, std::size_t current,
+                           std::span<const std::string_view> options);
   JsonReader object(const char* key);          // an absent key reads as an empty object
   const nlohmann::json& raw(const char* key);  // marks the key used; fails when it is absent
   // Throws for the first key that nothing read.
@@ -38,19 +39,6 @@ class JsonReader {
   const std::string& origin_;
   std::set<std::string> used_;
 };
-
-template <class E>
-E JsonReader::choice(const char* key, E current,
-                     std::initializer_list<std::pair<const char*, E>> options) {
-  if (!has(key)) return current;
-  const std::string value = string(key, "");
-  std::string names;
-  for (const auto& [name, e] : options) {
-    if (value == name) return e;
-    names += names.empty() ? name : std::string(", ") + name;
-  }
-  fail(key, "unknown value \"" + value + "\" (expected one of: " + names + ")");
-}
 
 // "origin: key 'path': what"
 std::string scenario_message(const std::string& origin, const std::string& key,
@@ -71,16 +59,5 @@ void check_json_depth(const nlohmann::json& j, const std::string& origin);
 // The same, but text that is not JSON returns false (and where it stopped) instead of throwing.
 bool parse_json_value(std::string_view text, const std::string& origin, nlohmann::json& out,
                       std::size_t* error_byte = nullptr);
-
-// The documented range of a numeric scenario key (docs/scenarios.md), or nullptr.
-struct KeyRange {
-  const char* key;
-  double lo, hi;
-  bool lo_open;      // (lo, hi] instead of [lo, hi]
-  const char* unit;  // for messages ("" when unitless)
-};
-const KeyRange* key_range(std::string_view key);
-// "[0, 100] kg·m²" / "(0, 1e+07] N·m/rad"
-std::string range_text(const KeyRange& r);
 
 }  // namespace vsa::detail

@@ -13,52 +13,97 @@ double MechanismGeometry::slope() const {
   return beam * (e - r_t * e / r) * h / (theta0 * theta0);
 }
 
-StiffnessProfile StiffnessProfile::constant(double K0) {
+namespace {
+
+// Why `table` cannot be used, or nullptr.
+const char* table_problem_of(const StiffnessTable& table) {
+  if (table.x.size() < 2 || table.x.size() != table.K.size()) {
+    return "stiffness table needs at least two points of (x, K)";
+  }
+  for (std::size_t i = 1; i < table.x.size(); ++i) {
+    if (!(table.x[i] > table.x[i - 1])) {
+      return "stiffness table x values must be strictly increasing";
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+StiffnessProfile StiffnessProfile::from_settings(StiffnessSettings k) {
   StiffnessProfile p;
-  p.mode_ = StiffnessMode::kConstant;
-  p.K0_ = K0;
+  p.mode_ = k.mode;
+  p.drive_ = k.drive;
+  p.K0_ = k.K0;
+  p.amplitude_ = k.amplitude;
+  p.frequency_hz_ = k.frequency_hz;
+  p.phase_rad_ = k.phase_rad;
+  p.omega_ = 2.0 * std::numbers::pi * k.frequency_hz;
+  p.geometry_ = k.geometry;
+  p.slope_ = k.geometry.slope();
+  p.table_ = std::move(k.table);
+  p.table_.area.clear();
+  if (table_problem_of(p.table_) == nullptr) {
+    const StiffnessTable& t = p.table_;
+    p.table_.area.assign(t.x.size(), 0.0);
+    for (std::size_t i = 1; i < t.x.size(); ++i) {
+      p.table_.area[i] = t.area[i - 1] + 0.5 * (t.K[i] + t.K[i - 1]) * (t.x[i] - t.x[i - 1]);
+    }
+  }
   return p;
+}
+
+StiffnessSettings StiffnessProfile::settings() const {
+  StiffnessSettings k;
+  k.mode = mode_;
+  k.drive = drive_;
+  k.K0 = K0_;
+  k.amplitude = amplitude_;
+  k.frequency_hz = frequency_hz_;
+  k.phase_rad = phase_rad_;
+  k.geometry = geometry_;
+  k.table = table_;
+  k.table.area.clear();
+  return k;
+}
+
+const char* StiffnessProfile::table_problem() const {
+  return mode_ == StiffnessMode::kTable ? table_problem_of(table_) : nullptr;
+}
+
+StiffnessProfile StiffnessProfile::constant(double K0) {
+  StiffnessSettings k;
+  k.K0 = K0;
+  return from_settings(std::move(k));
 }
 
 StiffnessProfile StiffnessProfile::sine(double K0, double amplitude, double frequency_hz,
                                         double phase_rad) {
-  StiffnessProfile p;
-  p.mode_ = StiffnessMode::kSine;
-  p.K0_ = K0;
-  p.amplitude_ = amplitude;
-  p.frequency_hz_ = frequency_hz;
-  p.phase_rad_ = phase_rad;
-  p.omega_ = 2.0 * std::numbers::pi * frequency_hz;
-  return p;
+  StiffnessSettings k;
+  k.mode = StiffnessMode::kSine;
+  k.K0 = K0;
+  k.amplitude = amplitude;
+  k.frequency_hz = frequency_hz;
+  k.phase_rad = phase_rad;
+  return from_settings(std::move(k));
 }
 
 StiffnessProfile StiffnessProfile::mechanism(const MechanismGeometry& geometry,
                                              StiffnessDrive drive) {
-  StiffnessProfile p;
-  p.mode_ = StiffnessMode::kMechanism;
-  p.drive_ = drive;
-  p.geometry_ = geometry;
-  p.slope_ = geometry.slope();
-  return p;
+  StiffnessSettings k;
+  k.mode = StiffnessMode::kMechanism;
+  k.drive = drive;
+  k.geometry = geometry;
+  return from_settings(std::move(k));
 }
 
 StiffnessProfile StiffnessProfile::table(StiffnessTable table, StiffnessDrive drive) {
-  if (table.x.size() < 2 || table.x.size() != table.K.size()) {
-    throw std::invalid_argument("stiffness table needs at least two points of (x, K)");
-  }
-  table.area.assign(table.x.size(), 0.0);
-  for (std::size_t i = 1; i < table.x.size(); ++i) {
-    if (!(table.x[i] > table.x[i - 1])) {
-      throw std::invalid_argument("stiffness table x values must be strictly increasing");
-    }
-    table.area[i] =
-        table.area[i - 1] + 0.5 * (table.K[i] + table.K[i - 1]) * (table.x[i] - table.x[i - 1]);
-  }
-  StiffnessProfile p;
-  p.mode_ = StiffnessMode::kTable;
-  p.drive_ = drive;
-  p.table_ = std::move(table);
-  return p;
+  if (const char* problem = table_problem_of(table)) throw std::invalid_argument(problem);
+  StiffnessSettings k;
+  k.mode = StiffnessMode::kTable;
+  k.drive = drive;
+  k.table = std::move(table);
+  return from_settings(std::move(k));
 }
 
 bool StiffnessProfile::angle_dependent() const {

@@ -44,6 +44,20 @@ case "$case" in
     [ "$rows" -eq 303 ] || fail "rows: $rows (3 variants × 101 samples expected)"
     grep -q '"rms_e1"' "$tmp/summary.json" || fail "summary has no tracking metrics"
     ;;
+  keys)
+    # Every key `vsa-sim run` accepts, for people and as JSON for tools (the same keys).
+    "$sim" keys > "$tmp/keys.txt" || fail "keys failed"
+    grep -q '^plant.K_a  *number, N·m/rad; default 13752; range (0, 1e+07]' "$tmp/keys.txt" \
+      || fail "plant.K_a: $(grep '^plant.K_a ' "$tmp/keys.txt")"
+    "$sim" keys --json > "$tmp/keys.json" || fail "keys --json failed"
+    n_json=$(grep -c '"key": ' "$tmp/keys.json")
+    [ "$n_json" -eq "$(wc -l < "$tmp/keys.txt")" ] || fail "--json lists $n_json keys"
+    grep -q '"key": "controller.kp1"' "$tmp/keys.json" || fail "no controller.kp1 in --json"
+    out=$("$sim" keys --json --markdown 2>&1) && fail "--json with --markdown was accepted"
+    grep -q "excludes" <<<"$out" || fail "message: $out"
+    out=$("$sim" keys > /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "keys > /dev/full: exit $rc: $out"
+    ;;
   lmi)
     out=$("$sim" lmi --xi 0.5 --omega 0.1 --X 3.9) || fail "lmi failed"
     grep -q "feasible 0.05064113103820733 <= X <= 3.9493588689617924" <<<"$out" || fail "range: $out"

@@ -47,6 +47,7 @@ struct LoopSettings {
 
 struct Scenario {
   std::string name;
+  std::string description;
   PlantParams plant{};
   FrictionParams friction{};
   bool gravity = true;

@@ -41,13 +41,34 @@ struct StiffnessTable {
   std::vector<double> area;  // ∫_{x0}^{x_i} K, filled by StiffnessProfile::table
 };
 
+// Every parameter of a profile as plain data, whatever its mode: what a scenario reads and writes
+// key by key (core/src/keys.cpp) and keeps across a change of mode.
+struct StiffnessSettings {
+  StiffnessMode mode = StiffnessMode::kConstant;
+  StiffnessDrive drive = StiffnessDrive::kLoadAngle;
+  double K0 = 100.0;          // N·m/rad
+  double amplitude = 0.0;     // N·m/rad
+  double frequency_hz = 0.0;  // Hz
+  double phase_rad = 0.0;     // rad
+  MechanismGeometry geometry{};
+  StiffnessTable table{};
+};
+
 class StiffnessProfile {
  public:
+  // Never throws: a table it cannot use (fewer than two points, x not increasing) is kept and
+  // named by table_problem(), which validate() refuses, so a scenario can be set key by key.
+  static StiffnessProfile from_settings(StiffnessSettings settings);
   static StiffnessProfile constant(double K0_Nm_per_rad);
   // K0 + A·sin(2π·f·t + phase)
   static StiffnessProfile sine(double K0, double amplitude, double frequency_hz, double phase_rad);
   static StiffnessProfile mechanism(const MechanismGeometry& geometry, StiffnessDrive drive);
+  // Throws std::invalid_argument for a table that table_problem() would name.
   static StiffnessProfile table(StiffnessTable table, StiffnessDrive drive);
+
+  StiffnessSettings settings() const;
+  // Why the table cannot be used, or nullptr (also when it is not used: another mode).
+  const char* table_problem() const;
 
   StiffnessMode mode() const { return mode_; }
   StiffnessDrive drive() const { return drive_; }
