@@ -1,5 +1,6 @@
 #include "vsa/core/simulation.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -31,6 +32,19 @@ std::string describe_state(double t, const StateVector& x) {
   msg << "simulation diverged at t = " << t << " s:";
   for (std::size_t i = 0; i < kStateSize; ++i) msg << ' ' << kNames[i] << '=' << x[i];
   return msg.str();
+}
+
+std::atomic<std::uint64_t> checks{0};
+
+// Whether a tuned scenario keeps what update_scenario fixes for the run (then its check holds).
+bool same_run_settings(const Scenario& a, const Scenario& b) {
+  // A new SimSettings field must be compared here too.
+  static_assert(sizeof(SimSettings) == 7 * sizeof(double));
+  const SimSettings& x = a.sim;
+  const SimSettings& y = b.sim;
+  return x.integrator == y.integrator && x.dt == y.dt && x.duration == y.duration &&
+         x.output_dt == y.output_dt && x.rtol == y.rtol && x.atol == y.atol &&
+         x.max_dt == y.max_dt && a.initial == b.initial;
 }
 
 bool in_range(const StateVector& x) {
@@ -72,8 +86,7 @@ struct Simulation::Impl {
   double t_prev = 0.0;  // start of the last accepted step, for output interpolation
   StateVector x_prev{}, f_prev{};
 
-  explicit Impl(const Scenario& s) : sc(s) {
-    validate(sc, sc.name);
+  explicit Impl(const ValidatedScenario& s) : sc(s.get()) {
     configure();
     reset();
   }
@@ -266,7 +279,20 @@ struct Simulation::Impl {
   }
 };
 
-Simulation::Simulation(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+ValidatedScenario ValidatedScenario::check(Scenario s, const std::string& origin) {
+  validate(s, origin);
+  checks.fetch_add(1, std::memory_order_relaxed);
+  return ValidatedScenario(std::move(s));
+}
+
+std::uint64_t ValidatedScenario::checks_made() {
+  return checks.load(std::memory_order_relaxed);
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : Simulation(ValidatedScenario::check(scenario, scenario.name)) {}
+Simulation::Simulation(const ValidatedScenario& scenario)
+    : impl_(std::make_unique<Impl>(scenario)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
@@ -297,10 +323,17 @@ void Simulation::update_scenario(const Scenario& s) {
   Scenario next = s;
   next.sim = impl_->sc.sim;  // integrator, step and duration are fixed for a run
   next.initial = impl_->sc.initial;
-  validate(next, next.name);
+  update_scenario(ValidatedScenario::check(std::move(next), s.name));
+}
+
+void Simulation::update_scenario(const ValidatedScenario& s) {
+  if (!same_run_settings(s.get(), impl_->sc)) {
+    update_scenario(s.get());
+    return;
+  }
   Impl& m = *impl_;
   const ControllerType old_type = m.sc.controller.type;
-  m.sc = std::move(next);
+  m.sc = s.get();
   m.configure();
   if (!m.sc.closed_loop()) {
     m.controller.reset();

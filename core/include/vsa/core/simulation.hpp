@@ -2,9 +2,12 @@
 // Runs a scenario: owns the state, the integrator and the controller; parameters are constant
 // during a step and replaced only between steps (update_scenario, the GUI's mailbox).
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "vsa/core/sample.hpp"
@@ -18,9 +21,26 @@ class DivergenceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A scenario that passed validate() (its gains included): what a Simulation takes without checking
+// it again. Only check() makes one, so an unchecked scenario cannot pass for one; the workbench
+// checks an edit once and hands the result to its simulation thread.
+class ValidatedScenario {
+ public:
+  // Throws ScenarioError naming `origin` and the key, as validate() does.
+  static ValidatedScenario check(Scenario s, const std::string& origin);
+  const Scenario& get() const { return s_; }
+  // How many scenarios check() has validated in this process (the tests count them per edit).
+  static std::uint64_t checks_made();
+
+ private:
+  explicit ValidatedScenario(Scenario s) : s_(std::move(s)) {}
+  Scenario s_;
+};
+
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario);  // validates; throws ScenarioError
+  explicit Simulation(const ValidatedScenario& scenario);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -40,6 +60,9 @@ class Simulation {
   // the next step; time, state and the controller's internal state are kept. Integrator settings
   // and the initial state are ignored. Throws ScenarioError (and changes nothing) if invalid.
   void update_scenario(const Scenario& s);
+  // The same without validating again: `s` was checked as a whole. It is checked here only when its
+  // integrator settings or initial state differ from the run's (the combination is new).
+  void update_scenario(const ValidatedScenario& s);
   void reset();  // back to t = 0 and the initial state
 
  private:
