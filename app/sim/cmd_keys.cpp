@@ -1,13 +1,14 @@
-// vsa-sim keys: every scenario key `vsa-sim run` accepts, from the registry (vsa/core/keys.hpp).
+// vsa-sim keys: every scenario key `vsa-sim run` accepts, from the registry (vsa/core/keys.hpp);
+// with --columns, every output column (vsa/core/sample.hpp).
 #include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <utility>
 
 #include "commands.hpp"
 #include "vsa/core/keys.hpp"
+#include "vsa/core/sample.hpp"
 
 namespace vsa::cli {
 
@@ -32,20 +33,43 @@ void print_table() {
   }
 }
 
+// One line per output column: name, symbol, unit, when the CSV has it, doc.
+void print_columns(bool markdown) {
+  if (markdown) {
+    std::cout << columns_markdown();
+    return;
+  }
+  static constexpr const char* kUse[] = {"", " (closed loop)", " (plots only)"};
+  for (const SampleColumn& c : kSampleColumns) {
+    std::string line(c.name);
+    line.resize(10, ' ');
+    std::cout << line << c.symbol << " [" << c.unit << "]" << kUse[static_cast<int>(c.use)] << " — "
+              << c.doc << '\n';
+  }
+}
+
 }  // namespace
 
 void register_keys(CLI::App& app) {
   auto* cmd = app.add_subcommand("keys", "every scenario key with its type, unit, default and doc");
-  auto format = std::make_shared<std::pair<bool, bool>>();  // --json, --markdown
+  struct Format {
+    bool json = false, markdown = false, columns = false;
+  };
+  auto format = std::make_shared<Format>();
   auto* json =
-      cmd->add_flag("--json", format->first, "a JSON array of {key, type, unit, default, doc, …}");
+      cmd->add_flag("--json", format->json, "a JSON array of {key, type, unit, default, doc, …}");
   auto* markdown =
-      cmd->add_flag("--markdown", format->second, "the key table of docs/scenarios.md");
+      cmd->add_flag("--markdown", format->markdown, "the key table of docs/scenarios.md");
+  auto* columns = cmd->add_flag("--columns", format->columns,
+                                "the output columns (CSV and plots) instead of the keys");
   json->excludes(markdown);
+  json->excludes(columns);
   cmd->callback([format] {
-    if (format->first) {
+    if (format->columns) {
+      print_columns(format->markdown);
+    } else if (format->json) {
       std::cout << keys_json().dump(2) << '\n';
-    } else if (format->second) {
+    } else if (format->markdown) {
       std::cout << keys_markdown();
     } else {
       print_table();

@@ -11,13 +11,25 @@
 
 namespace vsa {
 
+namespace {
+
+// Whether the CSV of a run (closed loop or not) has column `c`.
+bool in_csv(const SampleColumn& c, bool closed_loop) {
+  return c.use == ColumnUse::kAlways || (closed_loop && c.use == ColumnUse::kClosedLoop);
+}
+
+}  // namespace
+
 void write_csv_header(std::ostream& out, bool closed_loop, bool with_variant) {
-  if (with_variant) out << "variant,";
-  for (std::size_t i = 0; i < kOpenLoopColumns.size(); ++i) {
-    out << (i ? "," : "") << kOpenLoopColumns[i];
+  bool first = true;
+  if (with_variant) {
+    out << "variant";
+    first = false;
   }
-  if (closed_loop) {
-    for (std::string_view c : kClosedLoopColumns) out << ',' << c;
+  for (const SampleColumn& c : kSampleColumns) {
+    if (!in_csv(c, closed_loop)) continue;
+    out << (first ? "" : ",") << c.name;
+    first = false;
   }
   out << '\n';
 }
@@ -27,15 +39,12 @@ void write_csv_rows(std::ostream& out, std::span<const Sample> samples, bool clo
   char buf[64];
   for (const Sample& s : samples) {
     if (!variant.empty()) out << '"' << variant << "\",";
-    for (std::size_t i = 0; i < kOpenLoopColumns.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%s%.10g", i ? "," : "", column(s, kOpenLoopColumns[i]));
+    bool first = true;
+    for (const SampleColumn& c : kSampleColumns) {
+      if (!in_csv(c, closed_loop)) continue;
+      std::snprintf(buf, sizeof buf, "%s%.10g", first ? "" : ",", s.*(c.member));
+      first = false;
       out << buf;
-    }
-    if (closed_loop) {
-      for (std::string_view c : kClosedLoopColumns) {
-        std::snprintf(buf, sizeof buf, ",%.10g", column(s, c));
-        out << buf;
-      }
     }
     out << '\n';
   }

@@ -24,18 +24,14 @@ json read_file(const std::filesystem::path& file) {
   return detail::parse_json_text(text.str(), file.string());
 }
 
-// A plot's column: one of the CSV columns (sample.hpp), or the message lists them.
+// A plot's column: one of the columns of sample.hpp, or the message lists them.
 void check_column(const detail::JsonReader& p, const char* key, const std::string& name) {
+  if (find_sample_column(name)) return;
   std::string valid;
-  bool found = name == "theta1";
-  for (const auto& list : {std::span<const std::string_view>(kOpenLoopColumns),
-                           std::span<const std::string_view>(kClosedLoopColumns)}) {
-    for (std::string_view c : list) {
-      found = found || c == name;
-      valid += (valid.empty() ? "" : ", ") + std::string(c);
-    }
+  for (const SampleColumn& c : kSampleColumns) {
+    valid += (valid.empty() ? "" : ", ") + std::string(c.name);
   }
-  if (!found) p.fail(key, "unknown column '" + name + "' (valid: " + valid + ", theta1)");
+  p.fail(key, "unknown column '" + name + "' (valid: " + valid + ")");
 }
 
 // A variant's "set": {"friction.enabled": false, …} as key=value overrides.

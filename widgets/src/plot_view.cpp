@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vsa/widgets/columns.hpp"
+#include "vsa/core/sample.hpp"
 
 namespace vsa::widgets {
 
@@ -22,10 +22,14 @@ QColor palette_color(int i) {
   return colors[((i % n) + n) % n];
 }
 
+QString utf8(std::string_view text) {
+  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
 QString axis_label(const PlotSpec& spec) {
   QString unit;
   if (!spec.y.empty()) {
-    if (const ColumnInfo* c = find_column(spec.y.front())) unit = c->unit;
+    if (const SampleColumn* c = find_sample_column(spec.y.front())) unit = utf8(c->unit);
   }
   return unit.isEmpty() ? QString::fromStdString(spec.title)
                         : QStringLiteral("%1 [%2]").arg(QString::fromStdString(spec.title), unit);
@@ -129,12 +133,12 @@ QString PlotView::readoutAt(int panel, double t) const {
     }
   }
   if (parts.isEmpty()) return {};
-  const ColumnInfo* y =
-      panels_[pi].spec.y.empty() ? nullptr : find_column(panels_[pi].spec.y.front());
+  const SampleColumn* y =
+      panels_[pi].spec.y.empty() ? nullptr : find_sample_column(panels_[pi].spec.y.front());
   return QStringLiteral("t = %1 s │ %2%3")
       .arg(t, 0, 'f', 4)
       .arg(parts.join(QStringLiteral(", ")))
-      .arg(y != nullptr ? QStringLiteral(" [%1]").arg(y->unit) : QString());
+      .arg(y != nullptr ? QStringLiteral(" [%1]").arg(utf8(y->unit)) : QString());
 }
 
 void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
@@ -155,9 +159,9 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     p.rect->axis(QCPAxis::atLeft)->setLabel(axis_label(p.spec));
     const bool last = i + 1 == panels.size();
     if (!p.time_axis) {
-      const ColumnInfo* xc = find_column(p.spec.x);
+      const SampleColumn* xc = find_sample_column(p.spec.x);
       p.rect->axis(QCPAxis::atBottom)
-          ->setLabel(xc ? QStringLiteral("%1 [%2]").arg(xc->symbol, xc->unit)
+          ->setLabel(xc ? QStringLiteral("%1 [%2]").arg(utf8(xc->symbol), utf8(xc->unit))
                         : QString::fromStdString(p.spec.x));
     } else if (last) {
       p.rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("t [s]"));
@@ -217,8 +221,8 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
     std::vector<Trace> traces;
     auto* legend = qobject_cast<QCPLegend*>(p.rect->insetLayout()->elementAt(0));
     for (const std::string& col : p.spec.y) {
-      const ColumnInfo* yc = find_column(col);
-      const ColumnInfo* xc = find_column(p.spec.x);
+      const SampleColumn* yc = find_sample_column(col);
+      const SampleColumn* xc = find_sample_column(p.spec.x);
       if (yc == nullptr || xc == nullptr) continue;
       Trace trace;
       trace.x = xc->member;
@@ -248,8 +252,8 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
       trace.plottable->setPen(pen);
       if (role == SeriesRole::kGhost)
         trace.plottable->setLayer(QStringLiteral("grid"));  // under the runs
-      const QString name =
-          label.isEmpty() ? yc->symbol : QStringLiteral("%1 %2").arg(yc->symbol, label);
+      const QString symbol = utf8(yc->symbol);
+      const QString name = label.isEmpty() ? symbol : QStringLiteral("%1 %2").arg(symbol, label);
       trace.plottable->setName(role == SeriesRole::kReference ? name + tr(" (ref)") : name);
       if (legend != nullptr && role != SeriesRole::kGhost) trace.plottable->addToLegend(legend);
       traces.push_back(trace);
