@@ -6,10 +6,17 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <cmath>
+#include <initializer_list>
 
+#include "vsa/core/keys.hpp"
 #include "vsa/core/lmi.hpp"
 #include "vsa/widgets/controller_panel.hpp"
+#include "vsa/widgets/key_slider.hpp"
 #include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/plant_panel.hpp"
+#include "vsa/widgets/reference_panel.hpp"
+#include "vsa/widgets/sim_panel.hpp"
 #include "vsa/widgets/stiffness_panel.hpp"
 #include "vsa/widgets/stiffness_table_editor.hpp"
 
@@ -57,6 +64,102 @@ TEST(ControllerPanel, ASliderMoveEmitsAnEditOfThatGainOnly) {
   EXPECT_DOUBLE_EQ(s.controller.kp2, panel.kp2()->value());
   EXPECT_EQ(s.controller.kp1, closed_loop().controller.kp1);
   EXPECT_FALSE(edit.restart);
+}
+
+// Every key the registry gives a slider range is on a panel, as the slider named by its key.
+TEST(KeySlider, EveryKeyWithASliderRangeIsOnAPanel) {
+  ControllerPanel controller;
+  ReferencePanel reference;
+  SimPanel sim;
+  StiffnessPanel stiffness;
+  for (const ScenarioKey& k : scenario_keys()) {
+    if (!k.has_slider()) continue;
+    const QString name = QString::fromUtf8(k.path.data(), static_cast<qsizetype>(k.path.size()));
+    int found = 0;
+    for (QWidget* panel :
+         std::initializer_list<QWidget*>{&controller, &reference, &sim, &stiffness}) {
+      found += panel->findChildren<KeySlider*>(name).size();
+    }
+    EXPECT_EQ(found, 1) << k.path;
+  }
+}
+
+// The slider of controller.kp1 names its key in its tooltip and in the edit, sets that key and
+// nothing else, and is disabled while the law does not use it.
+TEST(KeySlider, ASliderSetsItsKeyAndSaysWhichKey) {
+  ControllerPanel panel;
+  panel.setScenario(closed_loop());
+  auto* kp1 = panel.findChild<KeySlider*>(QStringLiteral("controller.kp1"));
+  ASSERT_NE(kp1, nullptr);
+  EXPECT_TRUE(
+      kp1->findChildren<QWidget*>().front()->toolTip().contains(QStringLiteral("controller.kp1")));
+  QSignalSpy spy(&panel, &ControllerPanel::edited);
+  kp1->setSliderPosition(ParamSlider::kSteps / 4);
+  ASSERT_EQ(spy.count(), 1);
+  const auto edit = spy.takeFirst().at(0).value<ScenarioEdit>();
+  EXPECT_TRUE(edit.what.startsWith(QStringLiteral("controller.kp1 = "))) << edit.what.toStdString();
+  Scenario s = closed_loop();
+  edit.apply(s);
+  EXPECT_DOUBLE_EQ(s.controller.kp1, kp1->value());
+  s.controller.kp1 = closed_loop().controller.kp1;
+  EXPECT_EQ(to_json(s), to_json(closed_loop()));  // nothing else changed
+  EXPECT_TRUE(kp1->isEnabled());
+
+  Scenario pd = closed_loop();
+  pd.controller.type = ControllerType::kPd;
+  panel.setScenario(pd);
+  EXPECT_FALSE(kp1->isEnabled());
+  EXPECT_TRUE(panel.findChild<KeySlider*>(QStringLiteral("controller.Kp"))->isEnabled());
+}
+
+TEST(KeySlider, TheSimulationSlidersRestartTheRun) {
+  SimPanel panel;
+  panel.setScenario(Scenario{});
+  QSignalSpy spy(&panel, &SimPanel::edited);
+  panel.findChild<KeySlider*>(QStringLiteral("sim.duration"))->setSliderPosition(10);
+  ASSERT_EQ(spy.count(), 1);
+  EXPECT_TRUE(spy.takeFirst().at(0).value<ScenarioEdit>().restart);
+}
+
+TEST(PlantPanel, ARowSetsItsKeyAndANonNumberBecomesNaN) {
+  PlantPanel panel;
+  panel.setScenario(Scenario{});
+  auto* table = panel.findChild<QTableWidget*>();
+  ASSERT_NE(table, nullptr);
+  int row = -1;
+  for (int i = 0; i < table->rowCount(); ++i) {
+    if (table->verticalHeaderItem(i)->text() == QStringLiteral("K_a")) row = i;
+  }
+  ASSERT_GE(row, 0);
+  EXPECT_EQ(table->item(row, 1)->text(), QStringLiteral("N·m/rad"));
+  EXPECT_TRUE(table->item(row, 0)->toolTip().contains(QStringLiteral("plant.K_a")));
+  QSignalSpy spy(&panel, &PlantPanel::edited);
+  table->item(row, 0)->setText(QStringLiteral("20000"));
+  ASSERT_EQ(spy.count(), 1);
+  ScenarioEdit edit = spy.takeFirst().at(0).value<ScenarioEdit>();
+  EXPECT_EQ(edit.what, QStringLiteral("plant.K_a = 20000"));
+  Scenario s;
+  edit.apply(s);
+  EXPECT_EQ(s.plant.K_a, 20000.0);
+  table->item(row, 0)->setText(QStringLiteral("twenty"));
+  ASSERT_EQ(spy.count(), 1);
+  spy.takeFirst().at(0).value<ScenarioEdit>().apply(s);
+  EXPECT_TRUE(std::isnan(s.plant.K_a));
+}
+
+TEST(StiffnessPanel, AK0EditKeepsTheRestOfTheProfile) {
+  StiffnessPanel panel;
+  Scenario s;
+  s.stiffness = StiffnessProfile::sine(100.0, 50.0, 1.0, 0.3);
+  panel.setScenario(s);
+  QSignalSpy spy(&panel, &StiffnessPanel::edited);
+  panel.K0()->setSliderPosition(ParamSlider::kSteps / 2);
+  ASSERT_EQ(spy.count(), 1);
+  spy.takeFirst().at(0).value<ScenarioEdit>().apply(s);
+  EXPECT_DOUBLE_EQ(s.stiffness.K0(), panel.K0()->value());
+  EXPECT_EQ(s.stiffness.mode(), StiffnessMode::kSine);
+  EXPECT_EQ(s.stiffness.amplitude(), 50.0);
+  EXPECT_EQ(s.stiffness.phase_rad(), 0.3);
 }
 
 TEST(StiffnessPanel, SineModePreviewsK0PlusMinusTheAmplitude) {

@@ -5,7 +5,7 @@
 #include <QVBoxLayout>
 
 #include "vsa/core/lmi.hpp"
-#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/key_slider.hpp"
 
 namespace vsa::widgets {
 
@@ -27,33 +27,15 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
                  [t](Scenario& s) { s.controller.type = t; }, false});
   });
 
-  kp1_ =
-      addSlider({QStringLiteral("k_p1"), QStringLiteral("1/s"),
-                 tr("Slope of the sliding surface s1 = ė1 + k_p1·e1 (Eq. 21)"), 1.0, 1e4, true, 1},
-                [](ControllerGains& g, double v) { g.kp1 = v; });
-  kp2_ =
-      addSlider({QStringLiteral("k_p2"), QStringLiteral("N·m·s/rad"),
-                 tr("Reaching gain on s1 in the desired torque T_a* (Eq. 24)"), 0.1, 1e3, true, 2},
-                [](ControllerGains& g, double v) { g.kp2 = v; });
-  eta1_ =
-      addSlider({QStringLiteral("η1"), QStringLiteral("N·m"),
-                 tr("Switching gain η1·sgn(s1) (Eq. 24): larger is more robust, more chattering"),
-                 1e-3, 10.0, true, 4},
-                [](ControllerGains& g, double v) { g.eta1 = v; });
-  X_ = addSlider({QStringLiteral("X"), QString(),
-                  tr("Observer gain X of the disturbance observer (Eq. 10, 11); must satisfy the "
-                     "LMI of Eq. 18 for ξ and Ω"),
-                  0.01, 100.0, true, 3},
-                 [](ControllerGains& g, double v) { g.X = v; });
+  kp1_ = addSlider("controller.kp1");
+  kp2_ = addSlider("controller.kp2");
+  eta1_ = addSlider("controller.eta1");
+  X_ = addSlider("controller.X");
   lmi_ = new QLabel(this);
   lmi_->setWordWrap(true);
   layout_->addWidget(lmi_);
-  xi_ = addSlider({QStringLiteral("ξ"), QStringLiteral("kg·m²/s"), tr("Bound ξ ≥ ‖J̇‖ in Eq. 18"),
-                   1e-3, 10.0, true, 4},
-                  [](ControllerGains& g, double v) { g.xi = v; });
-  Omega_ = addSlider({QStringLiteral("Ω"), QString(), tr("Ω of the LMI X + Xᵀ − XᵀJ̇X ≥ Ω (Eq. 18)"),
-                      1e-3, 10.0, true, 4},
-                     [](ControllerGains& g, double v) { g.Omega = v; });
+  xi_ = addSlider("controller.xi");
+  Omega_ = addSlider("controller.Omega");
   switching_ = new QComboBox(this);
   switching_->addItem(tr("sgn(s1)"), static_cast<int>(SwitchingFunction::kSign));
   switching_->addItem(tr("sat(s1/φ)"), static_cast<int>(SwitchingFunction::kSat));
@@ -68,47 +50,42 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
     emit edited({tr("switching = %1").arg(switching_->currentText()),
                  [f](Scenario& s) { s.controller.switching = f; }, false});
   });
-  phi_ = addSlider({QStringLiteral("φ"), QStringLiteral("rad/s"),
-                    tr("Boundary layer of sat(s1/φ) or tanh(s1/φ)"), 1e-4, 10.0, true, 4},
-                   [](ControllerGains& g, double v) { g.boundary_layer = v; });
-  Kp_ = addSlider({QStringLiteral("K_p"), QStringLiteral("N·m/rad"), tr("PD proportional gain"),
-                   1.0, 1e4, true, 1},
-                  [](ControllerGains& g, double v) { g.Kp = v; });
-  Kd_ = addSlider({QStringLiteral("K_d"), QStringLiteral("N·m·s/rad"), tr("PD derivative gain"),
-                   0.01, 100.0, true, 3},
-                  [](ControllerGains& g, double v) { g.Kd = v; });
+  phi_ = addSlider("controller.boundary_layer");
+  Kp_ = addSlider("controller.Kp");
+  Kd_ = addSlider("controller.Kd");
   layout_->addStretch(1);
 }
 
-ParamSlider* ControllerPanel::addSlider(const ParamSpec& spec,
-                                        void (*set)(ControllerGains&, double)) {
-  auto* slider = new ParamSlider(spec, this);
+ParamSlider* ControllerPanel::kp1() const {
+  return kp1_;
+}
+ParamSlider* ControllerPanel::kp2() const {
+  return kp2_;
+}
+ParamSlider* ControllerPanel::eta1() const {
+  return eta1_;
+}
+ParamSlider* ControllerPanel::X() const {
+  return X_;
+}
+
+KeySlider* ControllerPanel::addSlider(std::string_view path) {
+  auto* slider = new KeySlider(path, this);
   layout_->addWidget(slider);
-  connect(slider, &ParamSlider::valueChanged, this, [this, set, symbol = spec.symbol](double v) {
-    if (slider_is_lmi(symbol)) updateLmiBand();
-    emit edited({QStringLiteral("%1 = %2").arg(symbol).arg(v, 0, 'g', 5),
-                 [set, v](Scenario& s) { set(s.controller, v); }, false});
+  sliders_.push_back(slider);
+  connect(slider, &KeySlider::edited, this, [this, slider](const ScenarioEdit& edit) {
+    if (slider == xi_ || slider == Omega_) updateLmiBand();
+    emit edited(edit);
   });
   return slider;
 }
 
-bool ControllerPanel::slider_is_lmi(const QString& symbol) {
-  return symbol == QStringLiteral("ξ") || symbol == QStringLiteral("Ω");
-}
-
 void ControllerPanel::setScenario(const Scenario& s) {
+  shown_ = s;
   const ControllerGains& g = s.controller;
   type_->setCurrentIndex(type_->findData(static_cast<int>(g.type)));
   switching_->setCurrentIndex(switching_->findData(static_cast<int>(g.switching)));
-  kp1_->setValue(g.kp1);
-  kp2_->setValue(g.kp2);
-  eta1_->setValue(g.eta1);
-  X_->setValue(g.X);
-  xi_->setValue(g.xi);
-  Omega_->setValue(g.Omega);
-  phi_->setValue(g.boundary_layer);
-  Kp_->setValue(g.Kp);
-  Kd_->setValue(g.Kd);
+  for (KeySlider* slider : sliders_) slider->show(s);
   updateLmiBand();
   updateEnabled();
 }
@@ -128,19 +105,15 @@ void ControllerPanel::updateLmiBand() {
   lmi_->setText(tr("LMI-feasible X (Eq. 18): %1 … %2").arg(r.lo, 0, 'g', 4).arg(r.hi, 0, 'g', 4));
 }
 
+// A slider is enabled while the law chosen in the boxes uses its key (the key's in-use rule).
 void ControllerPanel::updateEnabled() {
-  const auto t = static_cast<ControllerType>(type_->currentData().toInt());
-  const bool smc = t == ControllerType::kSmc || t == ControllerType::kDobSmc;
-  const bool dob = t == ControllerType::kDobSmc;
-  const bool layer =
-      static_cast<SwitchingFunction>(switching_->currentData().toInt()) != SwitchingFunction::kSign;
-  for (ParamSlider* p : {kp1_, kp2_, eta1_}) p->setEnabled(smc);
-  for (ParamSlider* p : {X_, xi_, Omega_}) p->setEnabled(dob);
-  lmi_->setEnabled(dob);
-  switching_->setEnabled(smc);
-  phi_->setEnabled(smc && layer);
-  Kp_->setEnabled(t == ControllerType::kPd);
-  Kd_->setEnabled(t == ControllerType::kPd);
+  Scenario chosen = shown_;
+  chosen.controller.type = static_cast<ControllerType>(type_->currentData().toInt());
+  chosen.controller.switching = static_cast<SwitchingFunction>(switching_->currentData().toInt());
+  for (KeySlider* slider : sliders_) slider->setEnabled(slider->key().in_use(chosen));
+  const ControllerType t = chosen.controller.type;
+  lmi_->setEnabled(t == ControllerType::kDobSmc);
+  switching_->setEnabled(t == ControllerType::kSmc || t == ControllerType::kDobSmc);
 }
 
 }  // namespace vsa::widgets

@@ -5,49 +5,28 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <array>
 #include <cmath>
+#include <iterator>
+#include <string_view>
+
+#include "vsa/core/keys.hpp"
 
 namespace vsa::widgets {
 
 namespace {
 
-struct Row {
-  const char* symbol;
-  const char* unit;
-  const char* tip;
-  double& (*ref)(Scenario&);
-};
+// The rows of the table, by key: symbol, unit and tooltip come from the key registry.
+constexpr std::string_view kRowKeys[] = {
+    "plant.J",         "plant.C",      "plant.m",      "plant.L1",        "plant.J_pm",
+    "plant.C_pm",      "plant.K_a",    "plant.C_a",    "friction.delta0", "friction.delta1",
+    "friction.delta2", "friction.T_c", "friction.T_s", "friction.v_s"};
 
-const std::array<Row, 14>& rows() {
-  static const std::array<Row, 14> r = {{
-      {"J", "kg·m²", "Load inertia (Eq. 1)", [](Scenario& s) -> double& { return s.plant.J; }},
-      {"C", "N·m·s/rad", "Load damping (Eq. 1)", [](Scenario& s) -> double& { return s.plant.C; }},
-      {"m", "kg", "Mass of the lower leg (Table 1)",
-       [](Scenario& s) -> double& { return s.plant.m; }},
-      {"L1", "m", "Axis to centre of mass", [](Scenario& s) -> double& { return s.plant.L1; }},
-      {"J_pm", "kg·m²", "Position-motor inertia (Table 1)",
-       [](Scenario& s) -> double& { return s.plant.J_pm; }},
-      {"C_pm", "N·m·s/rad", "Position-motor damping (Table 1)",
-       [](Scenario& s) -> double& { return s.plant.C_pm; }},
-      {"K_a", "N·m/rad", "Transmission stiffness (Table 1)",
-       [](Scenario& s) -> double& { return s.plant.K_a; }},
-      {"C_a", "N·m·s/rad", "Transmission damping (Table 1)",
-       [](Scenario& s) -> double& { return s.plant.C_a; }},
-      {"δ0", "N·m/rad", "LuGre bristle stiffness (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.delta0; }},
-      {"δ1", "N·m·s/rad", "LuGre bristle damping (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.delta1; }},
-      {"δ2", "N·m·s/rad", "LuGre viscous coefficient (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.delta2; }},
-      {"T_c1", "N·m", "Coulomb torque (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.T_c; }},
-      {"T_s1", "N·m", "Static torque (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.T_s; }},
-      {"θ̇_s", "rad/s", "Stribeck velocity (Eq. 3)",
-       [](Scenario& s) -> double& { return s.friction.v_s; }},
-  }};
-  return r;
+const ScenarioKey& row_key(int row) {
+  return scenario_key(kRowKeys[static_cast<std::size_t>(row)]);
+}
+
+QString utf8(std::string_view text) {
+  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
 
 }  // namespace
@@ -69,35 +48,33 @@ PlantPanel::PlantPanel(QWidget* parent) : QWidget(parent) {
         {on ? tr("gravity on") : tr("gravity off"), [on](Scenario& s) { s.gravity = on; }, false});
   });
 
-  table_ = new QTableWidget(static_cast<int>(rows().size()), 2, this);
+  constexpr int kRows = static_cast<int>(std::size(kRowKeys));
+  table_ = new QTableWidget(kRows, 2, this);
   table_->setHorizontalHeaderLabels({tr("value"), tr("unit")});
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table_->verticalHeader()->setDefaultSectionSize(20);
-  for (int i = 0; i < static_cast<int>(rows().size()); ++i) {
-    const Row& r = rows()[static_cast<std::size_t>(i)];
-    auto* head = new QTableWidgetItem(QString::fromUtf8(r.symbol));
-    head->setToolTip(tr(r.tip));
+  for (int i = 0; i < kRows; ++i) {
+    const ScenarioKey& k = row_key(i);
+    const QString tip = QStringLiteral("%1<br><tt>%2</tt>").arg(utf8(k.doc), utf8(k.path));
+    auto* head = new QTableWidgetItem(utf8(k.symbol));
+    head->setToolTip(tip);
     table_->setVerticalHeaderItem(i, head);
-    auto* unit = new QTableWidgetItem(QString::fromUtf8(r.unit));
+    auto* unit = new QTableWidgetItem(utf8(k.unit));
     unit->setFlags(Qt::ItemIsEnabled);
     table_->setItem(i, 1, unit);
     table_->setItem(i, 0, new QTableWidgetItem);
-    table_->item(i, 0)->setToolTip(tr(r.tip));
+    table_->item(i, 0)->setToolTip(tip);
   }
   layout->addWidget(table_, 1);
   connect(table_, &QTableWidget::cellChanged, this, [this](int row, int column) {
     if (loading_ || column != 0) return;
-    const Row& r = rows()[static_cast<std::size_t>(row)];
+    const ScenarioKey& k = row_key(row);
     bool ok = false;
     const double v = table_->item(row, 0)->text().toDouble(&ok);
-    const QString what =
-        QStringLiteral("%1 = %2").arg(QString::fromUtf8(r.symbol), table_->item(row, 0)->text());
-    if (!ok) {
-      // Not a number: the window reports it through the validation of a NaN value.
-      emit edited({what, [ref = r.ref](Scenario& s) { ref(s) = std::nan(""); }, false});
-      return;
-    }
-    emit edited({what, [ref = r.ref, v](Scenario& s) { ref(s) = v; }, false});
+    const QString what = QStringLiteral("%1 = %2").arg(utf8(k.path), table_->item(row, 0)->text());
+    // Not a number: the window reports it through the validation of a NaN value.
+    emit edited({what, [set = k.set, v = ok ? v : std::nan("")](Scenario& s) { set(s, v); },
+                 k.restarts_run});
   });
 
   reset_ = new QPushButton(tr("Reset to the paper's values"), this);
@@ -129,10 +106,8 @@ void PlantPanel::setScenario(const Scenario& s) {
   loading_ = true;
   friction_->setChecked(s.friction.enabled);
   gravity_->setChecked(s.gravity);
-  Scenario copy = s;
-  for (int i = 0; i < static_cast<int>(rows().size()); ++i) {
-    table_->item(i, 0)->setText(
-        QString::number(rows()[static_cast<std::size_t>(i)].ref(copy), 'g', 6));
+  for (int i = 0; i < table_->rowCount(); ++i) {
+    table_->item(i, 0)->setText(QString::number(row_key(i).get(s), 'g', 6));
   }
   loading_ = false;
 }

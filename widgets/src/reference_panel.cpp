@@ -2,8 +2,9 @@
 
 #include <QComboBox>
 #include <QVBoxLayout>
+#include <utility>
 
-#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/key_slider.hpp"
 
 namespace vsa::widgets {
 
@@ -24,46 +25,26 @@ ReferencePanel::ReferencePanel(QWidget* parent) : QWidget(parent) {
                  [t](Scenario& s) { s.reference.type = t; }, false});
   });
 
-  struct Field {
-    ParamSlider** slider;
-    ParamSpec spec;
-    void (*set)(Reference&, double);
-  };
-  const Field fields[] = {
-      {&amplitude_,
-       {QStringLiteral("A_d"), QStringLiteral("rad"), tr("Amplitude of θd (step size for a step)"),
-        -1.5, 1.5, false, 4},
-       [](Reference& r, double v) { r.amplitude = v; }},
-      {&offset_,
-       {QStringLiteral("θd0"), QStringLiteral("rad"), tr("Offset of θd (initial value of a step)"),
-        -1.5, 1.5, false, 4},
-       [](Reference& r, double v) { r.offset = v; }},
-      {&frequency_,
-       {QStringLiteral("f_d"), QStringLiteral("Hz"), tr("Frequency of the sine reference"), 0.01,
-        20.0, true, 3},
-       [](Reference& r, double v) { r.frequency_hz = v; }},
-      {&t0_,
-       {QStringLiteral("t0"), QStringLiteral("s"), tr("Time of the step"), 0.0, 10.0, false, 3},
-       [](Reference& r, double v) { r.t0 = v; }},
-  };
-  for (const Field& f : fields) {
-    *f.slider = new ParamSlider(f.spec, this);
-    layout->addWidget(*f.slider);
-    connect(*f.slider, &ParamSlider::valueChanged, this,
-            [this, set = f.set, symbol = f.spec.symbol](double v) {
-              emit edited({QStringLiteral("%1 = %2").arg(symbol).arg(v, 0, 'g', 4),
-                           [set, v](Scenario& s) { set(s.reference, v); }, false});
-            });
+  for (auto [slider, path] : {std::pair{&amplitude_, "reference.amplitude"},
+                              {&offset_, "reference.offset"},
+                              {&frequency_, "reference.frequency_hz"},
+                              {&t0_, "reference.t0"}}) {
+    *slider = new KeySlider(path, this);
+    layout->addWidget(*slider);
+    connect(*slider, &KeySlider::edited, this, &ReferencePanel::edited);
   }
   layout->addStretch(1);
 }
 
+ParamSlider* ReferencePanel::amplitude() const {
+  return amplitude_;
+}
+
 void ReferencePanel::setScenario(const Scenario& s) {
   type_->setCurrentIndex(type_->findData(static_cast<int>(s.reference.type)));
-  amplitude_->setValue(s.reference.amplitude);
-  offset_->setValue(s.reference.offset);
-  frequency_->setValue(s.reference.frequency_hz);
-  t0_->setValue(s.reference.t0);
+  for (KeySlider* slider : {amplitude_, offset_, frequency_, t0_}) {
+    slider->setValue(slider->key().get(s));
+  }
   updateEnabled();
 }
 

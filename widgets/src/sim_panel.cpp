@@ -6,8 +6,9 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
+#include <utility>
 
-#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/key_slider.hpp"
 
 namespace vsa::widgets {
 
@@ -59,30 +60,11 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(fast, &QPushButton::clicked, this, [this] { emit edited(fastSetting()); });
 
-  dt_ = new ParamSlider(
-      {QStringLiteral("h"), QStringLiteral("s"),
-       tr("Integration step (initial step for DOPRI5); restarts the run"), 1e-7, 1e-3, true, 8},
-      this);
-  output_dt_ =
-      new ParamSlider({QStringLiteral("Δt_out"), QStringLiteral("s"),
-                       tr("Spacing of the output samples; restarts the run"), 1e-5, 0.1, true, 6},
-                      this);
-  duration_ = new ParamSlider({QStringLiteral("t_end"), QStringLiteral("s"),
-                               tr("Length of the run; restarts the run"), 0.01, 60.0, true, 3},
-                              this);
-  using Setter = void (*)(SimSettings&, double);
-  const std::pair<ParamSlider*, Setter> fields[] = {
-      {dt_, [](SimSettings& s, double v) { s.dt = v; }},
-      {output_dt_, [](SimSettings& s, double v) { s.output_dt = v; }},
-      {duration_, [](SimSettings& s, double v) { s.duration = v; }},
-  };
-  for (const auto& [slider, set] : fields) {
-    layout->addWidget(slider);
-    connect(slider, &ParamSlider::valueChanged, this,
-            [this, set, symbol = slider->spec().symbol](double v) {
-              emit edited({QStringLiteral("%1 = %2").arg(symbol).arg(v, 0, 'g', 4),
-                           [set, v](Scenario& s) { set(s.sim, v); }, true});
-            });
+  for (auto [slider, path] :
+       {std::pair{&dt_, "sim.dt"}, {&output_dt_, "sim.output_dt"}, {&duration_, "sim.duration"}}) {
+    *slider = new KeySlider(path, this);
+    layout->addWidget(*slider);
+    connect(*slider, &KeySlider::edited, this, &SimPanel::edited);
   }
   layout->addStretch(1);
 }
@@ -100,11 +82,13 @@ ScenarioEdit SimPanel::fastSetting() {
           true};
 }
 
+ParamSlider* SimPanel::duration() const {
+  return duration_;
+}
+
 void SimPanel::setScenario(const Scenario& s) {
   integrator_->setCurrentIndex(integrator_->findData(static_cast<int>(s.sim.integrator)));
-  dt_->setValue(s.sim.dt);
-  output_dt_->setValue(s.sim.output_dt);
-  duration_->setValue(s.sim.duration);
+  for (KeySlider* slider : {dt_, output_dt_, duration_}) slider->setValue(slider->key().get(s));
 }
 
 void SimPanel::setSpeed(double realtime_factor) {

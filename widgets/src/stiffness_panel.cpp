@@ -3,8 +3,9 @@
 #include <qcustomplot.h>
 #include <QComboBox>
 #include <QVBoxLayout>
+#include <utility>
 
-#include "vsa/widgets/param_slider.hpp"
+#include "vsa/widgets/key_slider.hpp"
 #include "vsa/widgets/stiffness_table_editor.hpp"
 
 namespace vsa::widgets {
@@ -18,20 +19,19 @@ StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
   mode_->addItem(tr("Table of points K(t) or K(θ)"), static_cast<int>(StiffnessMode::kTable));
   mode_->setToolTip(tr("How the stiffness K of the variable stiffness mechanism varies"));
   layout->addWidget(mode_);
-  K0_ = new ParamSlider(
-      {QStringLiteral("K0"), QStringLiteral("N·m/rad"),
-       tr("Stiffness of the mechanism, T_vs = ∫K dθ (Eq. 1)"), 0.0, 500.0, false, 1},
-      this);
-  amplitude_ = new ParamSlider({QStringLiteral("A_K"), QStringLiteral("N·m/rad"),
-                                tr("Amplitude of the stiffness sine"), 0.0, 250.0, false, 1},
-                               this);
-  frequency_ = new ParamSlider({QStringLiteral("f_K"), QStringLiteral("Hz"),
-                                tr("Frequency of the stiffness sine"), 0.01, 20.0, true, 3},
-                               this);
-  for (ParamSlider* p : {K0_, amplitude_, frequency_}) {
-    layout->addWidget(p);
-    connect(p, &ParamSlider::valueChanged, this, [this, p](double v) {
-      emitProfile(QStringLiteral("%1 = %2").arg(p->spec().symbol).arg(v, 0, 'g', 4));
+  for (auto [slider, path] : {std::pair{&K0_, "stiffness.K0"},
+                              {&amplitude_, "stiffness.amplitude"},
+                              {&frequency_, "stiffness.frequency_hz"}}) {
+    *slider = new KeySlider(path, this);
+    layout->addWidget(*slider);
+    // One key changes; the rest of the profile (phase, geometry, table) is kept.
+    connect(*slider, &KeySlider::edited, this, [this](const ScenarioEdit& edit) {
+      Scenario shown;
+      shown.stiffness = loaded_;
+      edit.apply(shown);
+      loaded_ = shown.stiffness;
+      updatePreview();
+      emit edited(edit);
     });
   }
   table_ = new StiffnessTableEditor(this);
@@ -60,6 +60,16 @@ StiffnessPanel::StiffnessPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(preview_, 1);
 }
 
+ParamSlider* StiffnessPanel::K0() const {
+  return K0_;
+}
+ParamSlider* StiffnessPanel::amplitude() const {
+  return amplitude_;
+}
+ParamSlider* StiffnessPanel::frequency() const {
+  return frequency_;
+}
+
 void StiffnessPanel::setScenario(const Scenario& s) {
   loaded_ = s.stiffness;
   duration_ = s.sim.duration;
@@ -79,21 +89,13 @@ StiffnessMode StiffnessPanel::currentMode() const {
   return static_cast<StiffnessMode>(mode_->currentData().toInt());
 }
 
+// The profile in use with the chosen mode (and the editor's points for a table): the other
+// settings are kept, so switching modes back and forth loses nothing.
 StiffnessProfile StiffnessPanel::profileFromControls() const {
-  switch (currentMode()) {
-    case StiffnessMode::kConstant:
-      return StiffnessProfile::constant(K0_->value());
-    case StiffnessMode::kSine:
-      return StiffnessProfile::sine(K0_->value(), amplitude_->value(), frequency_->value(),
-                                    loaded_.phase_rad());
-    case StiffnessMode::kMechanism:
-      return loaded_.mode() == StiffnessMode::kMechanism
-                 ? loaded_
-                 : StiffnessProfile::mechanism(MechanismGeometry{}, StiffnessDrive::kLoadAngle);
-    case StiffnessMode::kTable:
-      return StiffnessProfile::table(table_points_, loaded_.drive());  // the editor checked it
-  }
-  return loaded_;
+  StiffnessSettings k = loaded_.settings();
+  k.mode = currentMode();
+  if (k.mode == StiffnessMode::kTable) k.table = table_points_;  // the editor checked them
+  return StiffnessProfile::from_settings(std::move(k));
 }
 
 void StiffnessPanel::emitProfile(const QString& what) {

@@ -3,6 +3,8 @@
 // LMI-feasible range of Eq. 18 for the current ξ and Ω drawn on its slider, ξ, Ω, switching
 // function and boundary layer, and the PD gains.
 #include <QWidget>
+#include <string_view>
+#include <vector>
 
 #include "vsa/core/scenario.hpp"
 #include "vsa/widgets/scenario_edit.hpp"
@@ -13,8 +15,8 @@ class QVBoxLayout;
 
 namespace vsa::widgets {
 
+class KeySlider;
 class ParamSlider;
-struct ParamSpec;
 
 class ControllerPanel : public QWidget {
   Q_OBJECT
@@ -23,10 +25,10 @@ class ControllerPanel : public QWidget {
   explicit ControllerPanel(QWidget* parent = nullptr);
   void setScenario(const Scenario& s);
 
-  ParamSlider* kp1() const { return kp1_; }
-  ParamSlider* kp2() const { return kp2_; }
-  ParamSlider* eta1() const { return eta1_; }
-  ParamSlider* X() const { return X_; }
+  ParamSlider* kp1() const;
+  ParamSlider* kp2() const;
+  ParamSlider* eta1() const;
+  ParamSlider* X() const;
   QComboBox* type() const { return type_; }
 
  signals:
@@ -35,22 +37,23 @@ class ControllerPanel : public QWidget {
  private:
   void updateLmiBand();
   void updateEnabled();
-  static bool slider_is_lmi(const QString& symbol);
-  ParamSlider* addSlider(const ParamSpec& spec, void (*set)(ControllerGains&, double));
+  KeySlider* addSlider(std::string_view path);
 
   QComboBox* type_ = nullptr;
   QComboBox* switching_ = nullptr;
-  ParamSlider* kp1_ = nullptr;
-  ParamSlider* kp2_ = nullptr;
-  ParamSlider* eta1_ = nullptr;
-  ParamSlider* X_ = nullptr;
-  ParamSlider* xi_ = nullptr;
-  ParamSlider* Omega_ = nullptr;
-  ParamSlider* phi_ = nullptr;
-  ParamSlider* Kp_ = nullptr;
-  ParamSlider* Kd_ = nullptr;
+  KeySlider* kp1_ = nullptr;
+  KeySlider* kp2_ = nullptr;
+  KeySlider* eta1_ = nullptr;
+  KeySlider* X_ = nullptr;
+  KeySlider* xi_ = nullptr;
+  KeySlider* Omega_ = nullptr;
+  KeySlider* phi_ = nullptr;
+  KeySlider* Kp_ = nullptr;
+  KeySlider* Kd_ = nullptr;
   QLabel* lmi_ = nullptr;
   QVBoxLayout* layout_ = nullptr;
+  std::vector<KeySlider*> sliders_;  // every gain, for showing and enabling them alike
+  Scenario shown_;                   // the scenario last shown, for the sliders' in-use rules
 };
 
 }  // namespace vsa::widgets

@@ -10,6 +10,7 @@ class QComboBox;
 
 namespace vsa::widgets {
 
+class KeySlider;
 class ParamSlider;
 
 class ReferencePanel : public QWidget {
@@ -19,7 +20,7 @@ class ReferencePanel : public QWidget {
   explicit ReferencePanel(QWidget* parent = nullptr);
   void setScenario(const Scenario& s);
   QComboBox* type() const { return type_; }
-  ParamSlider* amplitude() const { return amplitude_; }
+  ParamSlider* amplitude() const;
 
  signals:
   void edited(const vsa::widgets::ScenarioEdit& edit);
@@ -28,10 +29,10 @@ class ReferencePanel : public QWidget {
   void updateEnabled();
 
   QComboBox* type_ = nullptr;
-  ParamSlider* amplitude_ = nullptr;
-  ParamSlider* offset_ = nullptr;
-  ParamSlider* frequency_ = nullptr;
-  ParamSlider* t0_ = nullptr;
+  KeySlider* amplitude_ = nullptr;
+  KeySlider* offset_ = nullptr;
+  KeySlider* frequency_ = nullptr;
+  KeySlider* t0_ = nullptr;
 };
 
 }  // namespace vsa::widgets

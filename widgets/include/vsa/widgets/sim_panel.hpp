@@ -10,6 +10,7 @@ class QComboBox;
 
 namespace vsa::widgets {
 
+class KeySlider;
 class ParamSlider;
 
 class SimPanel : public QWidget {
@@ -23,7 +24,7 @@ class SimPanel : public QWidget {
   // DOPRI5 with the tolerances of docs/model.md's fast setting.
   static ScenarioEdit fastSetting();
   QComboBox* speedBox() const { return speed_; }
-  ParamSlider* duration() const { return duration_; }
+  ParamSlider* duration() const;
 
  signals:
   void edited(const vsa::widgets::ScenarioEdit& edit);
@@ -32,9 +33,9 @@ class SimPanel : public QWidget {
  private:
   QComboBox* integrator_ = nullptr;
   QComboBox* speed_ = nullptr;
-  ParamSlider* dt_ = nullptr;
-  ParamSlider* output_dt_ = nullptr;
-  ParamSlider* duration_ = nullptr;
+  KeySlider* dt_ = nullptr;
+  KeySlider* output_dt_ = nullptr;
+  KeySlider* duration_ = nullptr;
 };
 
 }  // namespace vsa::widgets

@@ -11,6 +11,7 @@ class QCustomPlot;
 
 namespace vsa::widgets {
 
+class KeySlider;
 class ParamSlider;
 class StiffnessTableEditor;
 
@@ -22,9 +23,9 @@ class StiffnessPanel : public QWidget {
   void setScenario(const Scenario& s);
 
   QComboBox* mode() const { return mode_; }
-  ParamSlider* K0() const { return K0_; }
-  ParamSlider* amplitude() const { return amplitude_; }
-  ParamSlider* frequency() const { return frequency_; }
+  ParamSlider* K0() const;
+  ParamSlider* amplitude() const;
+  ParamSlider* frequency() const;
   QCustomPlot* preview() const { return preview_; }
   StiffnessTableEditor* tableEditor() const { return table_; }
 
@@ -39,13 +40,13 @@ class StiffnessPanel : public QWidget {
   void updateEnabled();
 
   QComboBox* mode_ = nullptr;
-  ParamSlider* K0_ = nullptr;
-  ParamSlider* amplitude_ = nullptr;
-  ParamSlider* frequency_ = nullptr;
+  KeySlider* K0_ = nullptr;
+  KeySlider* amplitude_ = nullptr;
+  KeySlider* frequency_ = nullptr;
   QCustomPlot* preview_ = nullptr;
   StiffnessTableEditor* table_ = nullptr;
   StiffnessTable table_points_;  // the table mode's points, as last accepted by the editor
-  StiffnessProfile loaded_ = StiffnessProfile::constant(100.0);  // keeps geometry, table, phase
+  StiffnessProfile loaded_ = StiffnessProfile::constant(100.0);  // the profile shown
   double duration_ = 4.0;
 };
 
