@@ -1,5 +1,6 @@
 #include "vsa/core/simulation.hpp"
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -70,7 +71,9 @@ struct Simulation::Impl {
   std::size_t steps_per_output = 1;
   std::size_t steps_per_control = 1;
   // Control.
-  Command command{};
+  Command command{};  // the newest command (its terms are the output's)
+  Command applied{};  // the command at the motor: loop.delay_periods periods old
+  std::array<Command, kMaxDelayPeriods + 1> in_flight{};  // ring of the commands not yet applied
   ReferenceSample reference{};
   double control_period = 0.0;  // s
   std::size_t controls = 0;     // control updates so far
@@ -108,7 +111,8 @@ struct Simulation::Impl {
     t = 0.0;
     steps = outputs = controls = 0;
     rng.seed(sc.loop.seed);
-    command = Command{};
+    command = applied = Command{};
+    in_flight.fill(Command{});
     reference = sc.reference.sample(0.0);
     controller = sc.closed_loop() ? make_controller(sc.controller, controller_model(sc)) : nullptr;
     h_try = sc.sim.dt;
@@ -120,8 +124,8 @@ struct Simulation::Impl {
 
   PlantInput input_at(double time) const {
     PlantInput u;
-    u.T_pm = controller ? command.T_pm : sc.input.value(time);
-    u.T_sm = sc.stiffness_input.value(time) + command.T_sm;
+    u.T_pm = controller ? applied.T_pm : sc.input.value(time);
+    u.T_sm = sc.stiffness_input.value(time) + applied.T_sm;
     u.T_dd = sc.disturbance.value(time);
     return u;
   }
@@ -152,6 +156,15 @@ struct Simulation::Impl {
   void control() {
     reference = sc.reference.sample(t);
     command = controller->update(measure(), reference, control_period);
+    // With a delay of d periods the motor gets the command of update controls − d (zero before):
+    // a ring of d + 1 slots holds it, at (controls − d) mod (d + 1) = (controls + 1) mod (d + 1).
+    if (sc.loop.delay_periods == 0) {
+      applied = command;
+    } else {
+      const auto slots = static_cast<std::size_t>(sc.loop.delay_periods) + 1;
+      in_flight[controls % slots] = command;
+      applied = in_flight[(controls + 1) % slots];
+    }
     ++controls;
     f_start_valid = false;  // the input jumped
   }
@@ -167,13 +180,13 @@ struct Simulation::Impl {
     const StepValues sm = stiffness_input_stepper.step(steps), dd = disturbance_stepper.step(steps);
     StepValues pm;
     if (controller) {
-      pm = {command.T_pm, command.T_pm, command.T_pm};
+      pm = {applied.T_pm, applied.T_pm, applied.T_pm};
     } else {
       pm = input_stepper.step(steps);
     }
-    const PlantInput u[3] = {{pm.start, sm.start + command.T_sm, dd.start},
-                             {pm.mid, sm.mid + command.T_sm, dd.mid},
-                             {pm.end, sm.end + command.T_sm, dd.end}};
+    const PlantInput u[3] = {{pm.start, sm.start + applied.T_sm, dd.start},
+                             {pm.mid, sm.mid + applied.T_sm, dd.mid},
+                             {pm.end, sm.end + applied.T_sm, dd.end}};
     if (anchor_steps++ % SignalStepper::kRefresh == 0) anchor = SineAnchor::at(x[kTheta]);
     auto f = [&](Rk4Stage stage, double time, const StateVector& s) {
       return plant_derivative(time, s, u[static_cast<int>(stage)], model, nullptr, &anchor);
@@ -333,11 +346,14 @@ void Simulation::update_scenario(const ValidatedScenario& s) {
   }
   Impl& m = *impl_;
   const ControllerType old_type = m.sc.controller.type;
+  const int old_delay = m.sc.loop.delay_periods;
   m.sc = s.get();
   m.configure();
+  // The ring's slots depend on the delay: a new delay starts from an empty pipe.
+  if (m.sc.loop.delay_periods != old_delay) m.in_flight.fill(Command{});
   if (!m.sc.closed_loop()) {
     m.controller.reset();
-    m.command = Command{};
+    m.command = m.applied = Command{};
   } else if (!m.controller || old_type != m.sc.controller.type) {
     m.controller = make_controller(m.sc.controller, controller_model(m.sc));
   } else {

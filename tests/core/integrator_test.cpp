@@ -116,5 +116,25 @@ TEST(Simulation, NoiseIsReproducibleAndQuantisationShowsInTheError) {
   EXPECT_LT(worst, 2.0 * 3.14159265358979 / 4096);  // but within about a count
 }
 
+// loop.delay_periods = d: the motor gets each command d control periods after its sample. The
+// first command (computed at t = 0 from the same initial state in both runs) is applied over
+// (0, T] without delay and over (d·T, (d+1)·T] with it; before that the delayed motor gets zero.
+TEST(Simulation, ADelayedCommandReachesTheMotorDPeriodsLater) {
+  Scenario s = load_study(test::study_path("fig7_tracking_constant_k.json")).variants[0].scenario;
+  s.sim.duration = 1e-3;  // five periods of delay at 10 kHz: before the delay destabilises it
+  s.sim.output_dt = 1e-5;
+  s.loop.sample_period = 1e-4;
+  const std::vector<Sample> now = run(s);
+  s.loop.delay_periods = 3;
+  const std::vector<Sample> late = run(s);
+  ASSERT_EQ(now.size(), late.size());
+  const std::size_t per_period = 10;  // output samples per control period
+  for (std::size_t i = 1; i <= 3 * per_period; ++i) EXPECT_EQ(late[i].T_pm, 0.0) << late[i].t;
+  for (std::size_t i = 1; i <= per_period; ++i) {
+    EXPECT_NE(now[i].T_pm, 0.0);
+    EXPECT_EQ(late[i + 3 * per_period].T_pm, now[i].T_pm) << now[i].t;
+  }
+}
+
 }  // namespace
 }  // namespace vsa

@@ -47,7 +47,7 @@ json all_keys_scenario() {
     "reference": {"type": "step", "amplitude": 0.3, "offset": 0.1, "frequency_hz": 2,
                   "phase_rad": 0.5, "t0": 0.05},
     "loop": {"sample_period": 1e-4, "encoder_bits": 16, "noise_rad": 1e-4, "noise_rad_s": 1e-3,
-             "seed": 7},
+             "seed": 7, "delay_periods": 2},
     "sim": {"integrator": "dopri5", "dt": 2e-6, "duration": 0.5, "output_dt": 2e-3,
             "rtol": 1e-8, "atol": 1e-9, "max_dt": 5e-4},
     "initial": {"theta": 0.01, "omega": 0.02, "theta_pm": 0.03, "omega_pm": 0.04, "z": 1e-5,

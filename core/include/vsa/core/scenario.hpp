@@ -36,6 +36,9 @@ struct SimSettings {
   double max_dt = 1e-3;     // s, DOPRI5 largest step
 };
 
+// The longest command delay a scenario may ask for, in control periods (loop.delay_periods).
+inline constexpr int kMaxDelayPeriods = 10;
+
 // Realism of the sampled control loop (all off for the paper's presets).
 struct LoopSettings {
   double sample_period = 0.0;  // s, controller period with zero-order hold; 0 = every step
@@ -43,6 +46,7 @@ struct LoopSettings {
   double noise_rad = 0.0;      // rad, standard deviation of angle noise
   double noise_rad_s = 0.0;    // rad/s, standard deviation of velocity noise
   unsigned seed = 1;           // noise seed (runs are reproducible)
+  int delay_periods = 0;       // control periods from sampling to the command at the motor
 };
 
 struct Scenario {
