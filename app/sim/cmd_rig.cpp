@@ -6,18 +6,17 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/bench_connection.hpp"
 #include "vsa/hardware/bench_json.hpp"
 #include "vsa/hardware/log.hpp"
-#include "vsa/hardware/pty.hpp"
-#include "vsa/hardware/virtual_rig.hpp"
 
 namespace vsa::cli {
 
@@ -74,28 +73,23 @@ int rig_command(const RigCliOptions& o) {
     throw std::runtime_error(o.study + ": the scenario has no controller (controller.type)");
   }
 
-  // The in-process virtual rig, if asked for, on its own pty.
-  std::unique_ptr<hw::VirtualRigOnPty> vrig;
-  std::string port = o.port;
+  hw::BenchLinkOptions link;
   if (o.virtual_rig) {
-    hw::RigOptions ro;
-    ro.telemetry_rate_hz = o.rate;
-    ro.realtime_priority = o.rt_priority;
-    ro.lockstep = o.lockstep;
-    vrig = std::make_unique<hw::VirtualRigOnPty>(sc, ro, o.slcan);
-    port = vrig->port();
-    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", port.c_str());
-  }
-  std::unique_ptr<hw::Transport> transport;
-  if (!o.can.empty()) {
-    transport = hw::make_socketcan_transport(o.can);
-  } else if (o.slcan) {
-    transport = hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+    link.kind = hw::BenchLinkKind::kVirtualRig;
+    link.virtual_slcan = o.slcan;
+  } else if (!o.can.empty()) {
+    link.kind = hw::BenchLinkKind::kSocketCan;
+    link.device = o.can;
   } else {
-    transport = hw::make_serial_transport(port, o.baud);
+    link.kind = o.slcan ? hw::BenchLinkKind::kSlcan : hw::BenchLinkKind::kSerial;
+    link.device = o.port;
   }
+  link.baud = o.baud;
+  link.can_bitrate = o.can_bitrate;
+  link.lockstep = o.lockstep;
+  link.rig_realtime_priority = o.rt_priority;
 
-  hw::BenchConfig cfg;
+  hw::BenchConfig& cfg = link.config;
   cfg.telemetry_rate_hz = o.rate;
   cfg.watchdog_periods = o.watchdog_periods;
   cfg.reference = sc.reference;
@@ -106,40 +100,32 @@ int rig_command(const RigCliOptions& o) {
   } else if (sc.controller.torque_limit_Nm > 0) {
     cfg.limits.torque_Nm = sc.controller.torque_limit_Nm;
   }
-  cfg.scenario = sc;
   cfg.allow_unverified_gains = o.allow_unverified_gains;
+  cfg.limits.angle_rad = o.angle_limit;
+  cfg.limits.velocity_rad_s = o.velocity_limit;
+  cfg.realtime_priority = o.rt_priority;
+  hw::BenchConnection conn(sc, link);
+  if (hw::VirtualRigOnPty* vrig = conn.virtual_rig()) {
+    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", vrig->port().c_str());
+  }
   if (o.allow_unverified_gains) {
     std::fprintf(stderr,
                  "vsa-sim rig: WARNING: --allow-unverified-gains: the gains are not simulated at "
                  "the bench rate before arming (logged)\n");
   }
-  cfg.limits.angle_rad = o.angle_limit;
-  cfg.limits.velocity_rad_s = o.velocity_limit;
-  cfg.realtime_priority = o.rt_priority;
-  const std::string where = transport->describe();
-  hw::BenchLoop bench(std::move(transport), make_controller(sc.controller, cfg.model), cfg);
-
-  std::unique_ptr<hw::CsvLogger> log;
+  const std::string& where = conn.transport_description();
+  hw::BenchLoop& bench = conn.loop();
   if (!o.log.empty()) {
-    nlohmann::json meta = {{"scenario", to_json(sc)},
-                           {"study", o.study},
-                           {"variant", study.variants[o.variant].label},
-                           {"port", where},
-                           {"duration_s", o.duration},
-                           {"limits",
-                            {{"torque_Nm", cfg.limits.torque_Nm},
-                             {"angle_rad", cfg.limits.angle_rad},
-                             {"velocity_rad_s", cfg.limits.velocity_rad_s}}},
-                           {"watchdog_periods", cfg.watchdog_periods},
-                           {"allow_unverified_gains", cfg.allow_unverified_gains}};
-    log = std::make_unique<hw::CsvLogger>(o.log, meta);
-    bench.set_sink(log.get());
+    conn.start_log(o.log, sc,
+                   {{"study", o.study},
+                    {"variant", study.variants[o.variant].label},
+                    {"duration_s", o.duration}});
   }
 
   g_signal = 0;
   auto old_int = std::signal(SIGINT, on_signal);
   auto old_term = std::signal(SIGTERM, on_signal);
-  bench.start();
+  conn.start();
   int rc = 0;
   std::string outcome = "completed";
   double max_e1 = 0.0, t_run = 0.0;
@@ -213,28 +199,24 @@ int rig_command(const RigCliOptions& o) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
-  bench.stop();
+  // Zero torque and disable to the rig, the loop joined, the log closed with the link statistics.
+  const std::optional<hw::BenchLogResult> logged =
+      conn.shutdown(outcome, {{"max_abs_e1_after_0_5s", max_e1}});
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
   const hw::BenchStatus st = bench.status();
-  if (vrig) vrig->stop();
   const nlohmann::json stats = hw::link_stats_json(st);
   // The run's result is printed even when the log could not be completed; the log's failure is
   // its own exit code (when the run itself succeeded) and is named with its path.
   std::string log_error;
-  if (log) {
-    try {
-      log->close({{"outcome", outcome},
-                  {"link", stats},
-                  {"rig", hw::rig_info_json(st.rig)},
-                  {"gains", st.gains_verdict},
-                  {"max_abs_e1_after_0_5s", max_e1}});
-      if (log->failed()) log_error = log->error();
-      if (log_error.empty() && !o.mat.empty()) {
+  if (logged) {
+    log_error = logged->error;
+    if (log_error.empty() && !o.mat.empty()) {
+      try {
         hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+      } catch (const IoError& e) {
+        log_error = e.what();
       }
-    } catch (const IoError& e) {
-      log_error = e.what();
     }
     if (!log_error.empty()) {
       std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
@@ -249,7 +231,7 @@ int rig_command(const RigCliOptions& o) {
                                      {"gains", st.gains_verdict},
                                      {"link", stats},
                                      {"log", o.log},
-                                     {"log_rows", log ? log->rows_written() : 0},
+                                     {"log_rows", logged ? logged->rows : 0},
                                      {"log_error", log_error}}
                           .dump(2)
                           .c_str());

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "vsa/core/output_file.hpp"
 
@@ -26,15 +27,61 @@
 
 namespace vsa::hw {
 
-const std::vector<std::pair<std::string, std::string>>& bench_columns() {
-  static const std::vector<std::pair<std::string, std::string>> cols = {
-      {"host_time", "s"},   {"rig_time", "s"},  {"t", "s"},          {"seq", "1"},
-      {"theta", "rad"},     {"omega", "rad/s"}, {"theta_pm", "rad"}, {"omega_pm", "rad/s"},
-      {"theta_d", "rad"},   {"e1", "rad"},      {"s1", "rad/s"},     {"T_cmd", "N*m"},
-      {"T_meas", "N*m"},    {"T_d_hat", "N*m"}, {"K", "N*m/rad"},    {"armed", "1"},
-      {"saturated", "1"},   {"status", "bits"}, {"faults", "bits"},  {"period_us", "us"},
-      {"latency_us", "us"}, {"rtt_us", "us"}};
-  return cols;
+namespace {
+
+using Kind = BenchColumn::Kind;
+
+template <auto Field>
+double get_field(const BenchSample& s) {
+  return static_cast<double>(s.*Field);
+}
+template <auto Field>
+void set_field(BenchSample& s, double v) {
+  s.*Field = static_cast<std::remove_cvref_t<decltype(s.*Field)>>(v);
+}
+
+// A column is named after its BenchSample field and reads that field: the header cannot disagree
+// with the value.
+// clang-format off
+#define VSA_BENCH_COLUMN(field, kind, unit, doc)                        \
+  BenchColumn{#field, unit, doc, kind, &get_field<&BenchSample::field>, \
+              &set_field<&BenchSample::field>}
+// clang-format on
+
+constexpr BenchColumn kColumns[] = {
+    VSA_BENCH_COLUMN(host_time, Kind::kReal, "s", "host clock since the loop started"),
+    VSA_BENCH_COLUMN(rig_time, Kind::kReal, "s", "the rig's clock, from its telemetry"),
+    VSA_BENCH_COLUMN(t, Kind::kReal, "s", "time since arming (the reference's time); 0 disarmed"),
+    VSA_BENCH_COLUMN(seq, Kind::kCount, "1", "telemetry sequence number (wraps at 65536)"),
+    VSA_BENCH_COLUMN(theta, Kind::kReal, "rad", "load angle θ, measured"),
+    VSA_BENCH_COLUMN(omega, Kind::kReal, "rad/s", "load velocity dθ/dt, measured"),
+    VSA_BENCH_COLUMN(theta_pm, Kind::kReal, "rad", "motor angle θ_pm, measured"),
+    VSA_BENCH_COLUMN(omega_pm, Kind::kReal, "rad/s", "motor velocity dθ_pm/dt, measured"),
+    VSA_BENCH_COLUMN(theta_d, Kind::kReal, "rad", "reference angle θd"),
+    VSA_BENCH_COLUMN(e1, Kind::kReal, "rad", "tracking error e1 = θ − θd"),
+    VSA_BENCH_COLUMN(s1, Kind::kReal, "rad/s", "sliding variable s1 of the control law"),
+    VSA_BENCH_COLUMN(T_cmd, Kind::kReal, "N*m", "torque commanded, after the host's limit"),
+    VSA_BENCH_COLUMN(T_meas, Kind::kReal, "N*m", "torque the rig reports applying"),
+    VSA_BENCH_COLUMN(T_d_hat, Kind::kReal, "N*m", "disturbance estimate of the observer"),
+    VSA_BENCH_COLUMN(K, Kind::kReal, "N*m/rad", "nominal stiffness at this instant"),
+    VSA_BENCH_COLUMN(armed, Kind::kCount, "1", "1 while the controller drives the rig"),
+    VSA_BENCH_COLUMN(saturated, Kind::kCount, "1", "1 when the command hit the torque limit"),
+    VSA_BENCH_COLUMN(status, Kind::kCount, "bits",
+                     "the telemetry's status bits (docs/protocol.md, Telemetry)"),
+    VSA_BENCH_COLUMN(faults, Kind::kCount, "bits",
+                     "the telemetry's fault bits (docs/protocol.md, Telemetry)"),
+    VSA_BENCH_COLUMN(period_us, Kind::kReal, "us", "time since the previous telemetry"),
+    VSA_BENCH_COLUMN(latency_us, Kind::kReal, "us", "telemetry received to command written"),
+    VSA_BENCH_COLUMN(rtt_us, Kind::kReal, "us",
+                     "command written to the telemetry echoing it; 0 if none this cycle"),
+};
+
+#undef VSA_BENCH_COLUMN
+
+}  // namespace
+
+std::span<const BenchColumn> bench_columns() {
+  return kColumns;
 }
 
 namespace {
@@ -64,30 +111,15 @@ std::string utc_now() {
 std::string format_row(const BenchSample& s) {
   std::string r;
   r.reserve(256);
-  const double vals1[] = {s.host_time, s.rig_time, s.t};
-  for (double v : vals1) {
-    put(r, v);
+  for (const BenchColumn& c : kColumns) {
+    if (c.kind == Kind::kCount) {
+      put(r, static_cast<std::uint64_t>(c.get(s)));
+    } else {
+      put(r, c.get(s));
+    }
     r += ',';
   }
-  put(r, static_cast<std::uint64_t>(s.seq));
-  r += ',';
-  const double vals2[] = {s.theta, s.omega, s.theta_pm, s.omega_pm, s.theta_d, s.e1,
-                          s.s1,    s.T_cmd, s.T_meas,   s.T_d_hat,  s.K};
-  for (double v : vals2) {
-    put(r, v);
-    r += ',';
-  }
-  const std::uint64_t ints[] = {s.armed ? 1u : 0u, s.saturated ? 1u : 0u, s.status, s.faults};
-  for (std::uint64_t v : ints) {
-    put(r, v);
-    r += ',';
-  }
-  put(r, s.period_us);
-  r += ',';
-  put(r, s.latency_us);
-  r += ',';
-  put(r, s.rtt_us);
-  r += '\n';
+  r.back() = '\n';
   return r;
 }
 
@@ -104,11 +136,11 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
     throw IoError("cannot create log " + csv_.string() + ": " + std::strerror(errno));
   }
   std::string header;
-  for (const auto& [name, unit] : bench_columns()) {
-    if (!header.empty()) header += ',';
-    header += name;
+  for (const BenchColumn& c : kColumns) {
+    header += c.name;
+    header += ',';
   }
-  header += '\n';
+  header.back() = '\n';
   // A log that cannot even start leaves nothing behind: no CSV (if a regular file), no sidecar.
   auto give_up = [this] {
     struct stat st {};
@@ -122,7 +154,9 @@ CsvLogger::CsvLogger(const std::filesystem::path& csv, nlohmann::json meta, LogO
     throw IoError(error());
   }
   nlohmann::json cols = nlohmann::json::array();
-  for (const auto& [name, unit] : bench_columns()) cols.push_back({{"name", name}, {"unit", unit}});
+  for (const BenchColumn& c : kColumns) {
+    cols.push_back({{"name", c.name}, {"unit", c.unit}, {"doc", c.doc}});
+  }
   meta_["columns"] = cols;
   meta_["protocol_version"] = proto::kProtocolVersion;
   meta_["app_version"] = VSA_APP_VERSION;
@@ -325,47 +359,28 @@ BenchLog read_bench_csv(const std::filesystem::path& csv) {
   return log;
 }
 
+std::size_t column_index(const BenchLog& log, std::string_view name) {
+  const auto it = std::find(log.columns.begin(), log.columns.end(), name);
+  if (it == log.columns.end()) {
+    throw std::runtime_error("bench log has no column '" + std::string(name) + "'");
+  }
+  return static_cast<std::size_t>(it - log.columns.begin());
+}
+
 std::vector<BenchSample> samples_from_log(const BenchLog& log) {
-  auto index = [&](const char* name) -> long {
-    const auto it = std::find(log.columns.begin(), log.columns.end(), name);
-    return it == log.columns.end() ? -1 : static_cast<long>(it - log.columns.begin());
-  };
-  struct Field {
-    long col;
-    double BenchSample::*member;
-  };
-  const Field doubles[] = {{index("host_time"), &BenchSample::host_time},
-                           {index("rig_time"), &BenchSample::rig_time},
-                           {index("t"), &BenchSample::t},
-                           {index("theta"), &BenchSample::theta},
-                           {index("omega"), &BenchSample::omega},
-                           {index("theta_pm"), &BenchSample::theta_pm},
-                           {index("omega_pm"), &BenchSample::omega_pm},
-                           {index("theta_d"), &BenchSample::theta_d},
-                           {index("e1"), &BenchSample::e1},
-                           {index("s1"), &BenchSample::s1},
-                           {index("T_cmd"), &BenchSample::T_cmd},
-                           {index("T_meas"), &BenchSample::T_meas},
-                           {index("T_d_hat"), &BenchSample::T_d_hat},
-                           {index("K"), &BenchSample::K},
-                           {index("period_us"), &BenchSample::period_us},
-                           {index("latency_us"), &BenchSample::latency_us},
-                           {index("rtt_us"), &BenchSample::rtt_us}};
-  const long cseq = index("seq"), carmed = index("armed"), csat = index("saturated"),
-             cstatus = index("status"), cfaults = index("faults");
+  // Matched by name; a column the log lacks stays zero.
+  std::vector<std::pair<const BenchColumn*, std::size_t>> present;
+  for (const BenchColumn& c : kColumns) {
+    const auto it = std::find(log.columns.begin(), log.columns.end(), c.name);
+    if (it != log.columns.end()) {
+      present.emplace_back(&c, static_cast<std::size_t>(it - log.columns.begin()));
+    }
+  }
   std::vector<BenchSample> out;
   out.reserve(log.rows.size());
   for (const auto& row : log.rows) {
     BenchSample s;
-    for (const Field& f : doubles) {
-      if (f.col >= 0) s.*f.member = row[static_cast<std::size_t>(f.col)];
-    }
-    auto get = [&](long c) { return c >= 0 ? row[static_cast<std::size_t>(c)] : 0.0; };
-    s.seq = static_cast<std::uint16_t>(get(cseq));
-    s.armed = get(carmed) != 0.0;
-    s.saturated = get(csat) != 0.0;
-    s.status = static_cast<std::uint8_t>(get(cstatus));
-    s.faults = static_cast<std::uint8_t>(get(cfaults));
+    for (const auto& [c, i] : present) c->set(s, row[i]);
     out.push_back(s);
   }
   return out;

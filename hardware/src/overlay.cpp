@@ -8,14 +8,6 @@
 
 namespace vsa::hw {
 
-namespace {
-std::size_t column_index(const BenchLog& log, const std::string& name) {
-  const auto it = std::find(log.columns.begin(), log.columns.end(), name);
-  if (it == log.columns.end()) throw std::runtime_error("bench log has no column '" + name + "'");
-  return static_cast<std::size_t>(it - log.columns.begin());
-}
-}  // namespace
-
 Overlay overlay_simulation(const BenchLog& log, const Scenario& scenario) {
   const std::size_t ct = column_index(log, "t"), carmed = column_index(log, "armed"),
                     ctheta = column_index(log, "theta"), crig = column_index(log, "rig_time");

@@ -6,7 +6,8 @@ target_link_libraries(vsa_hardware_tests PRIVATE vsa::hardware GTest::gtest_main
 target_compile_definitions(
   vsa_hardware_tests PRIVATE VSA_RIG_SIM_PATH="$<TARGET_FILE:vsa-rig-sim>"
   VSA_SIM_PATH="$<TARGET_FILE:vsa-sim>"
-  VSA_FIG12_STUDY="${VSA_RESOURCE_DIR}/studies/fig12_experiment.json")
+  VSA_FIG12_STUDY="${VSA_RESOURCE_DIR}/studies/fig12_experiment.json"
+  VSA_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")
 add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
 gtest_discover_tests(vsa_hardware_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)

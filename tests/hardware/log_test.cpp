@@ -13,7 +13,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string_view>
 #include <thread>
+#include <vector>
 
 #include "vsa/core/output_file.hpp"
 
@@ -113,6 +116,151 @@ TEST(Log, ReplayGivesBackTheSamples) {
   }
   fs::remove(csv);
   fs::remove(fs::path(csv.string() + ".json"));
+}
+
+namespace {
+
+// Every field of a BenchSample a distinct value, and the column each one must appear under,
+// written out here by hand (not through the column table): a column whose header and value
+// disagree, a field left out or one logged twice shows up as a mismatch.
+struct NamedField {
+  const char* column;
+  double value;
+};
+std::vector<NamedField> distinct_fields(vsa::hw::BenchSample& s, double base, bool armed) {
+  s.host_time = base + 1.5;
+  s.rig_time = base + 2.5;
+  s.t = base + 3.5;
+  s.seq = static_cast<std::uint16_t>(base + 4);
+  s.theta = base + 5.5;
+  s.omega = base + 6.5;
+  s.theta_pm = base + 7.5;
+  s.omega_pm = base + 8.5;
+  s.theta_d = base + 9.5;
+  s.e1 = base + 10.5;
+  s.s1 = base + 11.5;
+  s.T_cmd = base + 12.5;
+  s.T_meas = base + 13.5;
+  s.T_d_hat = base + 14.5;
+  s.K = base + 15.5;
+  s.armed = armed;  // the two flags differ from each other in both rows
+  s.saturated = !armed;
+  s.status = static_cast<std::uint8_t>(base + 17);
+  s.faults = static_cast<std::uint8_t>(base + 18);
+  s.period_us = base + 19.5;
+  s.latency_us = base + 20.5;
+  s.rtt_us = base + 21.5;
+  return {{"host_time", base + 1.5},
+          {"rig_time", base + 2.5},
+          {"t", base + 3.5},
+          {"seq", base + 4},
+          {"theta", base + 5.5},
+          {"omega", base + 6.5},
+          {"theta_pm", base + 7.5},
+          {"omega_pm", base + 8.5},
+          {"theta_d", base + 9.5},
+          {"e1", base + 10.5},
+          {"s1", base + 11.5},
+          {"T_cmd", base + 12.5},
+          {"T_meas", base + 13.5},
+          {"T_d_hat", base + 14.5},
+          {"K", base + 15.5},
+          {"armed", armed ? 1.0 : 0.0},
+          {"saturated", armed ? 0.0 : 1.0},
+          {"status", base + 17},
+          {"faults", base + 18},
+          {"period_us", base + 19.5},
+          {"latency_us", base + 20.5},
+          {"rtt_us", base + 21.5}};
+}
+
+}  // namespace
+
+TEST(Log, EveryColumnReadsBackItsOwnField) {
+  const fs::path csv = temp("vsa_log_fields.csv");
+  vsa::hw::BenchSample rows[2];
+  const std::vector<NamedField> want[2] = {distinct_fields(rows[0], 0.0, true),
+                                           distinct_fields(rows[1], 100.0, false)};
+  {
+    vsa::hw::CsvLogger log(csv, {});
+    for (const auto& r : rows) ASSERT_TRUE(log.push(r));
+    log.close();
+  }
+  const vsa::hw::BenchLog back = vsa::hw::read_bench_csv(csv);
+  ASSERT_EQ(back.rows.size(), 2u);
+  ASSERT_EQ(back.columns.size(), want[0].size()) << "a field is missing or logged twice";
+  for (int r = 0; r < 2; ++r) {
+    for (const NamedField& f : want[r]) {
+      EXPECT_EQ(back.rows[r][vsa::hw::column_index(back, f.column)], f.value)
+          << "column " << f.column << ", row " << r;
+    }
+  }
+  // The reader puts each column back into its own field.
+  const auto samples = vsa::hw::samples_from_log(back);
+  ASSERT_EQ(samples.size(), 2u);
+  for (int r = 0; r < 2; ++r) {
+    for (const vsa::hw::BenchColumn& c : vsa::hw::bench_columns()) {
+      EXPECT_EQ(c.get(samples[r]), c.get(rows[r])) << "column " << c.name << ", row " << r;
+    }
+  }
+  // The sidecar lists the same columns in the same order, with units and docs.
+  const auto j = read_json(fs::path(csv.string() + ".json"));
+  const auto& cols = j.at("columns");
+  ASSERT_EQ(cols.size(), back.columns.size());
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    EXPECT_EQ(cols[i].at("name"), back.columns[i]);
+    EXPECT_EQ(cols[i].at("unit"), vsa::hw::bench_columns()[i].unit);
+    EXPECT_EQ(cols[i].at("doc"), vsa::hw::bench_columns()[i].doc);
+  }
+#ifdef VSA_HAVE_MATIO
+  // The .mat variables carry the CSV's names: each holds its own field.
+  const fs::path mat = temp("vsa_log_fields.mat");
+  vsa::hw::export_mat(back, mat);
+  mat_t* m = Mat_Open(mat.c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(m, nullptr);
+  for (const NamedField& f : want[1]) {
+    matvar_t* v = Mat_VarRead(m, f.column);
+    ASSERT_NE(v, nullptr) << f.column;
+    ASSERT_EQ(v->dims[0], 2u);
+    EXPECT_EQ(static_cast<const double*>(v->data)[1], f.value) << f.column;
+    Mat_VarFree(v);
+  }
+  Mat_Close(m);
+  fs::remove(mat);
+#endif
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
+TEST(Log, EveryColumnHasAUniqueNameAUnitAndADoc) {
+  std::set<std::string_view> names;
+  for (const vsa::hw::BenchColumn& c : vsa::hw::bench_columns()) {
+    EXPECT_TRUE(names.insert(c.name).second) << "twice: " << c.name;
+    EXPECT_FALSE(c.unit.empty()) << c.name << " has no unit";
+    EXPECT_FALSE(c.doc.empty()) << c.name << " has no doc";
+    EXPECT_NE(c.get, nullptr) << c.name;
+    EXPECT_NE(c.set, nullptr) << c.name;
+  }
+}
+
+TEST(Log, TheProtocolDocListsEveryColumnAsTheTableHasIt) {
+  std::ifstream in(VSA_PROTOCOL_DOC);
+  ASSERT_TRUE(in.good()) << VSA_PROTOCOL_DOC;
+  // The rows of the table under "## The bench log", up to the next section.
+  std::vector<std::string> rows;
+  bool in_section = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) in_section = line == "## The bench log";
+    if (in_section && line.rfind("| ", 0) == 0 && line != "| column | unit | what |") {
+      rows.push_back(line);
+    }
+  }
+  const auto cols = vsa::hw::bench_columns();
+  ASSERT_EQ(rows.size(), cols.size()) << "docs/protocol.md, \"The bench log\"";
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    EXPECT_EQ(rows[i], "| " + std::string(cols[i].name) + " | " + std::string(cols[i].unit) +
+                           " | " + std::string(cols[i].doc) + " |");
+  }
 }
 
 TEST(Log, ReaderRejectsMalformedRowsAndIgnoresAnUnfinishedLastLine) {

@@ -32,8 +32,6 @@
 
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
-#include "vsa/widgets/bench_controller.hpp"
-#include "vsa/widgets/bench_log_sink.hpp"
 #include "vsa/widgets/bench_text.hpp"
 #include "vsa/widgets/controller_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
@@ -277,7 +275,7 @@ TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
   ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > at_estop + 5; }, kTimeoutMs));
   EXPECT_FALSE(p.lastSample().armed);
   EXPECT_EQ(p.lastSample().T_cmd, 0.0);
-  auto* rig = p.connection()->virtualRig();
+  auto* rig = p.connection()->virtual_rig();
   ASSERT_NE(rig, nullptr);
   EXPECT_TRUE(test::wait_until([&] { return rig->rig().status().T_pm == 0.0; }, kTimeoutMs));
   EXPECT_FALSE(p.arm()) << "latched until Clear E-STOP";
@@ -310,7 +308,7 @@ TEST(BenchPanel, ARigThatStopsAnsweringIsReportedAndLeavesTheRigDisarmed) {
   QObject::connect(&p, &BenchPanel::alarm, [&](const QString& m) { alarm = m; });
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
-  p.connection()->virtualRig()->stop();  // the rig dies
+  p.connection()->virtual_rig()->stop();  // the rig dies
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
   EXPECT_TRUE(p.lastStatus().reason == hw::DisarmReason::kWatchdog ||
               p.lastStatus().reason == hw::DisarmReason::kLinkError ||
@@ -328,7 +326,7 @@ TEST(BenchPanel, ASilentRigTripsTheHostWatchdog) {
   BenchPanel p;
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
-  p.connection()->virtualRig()->rig().set_silent(true);  // no telemetry, commands ignored
+  p.connection()->virtual_rig()->rig().set_silent(true);  // no telemetry, commands ignored
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
   EXPECT_EQ(p.lastStatus().reason, hw::DisarmReason::kWatchdog);
   EXPECT_TRUE(p.bannerText().contains(QStringLiteral("watchdog"))) << p.bannerText().toStdString();
@@ -512,44 +510,6 @@ TEST(BenchPanel, TheBenchTabMovesTheSimulationDocksAside) {
   EXPECT_TRUE(test::wait_until([&] { return !dock->isVisible(); }));
   w.tabs()->setCurrentIndex(0);  // back to the simulation
   EXPECT_TRUE(test::wait_until([&] { return dock->isVisible(); }));
-}
-
-TEST(BenchLogSink, ForwardsToTheAttachedLoggerOnly) {
-  const QTemporaryDir dir;
-  BenchLogSink sink;
-  hw::BenchSample s;
-  EXPECT_TRUE(sink.push(s));  // nothing attached: dropped silently
-  EXPECT_EQ(sink.pushed(), 0u);
-  auto log = std::make_unique<hw::CsvLogger>(dir.filePath(QStringLiteral("s.csv")).toStdString(),
-                                             nlohmann::json::object());
-  sink.attach(log.get());
-  EXPECT_TRUE(sink.push(s));
-  EXPECT_EQ(sink.pushed(), 1u);
-  EXPECT_EQ(sink.detach(), log.get());
-  sink.quiesce();  // returns: no push in flight
-  EXPECT_TRUE(sink.push(s));
-  EXPECT_EQ(sink.pushed(), 1u);
-  log->close();
-  EXPECT_EQ(log->rows_written(), 1u);
-}
-
-TEST(BenchController, SwitchesTheLawWhenTheTypeChanges) {
-  ControllerGains g = BenchPanel::defaultScenario().controller;
-  BenchController c(g, ControllerModel{});
-  EXPECT_EQ(c.type(), ControllerType::kDobSmc);
-  g.type = ControllerType::kPd;
-  g.Kp = 100.0;
-  g.Kd = 0.0;
-  c.set_gains(g);
-  EXPECT_EQ(c.type(), ControllerType::kPd);
-  Measurement y;
-  ReferenceSample r;
-  r.theta_d = 0.01;
-  const Command cmd = c.update(y, r, 1e-3);
-  EXPECT_NEAR(cmd.T_pm, 100.0 * 0.01, 0.1);  // PD: Kp·e (plus gravity feed-forward, if any)
-  g.type = ControllerType::kNone;
-  EXPECT_THROW(c.set_gains(g), std::invalid_argument);
-  EXPECT_EQ(c.type(), ControllerType::kPd) << "a rejected change keeps the running law";
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -26,8 +28,24 @@ struct LogOptions {
   std::size_t ring = 1 << 17;                    // rows buffered between the threads
 };
 
-// CSV column names in order, with units (the sidecar lists them too).
-const std::vector<std::pair<std::string, std::string>>& bench_columns();
+// One column of the bench log, declared once in bench_columns(): the CSV header, each row's value
+// (read through `get` from the column's own BenchSample field, never by position), the sidecar's
+// column list (name, unit, doc), the reader samples_from_log (`set`) and the .mat variables (named
+// by the header) all come from it.
+struct BenchColumn {
+  enum class Kind {
+    kReal,   // written as the shortest exact decimal
+    kCount,  // an integer field (sequence number, flag, bit set): written as an integer
+  };
+  std::string_view name;
+  std::string_view unit;  // "1" for dimensionless counts and flags
+  std::string_view doc;   // one line
+  Kind kind;
+  double (*get)(const BenchSample&);
+  void (*set)(BenchSample&, double);
+};
+// The columns in CSV order.
+std::span<const BenchColumn> bench_columns();
 // One CSV row (with its '\n') for a sample.
 std::string format_row(const BenchSample& s);
 
@@ -86,6 +104,8 @@ struct BenchLog {
   std::vector<std::vector<double>> rows;
 };
 BenchLog read_bench_csv(const std::filesystem::path& csv);
+// The index of the column `name` in `log`; throws std::runtime_error naming it if there is none.
+std::size_t column_index(const BenchLog& log, std::string_view name);
 // The samples of a bench log, for replay (columns matched by name; missing ones stay zero).
 std::vector<BenchSample> samples_from_log(const BenchLog& log);
 

@@ -7,28 +7,23 @@
 // Threads: the GUI thread never waits on the loop. A QTimer drains the loop's SPSC sample ring and
 // polls its status snapshot; every blocking step of a disconnect (joins, closing the log) runs on
 // a worker thread, and the panel is "disconnecting" until it has finished.
-#include <QFutureWatcher>
-#include <QPointer>
 #include <QTimer>
 #include <QWidget>
-#include <functional>
-#include <memory>
+#include <cstdint>
 #include <vector>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/bench_connection.hpp"
 #include "vsa/hardware/overlay.hpp"
-#include "vsa/widgets/bench_connection.hpp"
-
-class QCheckBox;
-class QDockWidget;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QLineEdit;
-class QPushButton;
-class QSpinBox;
+#include "vsa/widgets/bench_estop_keys.hpp"
+#include "vsa/widgets/bench_limits_box.hpp"
+#include "vsa/widgets/bench_link_box.hpp"
+#include "vsa/widgets/bench_log_box.hpp"
+#include "vsa/widgets/bench_plot.hpp"
+#include "vsa/widgets/bench_session.hpp"
+#include "vsa/widgets/bench_status_box.hpp"
 
 namespace vsa::widgets {
 
@@ -37,6 +32,10 @@ class PlotView;
 class ReferencePanel;
 struct ScenarioEdit;
 
+// The bench tab: it lays out its parts and runs the actions between them (the pieces, one job
+// each: BenchSession holds the link, BenchLinkBox / BenchStatusBox / BenchLimitsBox / BenchLogBox
+// are the controls, BenchPlot the live and replay plots, BenchDocks and BenchEStopKeys the
+// window-wide behaviour). Its timer polls the loop: samples, status, alarms, the log's health.
 class BenchPanel : public QWidget {
   Q_OBJECT
 
@@ -44,11 +43,11 @@ class BenchPanel : public QWidget {
   explicit BenchPanel(QWidget* parent = nullptr);
   ~BenchPanel() override;  // a live link is shut down (zero torque) before the panel goes
 
-  static constexpr int kPollIntervalMs = 30;  // plot and status refresh
-  static constexpr double kWindowS = 10.0;    // s of samples the plots keep
+  static constexpr int kPollIntervalMs = 30;               // plot and status refresh
+  static constexpr double kWindowS = BenchPlot::kWindowS;  // s of samples the plots keep
 
   // The plant of the virtual rig, the gains, reference and nominal model (default:
-  // bench_default_scenario()). Takes effect at the next Connect; gains and reference also live.
+  // defaultScenario()). Takes effect at the next Connect; gains and reference also live.
   void setScenario(const Scenario& s);
   const Scenario& scenario() const { return scenario_; }
   // DOB-SMC with gains stable in a 1 kHz loop (a tenth of Table 2's k_p1, k_p2), the paper's
@@ -72,118 +71,67 @@ class BenchPanel : public QWidget {
   const hw::Overlay& replayOverlay() const { return replay_overlay_; }
 
   // State, for the window and the tests.
-  bool connected() const { return conn_ != nullptr; }
-  bool disconnecting() const { return teardowns_ > 0; }
+  bool connected() const { return session_.live(); }
+  bool disconnecting() const { return session_.closing(); }
   hw::BenchState state() const { return state_; }
   const hw::BenchStatus& lastStatus() const { return status_; }
-  const hw::BenchSample& lastSample() const { return last_sample_; }
-  std::uint64_t samplesReceived() const { return samples_received_; }
+  const hw::BenchSample& lastSample() const { return plot_.lastSample(); }
+  std::uint64_t samplesReceived() const { return plot_.samplesReceived(); }
   // The samples the plots show (the last kWindowS…2·kWindowS s; t is rig time since the first
   // sample: a stalled rig does not draw plateaus; T_meas in Sample::T_a).
-  const std::vector<Sample>& plotted() const { return window_; }
-  BenchConnection* connection() const { return conn_.get(); }
+  const std::vector<Sample>& plotted() const { return plot_.plotted(); }
+  hw::BenchConnection* connection() const { return session_.connection(); }
   QString bannerText() const;
   bool limitsEditable() const;  // angle and velocity limits: set at Connect
 
-  PlotView* plot() const { return plot_; }
+  PlotView* plot() const { return plot_.view(); }
   ControllerPanel* controllerPanel() const { return controller_; }
   ReferencePanel* referencePanel() const { return reference_; }
-  QComboBox* linkBox() const { return link_; }
-  QPushButton* connectButton() const { return connect_; }
-  QPushButton* estopButton() const { return estop_; }
-  QPushButton* armButton() const { return arm_; }
-  QCheckBox* logBox() const { return log_; }
+  QComboBox* linkBox() const { return link_->linkBox(); }
+  QPushButton* connectButton() const { return link_->connectButton(); }
+  QPushButton* estopButton() const { return status_box_->estopButton(); }
+  QPushButton* armButton() const { return status_box_->armButton(); }
+  QCheckBox* logBox() const { return log_->logBox(); }
   // Expert override: arm without the pre-arm gain check (asks for confirmation; set at Connect).
-  QCheckBox* unverifiedGainsBox() const { return unverified_gains_; }
-  QLineEdit* logPath() const { return log_path_; }
-  QDoubleSpinBox* torqueLimit() const { return torque_limit_; }
-  QDoubleSpinBox* angleLimit() const { return angle_limit_; }
-  QSpinBox* watchdogPeriods() const { return watchdog_; }
+  QCheckBox* unverifiedGainsBox() const { return limits_->unverifiedGainsBox(); }
+  QLineEdit* logPath() const { return log_->logPath(); }
+  QDoubleSpinBox* torqueLimit() const { return limits_->torqueLimit(); }
+  QDoubleSpinBox* angleLimit() const { return limits_->angleLimit(); }
+  QSpinBox* watchdogPeriods() const { return link_->watchdogPeriods(); }
 
  signals:
   // The link went down or was disarmed for a reason the user did not ask for.
   void alarm(const QString& message);
   void stateChanged(vsa::hw::BenchState state);
 
- protected:
-  bool eventFilter(QObject* watched, QEvent* event) override;
-  // Shown as a tab of a QMainWindow, the panel hides the window's (simulation) docks to give the
-  // plots room, and shows them again when another tab is picked or the window closes.
-  void showEvent(QShowEvent* event) override;
-  void hideEvent(QHideEvent* event) override;
-
  private:
-  QWidget* buildLinkBox();
-  QWidget* buildStatusBox();
-  QWidget* buildLimitsBox();
-  QWidget* buildLogBox();
-  void buildPlots();
-  void onLinkChoice();
+  Scenario runningScenario() const;  // with the panel's torque limit
   void onControllerEdit(const ScenarioEdit& edit);
   void onReferenceEdit(const ScenarioEdit& edit);
   void pushGains();
-  BenchLinkOptions linkOptions() const;
   void poll();
-  void drainSamples();
-  void updateStatus(const hw::BenchStatus& st);
-  void updateEnabled();
+  void reportDisarm(const hw::BenchStatus& st, hw::BenchState before,
+                    hw::DisarmReason reason_before);
+  void updateStatus();
   void showBanner(const QString& text, bool alarm);
-  void startTeardown(std::shared_ptr<BenchConnection> conn, const QString& outcome);
-  void runOffThread(std::function<void()> job, std::function<void()> done);
-  void retireLog(const QString& outcome);
-  void restoreDocks();
-  void hideEmptySimTraces();
 
+  // Declared first: destroyed last, after the timer and the key filter, before the child
+  // widgets (its workers finish first).
+  BenchSession session_;
+  BenchEStopKeys estop_keys_;
+  QTimer poll_timer_;
   Scenario scenario_;
-  // Shared with the worker threads that shut a connection down or close its log.
-  std::shared_ptr<BenchConnection> conn_;
-  int teardowns_ = 0;  // worker jobs still running
-  std::vector<QFutureWatcher<void>*> watchers_;
-
   hw::BenchState state_ = hw::BenchState::kStopped;
   hw::BenchStatus status_{};
-  hw::BenchSample last_sample_{};
-  std::uint64_t samples_received_ = 0;
-  std::uint64_t estops_ = 0;
   bool arm_when_ready_ = false;
   hw::Overlay replay_overlay_{};
-  std::vector<QPointer<QDockWidget>> hidden_docks_;
-  std::vector<Sample> window_;  // what the plots show
-  double rig_t0_ = 0.0;         // s, rig clock at the first sample: the plots' t = 0
-  int series_ = -1;
-  QTimer poll_timer_;
-
-  QComboBox* link_ = nullptr;
-  QComboBox* framing_ = nullptr;  // serial ports: rig protocol (COBS) or SLCAN adapter
-  QComboBox* baud_ = nullptr;
-  QComboBox* can_bitrate_ = nullptr;
-  QSpinBox* rate_ = nullptr;
-  QSpinBox* watchdog_ = nullptr;
-  QCheckBox* lockstep_ = nullptr;
-  QCheckBox* unverified_gains_ = nullptr;
-  QPushButton* refresh_ = nullptr;
-  QPushButton* connect_ = nullptr;
-  QPushButton* disconnect_ = nullptr;
-  QLabel* banner_ = nullptr;
-  QLabel* state_label_ = nullptr;
-  QLabel* rig_label_ = nullptr;
-  QLabel* link_label_ = nullptr;
-  QPushButton* arm_ = nullptr;
-  QPushButton* disarm_ = nullptr;
-  QPushButton* estop_ = nullptr;
-  QPushButton* clear_estop_ = nullptr;
-  QDoubleSpinBox* torque_limit_ = nullptr;
-  QDoubleSpinBox* angle_limit_ = nullptr;
-  QDoubleSpinBox* velocity_limit_ = nullptr;
-  QCheckBox* log_ = nullptr;
-  QLineEdit* log_path_ = nullptr;
-  QPushButton* log_browse_ = nullptr;
-  QPushButton* log_open_ = nullptr;
-  QLabel* log_label_ = nullptr;
-  bool log_error_shown_ = false;  // the current log's failure has been reported
+  BenchPlot plot_;
+  BenchLinkBox* link_ = nullptr;
+  BenchStatusBox* status_box_ = nullptr;
+  BenchLimitsBox* limits_ = nullptr;
+  BenchLogBox* log_ = nullptr;
   ControllerPanel* controller_ = nullptr;
   ReferencePanel* reference_ = nullptr;
-  PlotView* plot_ = nullptr;
 };
 
 }  // namespace vsa::widgets

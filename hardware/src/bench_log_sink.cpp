@@ -1,14 +1,14 @@
-#include "vsa/widgets/bench_log_sink.hpp"
+#include "vsa/hardware/bench_log_sink.hpp"
 
 #include <thread>
 
-namespace vsa::widgets {
+namespace vsa::hw {
 
-bool BenchLogSink::push(const hw::BenchSample& s) {
+bool BenchLogSink::push(const BenchSample& s) {
   // seq_cst on both sides: if quiesce() sees busy_ false after detach() stored nullptr, any later
   // push loads the new target (nullptr), never the detached logger.
   busy_.store(true);
-  hw::CsvLogger* logger = target_.load();
+  CsvLogger* logger = target_.load();
   bool ok = true;
   if (logger != nullptr) {
     ok = logger->push(s);
@@ -18,11 +18,11 @@ bool BenchLogSink::push(const hw::BenchSample& s) {
   return ok;
 }
 
-void BenchLogSink::attach(hw::CsvLogger* logger) {
+void BenchLogSink::attach(CsvLogger* logger) {
   target_.store(logger);
 }
 
-hw::CsvLogger* BenchLogSink::detach() {
+CsvLogger* BenchLogSink::detach() {
   return target_.exchange(nullptr);
 }
 
@@ -30,4 +30,4 @@ void BenchLogSink::quiesce() const {
   while (busy_.load()) std::this_thread::yield();
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::hw

@@ -1,8 +1,8 @@
-#include "vsa/widgets/bench_controller.hpp"
+#include "vsa/hardware/bench_controller.hpp"
 
 #include <stdexcept>
 
-namespace vsa::widgets {
+namespace vsa::hw {
 
 namespace {
 std::unique_ptr<Controller> make_law(const ControllerGains& gains, const ControllerModel& model) {
@@ -40,4 +40,4 @@ void BenchController::set_model(const ControllerModel& model) {
   law_->set_model(model);
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::hw

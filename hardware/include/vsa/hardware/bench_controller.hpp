@@ -1,13 +1,14 @@
 #pragma once
-// The controller Bench mode hands to the bench loop: it switches the law (PD / SMC / DOB-SMC) when
-// the gains that arrive through the loop's gain mailbox name another type, so the panel's law
-// selector works live. BenchLoop fixes its Controller object at construction and a law's
-// set_gains() keeps its type; this wrapper is the work-around (it lives in the GUI, not hardware/).
+// The controller a BenchConnection hands to the bench loop: it switches the law (PD / SMC /
+// DOB-SMC) when the gains that arrive through the loop's gain mailbox name another type, so the
+// GUI's law selector works live. BenchLoop fixes its Controller object at construction and a
+// law's set_gains() keeps its type; this wrapper is the work-around. With gains of one type (as
+// `vsa-sim rig` runs) it is exactly the law make_controller() builds.
 #include <memory>
 
 #include "vsa/core/controller.hpp"
 
-namespace vsa::widgets {
+namespace vsa::hw {
 
 class BenchController : public Controller {
  public:
@@ -30,4 +31,4 @@ class BenchController : public Controller {
   std::unique_ptr<Controller> law_;
 };
 
-}  // namespace vsa::widgets
+}  // namespace vsa::hw
