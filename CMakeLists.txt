@@ -35,3 +35,7 @@ if(VSA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The Qt-free libraries stay Qt-free (issue 10): configuring fails if one of them links Qt.
+include(VsaQtFree)
+vsa_check_qt_free(vsa_core vsa_hardware vsa_workbench_model)

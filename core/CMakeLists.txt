@@ -7,3 +7,4 @@ target_link_libraries(vsa_core PUBLIC Eigen3::Eigen Boost::headers nlohmann_json
                                PRIVATE vsa_warnings)
 target_compile_definitions(vsa_core PUBLIC VSA_RESOURCE_DIR="${VSA_RESOURCE_DIR}")
 set_target_properties(vsa_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(workbench)

@@ -35,18 +35,19 @@ int main(int argc, char** argv) {
   cli.process(app);
 
   vsa::widgets::MainWindow window;
+  vsa::workbench::Workbench& model = window.model();
   if (cli.isSet(session)) {
-    window.openSession(cli.value(session));
+    model.open_session(cli.value(session).toStdString());
   } else if (cli.isSet(study)) {
-    window.openStudy(cli.value(study));
+    model.open_study(cli.value(study).toStdString());
   } else {
-    window.openDefault();
+    model.open_default();
   }
   const QStringList tabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
                             QStringLiteral("bench")};
   window.tabs()->setCurrentIndex(std::max(0, static_cast<int>(tabs.indexOf(cli.value(tab)))));
   window.show();
-  if (cli.isSet(run)) window.runPause();
+  if (cli.isSet(run)) model.run();
   if (cli.isSet(bench_arm)) window.benchPanel()->connectAndArm();
   return QApplication::exec();
 }

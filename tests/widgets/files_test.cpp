@@ -1,10 +1,12 @@
-// Files the workbench writes and reads: exports, sessions, lessons.
+// Files the window writes and reads: exports, sessions, lessons (the model's own file tests are
+// in tests/workbench).
 #include <gtest/gtest.h>
 
 #include <QFile>
 #include <QImage>
 #include <QPushButton>
 #include <QSvgRenderer>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <fstream>
@@ -13,10 +15,10 @@
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/bench_panel.hpp"
-#include "vsa/widgets/lesson.hpp"
 #include "vsa/widgets/lessons_panel.hpp"
 #include "vsa/widgets/main_window.hpp"
-#include "vsa/widgets/session.hpp"
+#include "vsa/widgets/plot_tabs.hpp"
+#include "vsa/workbench/session.hpp"
 
 namespace vsa::widgets {
 namespace {
@@ -26,42 +28,44 @@ QString temp_file(const QTemporaryDir& dir, const char* name) {
 }
 
 void run_short(MainWindow& w, double duration) {
-  ASSERT_TRUE(w.applyEdit(
-      {QStringLiteral("duration"), [duration](Scenario& s) { s.sim.duration = duration; }, true}));
-  w.setSpeed(0.0);
-  w.runPause();
-  ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
-  test::wait_until(
-      [&] { return !w.liveSamples().empty() && w.liveSamples().back().t >= duration - 1e-12; });
+  ASSERT_TRUE(test::applied(
+      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
+  test::wait_until([&] {
+    return !w.model().live_samples().empty() &&
+           w.model().live_samples().back().t >= duration - 1e-12;
+  });
 }
 
 TEST(Export, WritesValidPngSvgPdfAndCsv) {
   QTemporaryDir dir;
   MainWindow w;
   w.resize(1000, 700);
-  w.openDefault();
+  w.model().open_default();
   run_short(w, 0.02);
 
   const QString png = temp_file(dir, "plots.png");
-  ASSERT_TRUE(w.exportTo(png)) << w.lastMessage().toStdString();
+  ASSERT_TRUE(test::find<PlotTabs>(w)->exportTo(png)) << test::status(w);
   const QImage image(png);
   ASSERT_FALSE(image.isNull());
   EXPECT_GE(image.width(), 800);
 
   const QString svg = temp_file(dir, "plots.svg");
-  ASSERT_TRUE(w.exportTo(svg)) << w.lastMessage().toStdString();
+  ASSERT_TRUE(test::find<PlotTabs>(w)->exportTo(svg)) << test::status(w);
   QSvgRenderer renderer(svg);
   EXPECT_TRUE(renderer.isValid());
 
   const QString pdf = temp_file(dir, "plots.pdf");
-  ASSERT_TRUE(w.exportTo(pdf)) << w.lastMessage().toStdString();
+  ASSERT_TRUE(test::find<PlotTabs>(w)->exportTo(pdf)) << test::status(w);
   QFile pdf_file(pdf);
   ASSERT_TRUE(pdf_file.open(QIODevice::ReadOnly));
   EXPECT_TRUE(pdf_file.read(5).startsWith("%PDF-"));
   EXPECT_GT(pdf_file.size(), 1000);
 
   const QString csv = temp_file(dir, "data.csv");
-  ASSERT_TRUE(w.exportTo(csv)) << w.lastMessage().toStdString();
+  ASSERT_TRUE(test::find<PlotTabs>(w)->exportTo(csv)) << test::status(w);
   std::ifstream in(csv.toStdString());
   std::string header, line;
   std::getline(in, header);
@@ -69,14 +73,14 @@ TEST(Export, WritesValidPngSvgPdfAndCsv) {
   EXPECT_NE(header.find("e1"), std::string::npos);
   std::size_t rows = 0;
   while (std::getline(in, line)) ++rows;
-  EXPECT_EQ(rows, w.liveSamples().size());
+  EXPECT_EQ(rows, w.model().live_samples().size());
 
-  EXPECT_FALSE(w.exportTo(temp_file(dir, "plots.bmp")));
-  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("bmp")));
+  EXPECT_FALSE(test::find<PlotTabs>(w)->exportTo(temp_file(dir, "plots.bmp")));
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("bmp")));
 
-  w.tabs()->setCurrentWidget(w.benchPanel());
-  EXPECT_FALSE(w.exportTo(temp_file(dir, "bench.png")));
-  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("Live, Study")));
+  test::find<QTabWidget>(w, "tabs.plots")->setCurrentWidget(test::find<BenchPanel>(w));
+  EXPECT_FALSE(test::find<PlotTabs>(w)->exportTo(temp_file(dir, "bench.png")));
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("Live, Study")));
 }
 
 TEST(Session, RoundTripsThroughAFile) {
@@ -85,35 +89,35 @@ TEST(Session, RoundTripsThroughAFile) {
   nlohmann::json saved;
   {
     MainWindow w;
-    w.openDefault();
-    ASSERT_TRUE(w.applyEdit({QStringLiteral("kp2"), [](Scenario& s) { s.controller.kp2 = 77.0; }}));
+    w.model().open_default();
+    ASSERT_TRUE(test::applied(w.model(), {"kp2", [](Scenario& s) { s.controller.kp2 = 77.0; }}));
     ASSERT_TRUE(
-        w.applyEdit({QStringLiteral("friction"), [](Scenario& s) { s.friction.enabled = false; }}));
-    w.setSpeed(0.1);
-    ASSERT_TRUE(w.saveSession(path)) << w.lastMessage().toStdString();
-    saved = vsa::to_json(w.scenario());
+        test::applied(w.model(), {"friction", [](Scenario& s) { s.friction.enabled = false; }}));
+    w.model().set_speed(0.1);
+    ASSERT_TRUE(w.model().save_session(path.toStdString())) << test::status(w);
+    saved = vsa::to_json(w.model().scenario());
   }
   MainWindow w;
-  ASSERT_TRUE(w.openSession(path)) << w.lastMessage().toStdString();
-  EXPECT_EQ(w.scenario().controller.kp2, 77.0);
-  EXPECT_FALSE(w.scenario().friction.enabled);
-  EXPECT_EQ(vsa::to_json(w.scenario()), saved);
-  EXPECT_DOUBLE_EQ(w.worker().speed(), 0.1);
+  ASSERT_TRUE(w.model().open_session(path.toStdString())) << test::status(w);
+  EXPECT_EQ(w.model().scenario().controller.kp2, 77.0);
+  EXPECT_FALSE(w.model().scenario().friction.enabled);
+  EXPECT_EQ(vsa::to_json(w.model().scenario()), saved);
+  EXPECT_DOUBLE_EQ(w.model().worker().speed(), 0.1);
 }
 
 TEST(Session, BadFilesGiveAMessageAndLeaveTheSessionIntact) {
   QTemporaryDir dir;
   MainWindow w;
-  w.openDefault();
-  ASSERT_TRUE(w.applyEdit({QStringLiteral("kp2"), [](Scenario& s) { s.controller.kp2 = 12.5; }}));
-  const nlohmann::json before = vsa::to_json(w.scenario());
-  const QString study_before = w.studyPath();
+  w.model().open_default();
+  ASSERT_TRUE(test::applied(w.model(), {"kp2", [](Scenario& s) { s.controller.kp2 = 12.5; }}));
+  const nlohmann::json before = vsa::to_json(w.model().scenario());
+  const std::string study_before = w.model().document().path();
 
-  Session good;
-  good.scenario = w.scenario();
-  nlohmann::json bad_key = to_json(good);
+  workbench::Session good;
+  good.scenario = w.model().scenario();
+  nlohmann::json bad_key = workbench::to_json(good);
   bad_key["scenario"]["plant"]["J"] = -1.0;
-  nlohmann::json bad_format = to_json(good);
+  nlohmann::json bad_format = workbench::to_json(good);
   bad_format["format"] = "something else";
   const std::pair<const char*, std::string> cases[] = {
       {"garbage.vsa.json", "{ this is not json"},
@@ -125,57 +129,31 @@ TEST(Session, BadFilesGiveAMessageAndLeaveTheSessionIntact) {
     SCOPED_TRACE(name);
     const QString path = temp_file(dir, name);
     if (!text.empty()) std::ofstream(path.toStdString()) << text;
-    EXPECT_FALSE(w.openSession(path));
-    EXPECT_TRUE(w.lastMessage().startsWith(QStringLiteral("Session not opened")));
-    EXPECT_EQ(vsa::to_json(w.scenario()), before);
-    EXPECT_EQ(w.studyPath(), study_before);
+    EXPECT_FALSE(w.model().open_session(path.toStdString()));
+    EXPECT_TRUE(test::status_message(w).startsWith(QStringLiteral("Session not opened")));
+    EXPECT_EQ(vsa::to_json(w.model().scenario()), before);
+    EXPECT_EQ(w.model().document().path(), study_before);
   }
-  EXPECT_FALSE(w.openSession(temp_file(dir, "bad_key.vsa.json")));
-  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("plant.J"))) << w.lastMessage().toStdString();
-}
-
-TEST(Lessons, AtLeastFourShipAndEachNamesAShippedStudy) {
-  const std::vector<Lesson> lessons = load_lessons(resource_dir() / "lessons");
-  ASSERT_GE(lessons.size(), 4u);
-  for (const Lesson& l : lessons) {
-    SCOPED_TRACE(l.file);
-    EXPECT_FALSE(l.title.empty());
-    EXPECT_FALSE(l.predict.empty());
-    EXPECT_FALSE(l.explain.empty());
-    const Study st = load_study(resource_dir() / "studies" / l.study);
-    EXPECT_LT(static_cast<std::size_t>(l.variant), st.variants.size());
-  }
-}
-
-TEST(Lessons, AMissingKeyIsNamed) {
-  QTemporaryDir dir;
-  const QString path = temp_file(dir, "l.json");
-  std::ofstream(path.toStdString())
-      << R"({"title": "t", "study": "fig2_friction_constant_k.json"})";
-  try {
-    load_lesson(path.toStdString());
-    FAIL() << "expected an error";
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("intro"), std::string::npos) << e.what();
-  }
+  EXPECT_FALSE(w.model().open_session(temp_file(dir, "bad_key.vsa.json").toStdString()));
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("plant.J"))) << test::status(w);
 }
 
 TEST(Lessons, EachOpensItsStudyRunsAndExplains) {
   MainWindow w;
-  LessonsPanel* panel = w.lessonsPanel();
+  LessonsPanel* panel = test::find<LessonsPanel>(w);
   ASSERT_GE(panel->lessons().size(), 4u);
   for (int i = 0; i < static_cast<int>(panel->lessons().size()); ++i) {
-    const Lesson& l = panel->lessons()[static_cast<std::size_t>(i)];
+    const workbench::Lesson& l = panel->lessons()[static_cast<std::size_t>(i)];
     SCOPED_TRACE(l.file);
     panel->select(i);
     EXPECT_FALSE(panel->text()->toPlainText().contains(QStringLiteral("What the plots show")));
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
-    EXPECT_TRUE(w.studyPath().endsWith(QString::fromStdString(l.study)));
-    EXPECT_TRUE(w.running());
-    ASSERT_TRUE(w.applyEdit(
-        {QStringLiteral("duration"), [](Scenario& s) { s.sim.duration = 0.02; }, true}));
-    w.setSpeed(0.0);
-    ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
+    EXPECT_TRUE(w.model().document().path().ends_with(l.study));
+    EXPECT_TRUE(w.model().worker().running());
+    ASSERT_TRUE(
+        test::applied(w.model(), {"duration", [](Scenario& s) { s.sim.duration = 0.02; }, true}));
+    w.model().set_speed(0.0);
+    ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
     EXPECT_TRUE(test::wait_until([&] {
       return panel->text()->toPlainText().contains(QStringLiteral("What the plots show"));
     }));

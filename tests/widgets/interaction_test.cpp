@@ -18,9 +18,10 @@
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/main_window.hpp"
 #include "vsa/widgets/metrics_panel.hpp"
+#include "vsa/widgets/plot_tabs.hpp"
 #include "vsa/widgets/plot_view.hpp"
-#include "vsa/widgets/session.hpp"
 #include "vsa/widgets/sim_panel.hpp"
+#include "vsa/workbench/session.hpp"
 
 namespace vsa::widgets {
 namespace {
@@ -31,13 +32,13 @@ QString fig2() {
 }
 
 void shorten(MainWindow& w, double duration) {
-  ASSERT_TRUE(w.applyEdit(
-      {QStringLiteral("duration"), [duration](Scenario& s) { s.sim.duration = duration; }, true}));
+  ASSERT_TRUE(test::applied(
+      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
 }
 
 // Shows the default window and makes it the active one, so that its shortcuts receive keys.
 void show_active(MainWindow& w) {
-  w.openDefault();
+  w.model().open_default();
   w.show();
   QApplication::setActiveWindow(&w);
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
@@ -48,19 +49,19 @@ TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
   MainWindow w;
   ASSERT_NO_FATAL_FAILURE(show_active(w));
   QTest::keyClick(&w, Qt::Key_Space);
-  EXPECT_TRUE(w.running());
-  ASSERT_TRUE(test::wait_until([&] { return w.liveSamples().size() > 5; }));
+  EXPECT_TRUE(w.model().worker().running());
+  ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 5; }));
   QTest::keyClick(&w, Qt::Key_Space);
-  EXPECT_FALSE(w.running());
+  EXPECT_FALSE(w.model().worker().running());
   QTest::keyClick(&w, Qt::Key_R);
-  test::wait_until([&] { return !w.liveSamples().empty(); });
-  EXPECT_EQ(w.liveSamples().size(), 1u);  // back to the t = 0 sample
+  test::wait_until([&] { return !w.model().live_samples().empty(); });
+  EXPECT_EQ(w.model().live_samples().size(), 1u);  // back to the t = 0 sample
 
   const QString path = dir.filePath(QStringLiteral("k.vsa.json"));
-  ASSERT_TRUE(w.saveSession(path));
-  ASSERT_TRUE(w.applyEdit({QStringLiteral("kp2"), [](Scenario& s) { s.controller.kp2 = 33.0; }}));
+  ASSERT_TRUE(w.model().save_session(path.toStdString()));
+  ASSERT_TRUE(test::applied(w.model(), {"kp2", [](Scenario& s) { s.controller.kp2 = 33.0; }}));
   QTest::keyClick(&w, Qt::Key_S, Qt::ControlModifier);  // saves to the session's file, no dialog
-  EXPECT_EQ(load_session(path.toStdString()).scenario.controller.kp2, 33.0);
+  EXPECT_EQ(workbench::load_session(path.toStdString()).scenario.controller.kp2, 33.0);
 }
 
 TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
@@ -97,36 +98,38 @@ TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
   ASSERT_TRUE(test::wait_until([&] { return dialog_seen; }));
   ASSERT_TRUE(test::wait_until([&] { return QFileInfo::exists(path); }))
-      << "dialog shows " << shown.toStdString() << "; " << w.lastMessage().toStdString();
+      << "dialog shows " << shown.toStdString() << "; " << test::status(w);
   QFile svg(path);
   ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
   EXPECT_TRUE(svg.readAll().contains("<svg"));
-  EXPECT_TRUE(w.lastMessage().contains(QStringLiteral("Exported the plots")));
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("Exported the plots")));
 }
 
 TEST(Readout, HoveringAPanelShowsTheValuesAtTheCursor) {
   MainWindow w;
   w.resize(1200, 800);
-  w.openDefault();
+  w.model().open_default();
   w.show();
   shorten(w, 0.05);
-  w.setSpeed(0.0);
-  w.runPause();
-  ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
-  test::wait_until(
-      [&] { return w.liveSamples().size() >= 2 && w.liveSamples().back().t >= 0.05 - 1e-12; });
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
+  test::wait_until([&] {
+    return w.model().live_samples().size() >= 2 &&
+           w.model().live_samples().back().t >= 0.05 - 1e-12;
+  });
   QTest::qWait(50);
-  const QString text = w.livePlot()->readoutAt(0, 0.025);
+  const QString text = test::find<PlotView>(w, "plot.live")->readoutAt(0, 0.025);
   EXPECT_TRUE(text.startsWith(QStringLiteral("t = 0.0250 s"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QStringLiteral("θ = "))) << text.toStdString();
   EXPECT_TRUE(text.endsWith(QStringLiteral("[rad]"))) << text.toStdString();
 
-  QCustomPlot* plot = w.livePlot()->customPlot();
+  QCustomPlot* plot = test::find<PlotView>(w, "plot.live")->customPlot();
   const QRect r = plot->axisRect(0)->rect();
   QTest::mouseMove(plot, r.center());
   EXPECT_TRUE(test::wait_until([&] {
-    return w.readoutLabel()->text().startsWith(QStringLiteral("t = "));
-  })) << w.readoutLabel()->text().toStdString();
+    return test::find<QLabel>(w, "status.readout")->text().startsWith(QStringLiteral("t = "));
+  })) << test::find<QLabel>(w, "status.readout")->text().toStdString();
 }
 
 TEST(Palette, PlotsFollowADarkPalette) {
@@ -143,16 +146,17 @@ TEST(Palette, PlotsFollowADarkPalette) {
 
 TEST(Metrics, OneColumnPerVariantWithTheTrackingMetrics) {
   MainWindow w;
-  w.openDefault();
+  w.model().open_default();
   shorten(w, 0.05);
   ASSERT_TRUE(test::wait_until(
       [&] {
-        return !w.studyResults().empty() && w.studyResults().front().samples.size() > 1 &&
-               w.studyResults().front().samples.back().t >= 0.05 - 1e-12;
+        return !w.model().document().results().empty() &&
+               w.model().document().results().front().samples.size() > 1 &&
+               w.model().document().results().front().samples.back().t >= 0.05 - 1e-12;
       },
       20000));
-  QTableWidget* t = w.metricsPanel()->table();
-  EXPECT_EQ(t->columnCount(), static_cast<int>(w.study().variants.size()));
+  QTableWidget* t = test::find<MetricsPanel>(w)->table();
+  EXPECT_EQ(t->columnCount(), static_cast<int>(w.model().document().study().variants.size()));
   QStringList rows;
   for (int i = 0; i < t->rowCount(); ++i) rows << t->verticalHeaderItem(i)->text();
   EXPECT_TRUE(rows.contains(QStringLiteral("tracking.rms_e1"))) << rows.join(',').toStdString();
@@ -162,37 +166,38 @@ TEST(Metrics, OneColumnPerVariantWithTheTrackingMetrics) {
 TEST(RecentFiles, OpenedStudiesAreRememberedAcrossWindows) {
   {
     MainWindow w;
-    ASSERT_TRUE(w.openStudy(fig2()));
+    ASSERT_TRUE(w.model().open_study(fig2().toStdString()));
   }
   EXPECT_EQ(QSettings().value(QStringLiteral("recent")).toStringList().value(0), fig2());
   MainWindow w;
-  ASSERT_FALSE(w.recentMenu()->actions().isEmpty());
-  EXPECT_EQ(w.recentMenu()->actions().front()->text(), fig2());
+  ASSERT_FALSE(test::find<QMenu>(w, "menu.recent")->actions().isEmpty());
+  EXPECT_EQ(test::find<QMenu>(w, "menu.recent")->actions().front()->text(), fig2());
 }
 
 TEST(SimPanel, FastSettingSwitchesToDopri5AndRestartsTheRun) {
   MainWindow w;
-  w.openDefault();
-  ASSERT_TRUE(w.applyEdit(SimPanel::fastSetting())) << w.lastMessage().toStdString();
-  EXPECT_EQ(w.scenario().sim.integrator, IntegratorType::kDopri5);
-  EXPECT_EQ(w.scenario().sim.rtol, 1e-5);
-  EXPECT_EQ(w.scenario().loop.sample_period, 1e-4);  // closed loop needs a controller period
-  for (const Variant& v : w.study().variants)
+  w.model().open_default();
+  ASSERT_TRUE(test::applied(w.model(), to_model(SimPanel::fastSetting()))) << test::status(w);
+  EXPECT_EQ(w.model().scenario().sim.integrator, IntegratorType::kDopri5);
+  EXPECT_EQ(w.model().scenario().sim.rtol, 1e-5);
+  EXPECT_EQ(w.model().scenario().loop.sample_period,
+            1e-4);  // closed loop needs a controller period
+  for (const Variant& v : w.model().document().study().variants)
     EXPECT_EQ(v.scenario.sim.integrator, IntegratorType::kDopri5);
-  EXPECT_TRUE(w.liveSamples().empty());
+  EXPECT_TRUE(w.model().live_samples().empty());
 }
 
 TEST(XYView, ShowsTorqueAgainstDeflectionOfTheLiveRun) {
   MainWindow w;
-  w.openDefault();
+  w.model().open_default();
   shorten(w, 0.02);
-  w.setSpeed(0.0);
-  w.runPause();
-  ASSERT_TRUE(test::wait_until([&] { return w.worker().finished(); }));
-  test::wait_until([&] { return w.liveSamples().size() >= 21; });
-  auto* xy = qobject_cast<PlotView*>(w.tabs()->widget(2));
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
+  test::wait_until([&] { return w.model().live_samples().size() >= 21; });
+  auto* xy = test::find<PlotView>(w, "plot.xy");
   ASSERT_NE(xy, nullptr);
-  EXPECT_EQ(xy->pointCount(0, 0, 0), static_cast<int>(w.liveSamples().size()));
+  EXPECT_EQ(xy->pointCount(0, 0, 0), static_cast<int>(w.model().live_samples().size()));
 }
 
 }  // namespace

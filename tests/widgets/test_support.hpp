@@ -1,13 +1,17 @@
 #pragma once
 // Helpers for the widget tests: short scenarios and waiting on the event loop.
+#include <QAction>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
 #include <functional>
+#include <string>
 
 #include "vsa/core/scenario.hpp"
+#include "vsa/workbench/workbench.hpp"
 
 namespace vsa::test {
 
@@ -20,6 +24,30 @@ inline Scenario short_closed_loop(double duration = 0.2) {
   s.sim.output_dt = 1e-3;
   s.sim.duration = duration;
   return s;
+}
+
+// The window's widget of type T (named `name`, when given), found as a user finds it.
+template <class T>
+T* find(const QObject& window, const char* name = nullptr) {
+  return name == nullptr ? window.findChild<T*>() : window.findChild<T*>(QString::fromLatin1(name));
+}
+
+// The message the status bar shows.
+inline QString status_message(const QObject& window) {
+  return find<QLabel>(window, "status.message")->text();
+}
+inline std::string status(const QObject& window) {
+  return status_message(window).toStdString();
+}
+
+// Triggers a menu or toolbar action by its objectName, e.g. "action.run".
+inline void trigger(const QObject& window, const char* action) {
+  find<QAction>(window, action)->trigger();
+}
+
+// Applies an edit through the model, as a panel's edit arrives; true when applied.
+inline bool applied(workbench::Workbench& model, const workbench::Edit& edit) {
+  return model.apply_edit(edit).applied;
 }
 
 // Processes events until pred() holds or timeout_ms passes; returns pred().

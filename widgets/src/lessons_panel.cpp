@@ -36,11 +36,11 @@ LessonsPanel::LessonsPanel(QWidget* parent) : QWidget(parent) {
   run_->setEnabled(false);
 }
 
-void LessonsPanel::setLessons(std::vector<Lesson> lessons) {
+void LessonsPanel::setLessons(std::vector<workbench::Lesson> lessons) {
   lessons_ = std::move(lessons);
   const QSignalBlocker block(list_);
   list_->clear();
-  for (const Lesson& l : lessons_) list_->addItem(QString::fromStdString(l.title));
+  for (const workbench::Lesson& l : lessons_) list_->addItem(QString::fromStdString(l.title));
   current_ = -1;
   if (!lessons_.empty()) {
     list_->setCurrentRow(0);
@@ -66,7 +66,7 @@ void LessonsPanel::reveal() {
 }
 
 void LessonsPanel::show(bool with_explanation) {
-  const Lesson& l = lessons_[static_cast<std::size_t>(current_)];
+  const workbench::Lesson& l = lessons_[static_cast<std::size_t>(current_)];
   QString md = QStringLiteral("## %1\n\n%2\n\n**Predict:** %3\n")
                    .arg(QString::fromStdString(l.title), QString::fromStdString(l.intro),
                         QString::fromStdString(l.predict));

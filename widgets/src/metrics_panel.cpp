@@ -38,11 +38,11 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), table_(new QTable
   table_->setToolTip(tr("Metrics of each run (definitions in docs/model.md, \"Metrics\")"));
 }
 
-void MetricsPanel::setColumns(const std::vector<Column>& runs) {
+void MetricsPanel::setColumns(const std::vector<workbench::MetricsColumn>& runs) {
   std::vector<std::string> rows;
   std::vector<std::map<std::string, nlohmann::json>> columns;
   QStringList headers;
-  for (const Column& run : runs) {
+  for (const workbench::MetricsColumn& run : runs) {
     if (!run.summary.is_object()) continue;
     std::vector<std::pair<std::string, nlohmann::json>> flat;
     flatten(run.summary, "", flat);
@@ -52,7 +52,7 @@ void MetricsPanel::setColumns(const std::vector<Column>& runs) {
       col[k] = v;
     }
     columns.push_back(std::move(col));
-    headers << run.label;
+    headers << QString::fromStdString(run.label);
   }
   table_->clear();
   table_->setRowCount(static_cast<int>(rows.size()));

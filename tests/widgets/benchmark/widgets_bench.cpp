@@ -1,6 +1,6 @@
 // Benchmarks of the workbench (issue 4, "Performance"): live redraw of 8 traces × 20 000 points,
 // slider to a redrawn whole study in the fast setting, start-up to the first frame.
-// Run: QT_QPA_PLATFORM=offscreen build/tests/widgets/bench/vsa_widgets_bench
+// Run: QT_QPA_PLATFORM=offscreen build/tests/widgets/vsa_widgets_bench
 #include <benchmark/benchmark.h>
 
 #include <qcustomplot.h>
@@ -15,6 +15,7 @@
 
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/main_window.hpp"
+#include "vsa/widgets/plot_tabs.hpp"
 #include "vsa/widgets/plot_view.hpp"
 #include "vsa/widgets/sim_panel.hpp"
 
@@ -63,20 +64,19 @@ void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
   MainWindow w;
   w.resize(1400, 900);
   w.show();
-  w.openStudy(QString::fromStdString(
-      (resource_dir() / "studies" / "fig2_friction_constant_k.json").string()));
-  w.applyEdit(SimPanel::fastSetting());
+  w.model().open_study((resource_dir() / "studies" / "fig2_friction_constant_k.json"));
+  w.model().apply_edit(to_model(SimPanel::fastSetting()));
   QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
   spy.wait(30000);
+  PlotView* study = w.findChild<PlotView*>(QStringLiteral("plot.study"));
   double K0 = 100.0;
   for (auto _ : state) {
     K0 = K0 == 100.0 ? 90.0 : 100.0;
     const double k = K0;
     spy.clear();
-    w.applyEdit(
-        {QStringLiteral("K0"), [k](Scenario& s) { s.stiffness = StiffnessProfile::constant(k); }});
+    w.model().apply_edit({"K0", [k](Scenario& s) { s.stiffness = StiffnessProfile::constant(k); }});
     spy.wait(30000);
-    w.studyPlot()->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+    study->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
   }
 }
 BENCHMARK(BM_SliderToRedrawnStudyFastSetting)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -94,14 +94,14 @@ void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
   MainWindow w;
   w.resize(1400, 900);
   w.show();
-  w.openDefault();
-  w.setSpeed(0.0);
+  w.model().open_default();
+  w.model().set_speed(0.0);
   QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
   spy.wait(30000);  // the study's own background run is over
   std::vector<double> late_ms;
   for (auto _ : state) {
-    w.resetRun();
-    w.runPause();
+    w.model().reset();
+    w.model().run_pause();
     QElapsedTimer clock;
     clock.start();
     qint64 last = 0;
@@ -113,7 +113,7 @@ void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
       last = now;
     });
     tick.start(5);
-    while (w.running()) QTest::qWait(20);
+    while (w.model().worker().running()) QTest::qWait(20);
     tick.stop();
   }
   if (late_ms.empty()) return;
@@ -128,9 +128,11 @@ BENCHMARK(BM_EventLoopLatencySimulationAtFullSpeed)
 void BM_StartupToFirstFrame(benchmark::State& state) {
   for (auto _ : state) {
     MainWindow w;
-    w.openDefault();
+    w.model().open_default();
     w.show();
-    w.livePlot()->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+    w.findChild<PlotView*>(QStringLiteral("plot.live"))
+        ->customPlot()
+        ->replot(QCustomPlot::rpImmediateRefresh);
     QApplication::processEvents();
   }
 }

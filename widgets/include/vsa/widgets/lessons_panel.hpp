@@ -4,7 +4,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "vsa/widgets/lesson.hpp"
+#include "vsa/workbench/lesson.hpp"
 
 class QListWidget;
 class QPushButton;
@@ -17,8 +17,8 @@ class LessonsPanel : public QWidget {
 
  public:
   explicit LessonsPanel(QWidget* parent = nullptr);
-  void setLessons(std::vector<Lesson> lessons);
-  const std::vector<Lesson>& lessons() const { return lessons_; }
+  void setLessons(std::vector<workbench::Lesson> lessons);
+  const std::vector<workbench::Lesson>& lessons() const { return lessons_; }
   void select(int index);
   // Shows the explanation of the current lesson (called when its run finished, or by the button).
   void reveal();
@@ -26,12 +26,12 @@ class LessonsPanel : public QWidget {
   QPushButton* runButton() const { return run_; }
 
  signals:
-  void lessonStarted(const vsa::widgets::Lesson& lesson);
+  void lessonStarted(const vsa::workbench::Lesson& lesson);
 
  private:
   void show(bool with_explanation);
 
-  std::vector<Lesson> lessons_;
+  std::vector<workbench::Lesson> lessons_;
   int current_ = -1;
   QListWidget* list_ = nullptr;
   QTextBrowser* text_ = nullptr;

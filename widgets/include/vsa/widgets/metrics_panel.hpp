@@ -4,8 +4,7 @@
 #include <QWidget>
 #include <vector>
 
-#include <QString>
-#include <nlohmann/json.hpp>
+#include "vsa/workbench/run_result.hpp"
 
 class QTableWidget;
 
@@ -17,11 +16,7 @@ class MetricsPanel : public QWidget {
  public:
   explicit MetricsPanel(QWidget* parent = nullptr);
   // One column per run: its label and its vsa::summarize.
-  struct Column {
-    QString label;
-    nlohmann::json summary;
-  };
-  void setColumns(const std::vector<Column>& columns);
+  void setColumns(const std::vector<workbench::MetricsColumn>& columns);
   QTableWidget* table() const { return table_; }
 
  private:

@@ -1,4 +1,4 @@
-#include "vsa/widgets/csv_export.hpp"
+#include "vsa/workbench/csv_export.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include "vsa/core/report.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 void write_csv(const std::filesystem::path& file, const std::vector<RunResult>& runs,
                bool closed_loop, double t0, double t1) {
@@ -20,9 +20,9 @@ void write_csv(const std::filesystem::path& file, const std::vector<RunResult>& 
     const auto last = std::upper_bound(first, r.samples.end(), t1,
                                        [](double t, const Sample& s) { return t < s.t; });
     write_csv_rows(out, std::span<const Sample>(first, last), closed_loop,
-                   with_variant ? r.label.toStdString() : std::string{});
+                   with_variant ? r.label : std::string{});
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

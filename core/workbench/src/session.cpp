@@ -1,8 +1,8 @@
-#include "vsa/widgets/session.hpp"
+#include "vsa/workbench/session.hpp"
 
 #include <fstream>
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 namespace {
 constexpr const char* kFormat = "vsa-workbench-session";
@@ -63,4 +63,4 @@ void save_session(const std::filesystem::path& file, const Session& s) {
   if (!out) throw ScenarioError(file.string() + ": write failed");
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

@@ -1,8 +1,9 @@
 #pragma once
 // The simulation thread of the workbench. It owns a vsa::Simulation, integrates it at the chosen
-// speed and streams every output sample into a SampleRing. The GUI thread only posts commands
-// (atomics and latest-value mailboxes) and drains the ring on a timer: it never integrates and
-// never waits for the simulation.
+// speed and streams every output sample into a SampleRing. The owner (the view's thread) only
+// posts commands (atomics and latest-value mailboxes) and drains the ring on a timer: it never
+// integrates and never waits for the simulation. Scenarios come in validated, so the thread does
+// not check them again.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -11,11 +12,11 @@
 #include <string>
 #include <thread>
 
-#include "vsa/core/scenario.hpp"
 #include "vsa/core/mailbox.hpp"
-#include "vsa/widgets/sample_ring.hpp"
+#include "vsa/core/simulation.hpp"
+#include "vsa/workbench/sample_ring.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 class SimWorker {
  public:
@@ -25,9 +26,9 @@ class SimWorker {
   SimWorker& operator=(const SimWorker&) = delete;
 
   // Starts a new run of `s` at t = 0, paused. Samples of earlier runs are dropped by drain().
-  void load(const Scenario& s);
+  void load(const ValidatedScenario& s);
   // Live tuning: `s` replaces the running scenario between two steps (Simulation::update_scenario).
-  void tune(const Scenario& s);
+  void tune(const ValidatedScenario& s);
   void run();
   void pause();
   void step();  // one output sample, then paused
@@ -38,7 +39,7 @@ class SimWorker {
   bool finished() const { return finished_.load(std::memory_order_acquire); }
   double speed() const { return speed_.load(std::memory_order_relaxed); }
 
-  // GUI thread: calls f(const Sample&) for every queued sample of the current run.
+  // Owner's thread: calls f(const Sample&) for every queued sample of the current run.
   template <class F>
   std::size_t drain(F&& f) {
     const std::uint32_t gen = generation_.load(std::memory_order_acquire);
@@ -57,7 +58,7 @@ class SimWorker {
  private:
   struct Job {
     std::uint32_t generation = 0;
-    Scenario scenario;
+    ValidatedScenario scenario;
   };
   void loop();
   void wake();
@@ -81,4 +82,4 @@ class SimWorker {
   std::thread thread_;  // last: starts after every member above exists
 };
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

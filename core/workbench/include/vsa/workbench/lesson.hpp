@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 struct Lesson {
   std::string file;  // where it was read from
@@ -22,4 +22,4 @@ Lesson load_lesson(const std::filesystem::path& file);
 // Every *.json in `dir`, sorted by file name (prefix them 01_, 02_ … to order them).
 std::vector<Lesson> load_lessons(const std::filesystem::path& dir);
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

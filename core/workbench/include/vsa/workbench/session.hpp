@@ -6,7 +6,7 @@
 
 #include "vsa/core/scenario.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 struct Session {
   std::string study;   // path of the open study file; empty for a plain scenario
@@ -22,4 +22,4 @@ Session parse_session(const nlohmann::json& j, const std::string& origin);
 Session load_session(const std::filesystem::path& file);
 void save_session(const std::filesystem::path& file, const Session& s);
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

@@ -1,14 +1,25 @@
-#include "vsa/widgets/sim_worker.hpp"
+// The live run's thread: streaming, pause and step, live tuning, generations, errors.
+#include "vsa/workbench/sim_worker.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
 #include <vector>
 
-#include "test_support.hpp"
+#include "support.hpp"
 #include "vsa/core/mailbox.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 namespace {
+
+ValidatedScenario checked(const Scenario& s) {
+  return ValidatedScenario::check(s, "test");
+}
+
+void sleep_ms(int ms) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+}
 
 std::vector<Sample> drain_until_finished(SimWorker& w, int timeout_ms = 10000) {
   std::vector<Sample> out;
@@ -34,8 +45,7 @@ TEST(Mailbox, KeepsOnlyTheLatestValue) {
 TEST(SimWorker, StreamsEverySampleInOrderAndFinishes) {
   SimWorker w;
   w.set_speed(0.0);
-  const Scenario s = test::short_closed_loop(0.1);
-  w.load(s);
+  w.load(checked(test::short_closed_loop(0.1)));
   w.run();
   const std::vector<Sample> samples = drain_until_finished(w);
   ASSERT_TRUE(w.finished());
@@ -47,14 +57,14 @@ TEST(SimWorker, StreamsEverySampleInOrderAndFinishes) {
 
 TEST(SimWorker, PausedRunDoesNotAdvanceAndStepGivesOneSample) {
   SimWorker w;
-  w.load(test::short_closed_loop());
+  w.load(checked(test::short_closed_loop()));
   std::vector<Sample> got;
   test::wait_until([&] {
     w.drain([&](const Sample& s) { got.push_back(s); });
     return !got.empty();
   });
   ASSERT_EQ(got.size(), 1u);  // the t = 0 sample of the loaded run
-  QTest::qWait(50);
+  sleep_ms(50);
   w.drain([&](const Sample& s) { got.push_back(s); });
   EXPECT_EQ(got.size(), 1u);
   w.step();
@@ -62,7 +72,7 @@ TEST(SimWorker, PausedRunDoesNotAdvanceAndStepGivesOneSample) {
     w.drain([&](const Sample& s) { got.push_back(s); });
     return got.size() >= 2;
   });
-  QTest::qWait(30);
+  sleep_ms(30);
   w.drain([&](const Sample& s) { got.push_back(s); });
   EXPECT_EQ(got.size(), 2u);
 }
@@ -71,7 +81,7 @@ TEST(SimWorker, TuneReachesTheRunningSimulation) {
   SimWorker w;
   w.set_speed(0.5);  // slow enough that the change lands mid-run
   Scenario s = test::short_closed_loop(1.0);
-  w.load(s);
+  w.load(checked(s));
   w.run();
   std::vector<Sample> got;
   test::wait_until([&] {
@@ -79,7 +89,7 @@ TEST(SimWorker, TuneReachesTheRunningSimulation) {
     return got.size() > 20;
   });
   s.stiffness = StiffnessProfile::constant(60.0);
-  w.tune(s);
+  w.tune(checked(s));
   test::wait_until([&] {
     w.drain([&](const Sample& x) { got.push_back(x); });
     return !got.empty() && got.back().K == 60.0;
@@ -92,12 +102,12 @@ TEST(SimWorker, TuneReachesTheRunningSimulation) {
 TEST(SimWorker, LoadDropsTheSamplesOfTheEarlierRun) {
   SimWorker w;
   w.set_speed(0.0);
-  w.load(test::short_closed_loop(0.5));
+  w.load(checked(test::short_closed_loop(0.5)));
   w.run();
-  QTest::qWait(30);
+  sleep_ms(30);
   Scenario other = test::short_closed_loop(0.05);
   other.stiffness = StiffnessProfile::constant(42.0);
-  w.load(other);
+  w.load(checked(other));
   w.run();
   const std::vector<Sample> samples = drain_until_finished(w);
   ASSERT_FALSE(samples.empty());
@@ -106,17 +116,32 @@ TEST(SimWorker, LoadDropsTheSamplesOfTheEarlierRun) {
   EXPECT_EQ(samples.size(), 51u);
 }
 
-TEST(SimWorker, InvalidScenarioGivesAMessage) {
+TEST(SimWorker, DivergenceGivesAMessageAndStopsTheRun) {
   SimWorker w;
+  w.set_speed(0.0);
   Scenario s = test::short_closed_loop();
-  s.plant.J = -1.0;
-  w.load(s);
+  // h = 1 ms is far too coarse for the stiff transmission (K_a/J_pm): the run diverges at once.
+  s.sim.dt = 1e-3;
+  w.load(checked(s));
   w.run();
   std::optional<std::string> error;
   test::wait_until([&] { return (error = w.take_error()).has_value(); });
   ASSERT_TRUE(error.has_value());
-  EXPECT_NE(error->find("J"), std::string::npos) << *error;
+  EXPECT_NE(error->find("diverged"), std::string::npos) << *error;
+  EXPECT_TRUE(test::wait_until([&] { return !w.running(); }));
+}
+
+TEST(SimWorker, AnInvalidScenarioCannotReachTheThread) {
+  // The worker takes only checked scenarios: the check refuses, naming the key.
+  Scenario s = test::short_closed_loop();
+  s.plant.J = -1.0;
+  try {
+    (void)checked(s);
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.J"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

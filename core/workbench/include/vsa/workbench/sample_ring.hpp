@@ -8,7 +8,7 @@
 
 #include "vsa/core/sample.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 struct TaggedSample {
   std::uint32_t generation = 0;
@@ -33,4 +33,4 @@ class SampleRing {
   boost::lockfree::spsc_queue<TaggedSample> queue_;
 };
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

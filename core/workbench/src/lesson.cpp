@@ -1,4 +1,4 @@
-#include "vsa/widgets/lesson.hpp"
+#include "vsa/workbench/lesson.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include "vsa/core/scenario.hpp"
 
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 Lesson load_lesson(const std::filesystem::path& file) {
   const std::string origin = file.string();
@@ -53,4 +53,4 @@ std::vector<Lesson> load_lessons(const std::filesystem::path& dir) {
   return lessons;
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

@@ -1,12 +1,10 @@
-#include "vsa/widgets/sim_worker.hpp"
+#include "vsa/workbench/sim_worker.hpp"
 
 #include <chrono>
 #include <exception>
 #include <utility>
 
-#include "vsa/core/simulation.hpp"
-
-namespace vsa::widgets {
+namespace vsa::workbench {
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -23,7 +21,7 @@ SimWorker::~SimWorker() {
   thread_.join();
 }
 
-void SimWorker::load(const Scenario& s) {
+void SimWorker::load(const ValidatedScenario& s) {
   const std::uint32_t gen = generation_.fetch_add(1, std::memory_order_acq_rel) + 1;
   running_.store(false, std::memory_order_release);
   finished_.store(false, std::memory_order_release);
@@ -32,7 +30,7 @@ void SimWorker::load(const Scenario& s) {
   wake();
 }
 
-void SimWorker::tune(const Scenario& s) {
+void SimWorker::tune(const ValidatedScenario& s) {
   tune_.post(Job{generation_.load(std::memory_order_acquire), s});
   wake();
 }
@@ -107,8 +105,8 @@ void SimWorker::loop() {
     const bool stepping = steps_requested_.load() > 0;
     if (!sim || sim->finished() || !(running_.load() || stepping)) {
       if (sim && sim->finished() && gen == generation_.load()) {
+        running_.store(false);  // first: whoever sees finished() also sees !running()
         finished_.store(true);
-        running_.store(false);
       }
       steps_requested_.store(0);
       idle(kIdleWait);
@@ -144,4 +142,4 @@ void SimWorker::loop() {
   }
 }
 
-}  // namespace vsa::widgets
+}  // namespace vsa::workbench

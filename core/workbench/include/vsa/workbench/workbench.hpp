@@ -1,0 +1,109 @@
+#pragma once
+// The workbench model: the study document, the live run on its simulation thread, the study's
+// re-runs on background threads, sessions and lessons. Qt-free; a view observes it and forwards
+// the user's edits. Every call and every notification happens on the owner's thread.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vsa/workbench/lesson.hpp"
+#include "vsa/workbench/sim_worker.hpp"
+#include "vsa/workbench/study_document.hpp"
+#include "vsa/workbench/study_run.hpp"
+
+namespace vsa::workbench {
+
+// What the model tells its view, after the change (defaults: not interested).
+class WorkbenchObserver {
+ public:
+  virtual ~WorkbenchObserver() = default;
+  virtual void study_loaded() {}     // another study: its variants, path and title
+  virtual void scenario_loaded() {}  // the live scenario was replaced as a whole
+  virtual void scenario_edited() {}  // an edit was accepted into the live scenario
+  // The live run is back at t = 0 with no samples; open ↔ closed loop changes the live panels.
+  virtual void live_restarted(bool layout_changed) { (void)layout_changed; }
+  virtual void live_finished() {}    // the live run reached its duration
+  virtual void results_changed() {}  // the study's re-run is in (the previous one is the ghost)
+  virtual void reference_pinned() {}
+  virtual void speed_changed() {}
+  virtual void session_opened() {}  // tab() is the session's shown tab
+  virtual void file_used(const std::string& path) { (void)path; }  // opened or saved
+  virtual void message(const std::string& text, bool error) { (void)text, (void)error; }
+};
+
+// The state the run button shows: Run, Pause or Resume.
+enum class RunState { kReady, kRunning, kPaused };
+
+// Why an edit was refused; empty when it was applied.
+struct EditResult {
+  bool applied = false;
+  std::string why;
+};
+
+class Workbench {
+ public:
+  // Runs a function on the owner's thread later (the study's results arrive on a study thread).
+  using Post = std::function<void(std::function<void()>)>;
+  // `observer` may be null. `study_threads` = 0: one fewer than the cores.
+  Workbench(WorkbenchObserver* observer, Post post, unsigned study_threads = 0);
+
+  // Files. False (with a message, nothing changed) when a file can't be read or written.
+  void open_default();  // the Figure 7 study, or the built-in default when the file is missing
+  bool open_study(const std::filesystem::path& path);
+  bool open_session(const std::filesystem::path& path);
+  bool save_session(const std::filesystem::path& path);
+  const std::string& session_path() const { return session_path_; }
+  bool start_lesson(const Lesson& lesson);  // opens its study and variant and runs it
+
+  // Validates once, then applies to the live run (tuned, or restarted) and every variant, and
+  // re-runs the study. Refused: nothing changes and the result says why.
+  EditResult apply_edit(const Edit& edit);
+  void select_variant(int index);
+
+  // The live run.
+  void run_pause();  // a finished run starts again from t = 0
+  void run();
+  void reset();
+  void step();
+  void set_speed(double realtime_factor);
+  bool pin_reference();  // false (with a message) before the first sample
+  // Takes the samples the simulation thread produced since the last call, and returns them.
+  std::span<const Sample> drain();
+  RunState run_state() const;
+
+  // The plot tab shown, kept in sessions.
+  void set_tab(int tab) { tab_ = tab; }
+  int tab() const { return tab_; }
+
+  const StudyDocument& document() const { return doc_; }
+  const Scenario& scenario() const { return doc_.scenario(); }
+  const std::vector<Sample>& live_samples() const { return live_samples_; }
+  const SimWorker& worker() const { return worker_; }
+  // The study's runs, then the live run when it has samples.
+  std::vector<MetricsColumn> metrics() const;
+  // CSV of the study's runs or of the live run, t in [t0, t1]; throws when it can't be written.
+  void write_csv(const std::filesystem::path& file, bool study, double t0, double t1) const;
+
+ private:
+  void load(Study study, const std::string& path, int variant);
+  void load_live();
+  void restart_live(bool layout_changed);
+  void rerun_study();
+  void take_results();
+  void say(const std::string& text, bool error = true);
+
+  WorkbenchObserver* observer_;
+  Post post_;
+  StudyDocument doc_;
+  std::vector<Sample> live_samples_;
+  std::string session_path_;
+  int tab_ = 0;
+  bool was_finished_ = false;
+  SimWorker worker_;
+  StudyRun runs_;  // last: its threads call post_ until it is gone
+};
+
+}  // namespace vsa::workbench

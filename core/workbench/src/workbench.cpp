@@ -1,0 +1,262 @@
+#include "vsa/workbench/workbench.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <sstream>
+#include <utility>
+
+#include "vsa/core/report.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/workbench/csv_export.hpp"
+#include "vsa/workbench/session.hpp"
+
+namespace vsa::workbench {
+
+namespace {
+constexpr const char* kDefaultStudy = "fig7_tracking_constant_k.json";
+
+std::string with_count(const std::string& name, std::size_t variants) {
+  std::ostringstream out;
+  out << "Opened " << name << " (" << variants << " variants)";
+  return out.str();
+}
+}  // namespace
+
+Workbench::Workbench(WorkbenchObserver* observer, Post post, unsigned study_threads)
+    : observer_(observer),
+      post_(std::move(post)),
+      runs_([this] { post_([this] { take_results(); }); }, study_threads) {}
+
+void Workbench::say(const std::string& text, bool error) {
+  if (observer_ != nullptr) observer_->message(text, error);
+}
+
+void Workbench::open_default() {
+  const auto path = resource_dir() / "studies" / kDefaultStudy;
+  if (std::filesystem::exists(path) && open_study(path)) return;
+  load(default_study(), std::string(), 0);
+}
+
+bool Workbench::open_study(const std::filesystem::path& path) {
+  try {
+    load(load_study(path), path.string(), 0);
+  } catch (const std::exception& e) {
+    say(e.what());
+    return false;
+  }
+  if (observer_ != nullptr) observer_->file_used(path.string());
+  return true;
+}
+
+void Workbench::load(Study study, const std::string& path, int variant) {
+  doc_.load(std::move(study), path, variant);
+  if (observer_ != nullptr) observer_->study_loaded();
+  load_live();
+  say(with_count(
+          path.empty() ? "the built-in default" : std::filesystem::path(path).filename().string(),
+          doc_.study().variants.size()),
+      false);
+}
+
+void Workbench::load_live() {
+  if (observer_ != nullptr) observer_->scenario_loaded();
+  restart_live(true);
+  rerun_study();
+}
+
+void Workbench::restart_live(bool layout_changed) {
+  live_samples_.clear();
+  was_finished_ = false;
+  worker_.load(doc_.live());
+  if (observer_ != nullptr) observer_->live_restarted(layout_changed);
+}
+
+void Workbench::rerun_study() {
+  runs_.start(doc_.study().variants);  // cancels a run in flight: a drag costs one stale run
+}
+
+void Workbench::select_variant(int index) {
+  try {
+    if (!doc_.select_variant(index)) return;
+  } catch (const std::exception& e) {
+    say(std::string("Variant not selected: ") + e.what());
+    return;
+  }
+  if (observer_ != nullptr) observer_->scenario_loaded();
+  restart_live(true);
+}
+
+EditResult Workbench::apply_edit(const Edit& edit) {
+  EditEffect effect;
+  try {
+    effect = doc_.apply_edit(edit);
+  } catch (const std::exception& e) {
+    say("Not applied (" + edit.what + "): " + e.what());
+    return {false, e.what()};
+  }
+  if (effect.restart || effect.layout_changed) {
+    const bool was_running = worker_.running();
+    restart_live(effect.layout_changed);
+    if (was_running) worker_.run();
+  } else {
+    worker_.tune(doc_.live());
+  }
+  if (observer_ != nullptr) observer_->scenario_edited();
+  say(edit.what, false);
+  rerun_study();
+  return {true, std::string()};
+}
+
+void Workbench::take_results() {
+  auto results = runs_.take();
+  if (!results) return;
+  doc_.set_results(std::move(*results));
+  std::string errors;
+  for (const RunResult& r : doc_.results()) {
+    if (r.error.empty()) continue;
+    errors += (errors.empty() ? "" : "; ") + r.label + ": " + r.error;
+  }
+  if (!errors.empty()) say(errors);
+  if (observer_ != nullptr) observer_->results_changed();
+}
+
+void Workbench::run_pause() {
+  if (worker_.running()) {
+    worker_.pause();
+    return;
+  }
+  run();
+}
+
+void Workbench::run() {
+  if (worker_.finished()) restart_live(false);
+  worker_.run();
+}
+
+void Workbench::reset() {
+  restart_live(false);
+}
+
+void Workbench::step() {
+  if (worker_.finished()) restart_live(false);
+  worker_.step();
+}
+
+void Workbench::set_speed(double realtime_factor) {
+  worker_.set_speed(realtime_factor);
+  if (observer_ != nullptr) observer_->speed_changed();
+}
+
+bool Workbench::pin_reference() {
+  if (live_samples_.empty()) {
+    say("Nothing to pin yet: run the simulation first");
+    return false;
+  }
+  doc_.pin_reference(RunResult{"reference", live_samples_, std::string(), nullptr});
+  if (observer_ != nullptr) observer_->reference_pinned();
+  std::ostringstream msg;
+  msg << "Pinned the run up to t = " << live_samples_.back().t << " s as the reference";
+  say(msg.str(), false);
+  return true;
+}
+
+std::span<const Sample> Workbench::drain() {
+  const std::size_t before = live_samples_.size();
+  worker_.drain([this](const Sample& s) { live_samples_.push_back(s); });
+  if (auto error = worker_.take_error()) say("Simulation stopped: " + *error);
+  if (worker_.finished() && !was_finished_) {
+    was_finished_ = true;
+    if (observer_ != nullptr) observer_->live_finished();
+  }
+  return std::span<const Sample>(live_samples_).subspan(before);
+}
+
+RunState Workbench::run_state() const {
+  if (worker_.running()) return RunState::kRunning;
+  return live_samples_.size() > 1 && !worker_.finished() ? RunState::kPaused : RunState::kReady;
+}
+
+std::vector<MetricsColumn> Workbench::metrics() const {
+  // The study's columns were summarised on the study threads; only the live run is scanned here.
+  std::vector<MetricsColumn> columns;
+  for (const RunResult& r : doc_.results()) columns.push_back({r.label, r.summary});
+  if (live_samples_.size() > 1) columns.push_back({"live", summarize(scenario(), live_samples_)});
+  return columns;
+}
+
+void Workbench::write_csv(const std::filesystem::path& file, bool study, double t0,
+                          double t1) const {
+  const bool closed_loop = scenario().closed_loop();
+  if (study) {
+    workbench::write_csv(file, doc_.results(), closed_loop, t0, t1);
+  } else {
+    workbench::write_csv(file, {RunResult{"live", live_samples_, std::string(), nullptr}},
+                         closed_loop, t0, t1);
+  }
+}
+
+bool Workbench::start_lesson(const Lesson& lesson) {
+  if (!open_study(resource_dir() / "studies" / lesson.study)) return false;
+  select_variant(lesson.variant);
+  worker_.run();
+  return true;
+}
+
+bool Workbench::save_session(const std::filesystem::path& path) {
+  Session s;
+  s.study = doc_.path();
+  s.variant = doc_.variant();
+  s.scenario = scenario();
+  s.speed = worker_.speed();
+  s.tab = tab_;
+  try {
+    workbench::save_session(path, s);
+  } catch (const std::exception& e) {
+    say(e.what());
+    return false;
+  }
+  session_path_ = path.string();
+  if (observer_ != nullptr) observer_->file_used(session_path_);
+  say("Saved the session to " + path.string(), false);
+  return true;
+}
+
+bool Workbench::open_session(const std::filesystem::path& path) {
+  // Everything is read and checked before anything changes: a bad file leaves the session intact.
+  Session s;
+  Study st;
+  try {
+    s = load_session(path);
+    if (!s.study.empty()) {
+      st = load_study(s.study);
+      if (s.variant >= static_cast<int>(st.variants.size())) {
+        throw ScenarioError(path.string() + ": \"variant\" " + std::to_string(s.variant) +
+                            " does not exist in " + s.study);
+      }
+    } else {
+      st.name = s.scenario.name;
+      st.variants.push_back({s.scenario.name.empty() ? "session" : s.scenario.name, s.scenario});
+    }
+    ValidatedScenario::check(s.scenario, path.string());
+  } catch (const std::exception& e) {
+    say(std::string("Session not opened: ") + e.what());
+    return false;
+  }
+  // The study first, as its file has it (its values are what a reset restores), then the
+  // session's edited scenario as the live one.
+  doc_.load(std::move(st), s.study, s.variant);
+  if (observer_ != nullptr) observer_->study_loaded();
+  doc_.replace_live(s.scenario);
+  set_speed(s.speed);
+  load_live();
+  tab_ = s.tab;
+  session_path_ = path.string();
+  if (observer_ != nullptr) {
+    observer_->session_opened();
+    observer_->file_used(session_path_);
+  }
+  say("Opened the session " + path.string(), false);
+  return true;
+}
+
+}  // namespace vsa::workbench

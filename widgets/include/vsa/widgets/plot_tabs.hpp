@@ -1,0 +1,58 @@
+#pragma once
+// The window's central tabs: the live plots of the running simulation (time and X–Y), the study
+// with every variant and the ghost of its previous result, and the bench. Draws what the model
+// holds; the live plots take the new samples from the model on a timer.
+#include <QString>
+#include <QTabWidget>
+#include <QTimer>
+#include <vector>
+
+#include "vsa/widgets/study_runner.hpp"
+#include "vsa/workbench/workbench.hpp"
+
+namespace vsa::widgets {
+
+class BenchPanel;
+class PlotView;
+
+class PlotTabs : public QTabWidget {
+  Q_OBJECT
+
+ public:
+  static constexpr int kDrainIntervalMs = 15;  // ≈ 60 redraws per second when drawing is cheap
+  PlotTabs(workbench::Workbench& model, QWidget* parent = nullptr);
+
+  BenchPanel* bench() const { return bench_; }
+  // The study's layout and title, without runs yet.
+  void showStudy();
+  // The study's runs over the ghost of the previous ones; a zoom the user made stays.
+  void showResults(const std::vector<RunResult>& runs);
+  // The live plots start again at t = 0 (with the pinned reference, if any).
+  void restartLive(bool layout_changed);
+  void showReference();
+  void autoscale();
+  // .png/.svg/.pdf: the plots of the shown tab; .csv: its data (zoomed range). False (with a
+  // message) when it can't.
+  bool exportTo(const QString& path);
+  // Redraws of the live plots since the start, for the benchmarks.
+  long long framesDrawn() const { return frames_; }
+
+ signals:
+  void message(const QString& text, bool error);
+  void readout(const QString& text);
+  void timeShown(double t_s);
+  void drained();  // every tick of the drain timer, with or without new samples
+
+ private:
+  void drain();
+
+  workbench::Workbench& model_;
+  PlotView* live_ = nullptr;
+  PlotView* study_ = nullptr;
+  PlotView* xy_ = nullptr;
+  BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
+  QTimer drain_timer_;
+  long long frames_ = 0;
+};
+
+}  // namespace vsa::widgets

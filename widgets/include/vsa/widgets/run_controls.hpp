@@ -1,0 +1,34 @@
+#pragma once
+// The Run menu and toolbar: run / pause, reset, step, pin as reference, autoscale, and the study
+// variant that runs live. Forwards to the model; shows its run state.
+#include <QObject>
+
+#include "vsa/workbench/workbench.hpp"
+
+class QAction;
+class QComboBox;
+class QMainWindow;
+
+namespace vsa::widgets {
+
+class RunControls : public QObject {
+  Q_OBJECT
+
+ public:
+  RunControls(workbench::Workbench& model, QMainWindow* window);
+
+  // The open study's variants, the live one selected.
+  void showVariants();
+  // Run, Pause or Resume on the run action.
+  void showRunState();
+
+ signals:
+  void autoscaleRequested();
+
+ private:
+  workbench::Workbench& model_;
+  QAction* run_ = nullptr;
+  QComboBox* variants_ = nullptr;
+};
+
+}  // namespace vsa::widgets
