@@ -1,5 +1,7 @@
 // The paper's Section 3 claims, each measured on the shipped studies at the paper's setting
-// (RK4, h = 1e-6, 4 s). docs/model.md tabulates the numbers these tests measure.
+// (RK4, h = 1e-6, 4 s). docs/model.md tabulates the numbers these tests measure. One definition
+// throughout: everything is measured after t = 1 s (the start-up transient), except what is
+// about the first period by its nature (the first peak, the first half period).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -41,12 +43,34 @@ double first_peak_time(const std::vector<Sample>& v) {
   return t;
 }
 
-// Fraction of the run during which the load nearly stands still (|θ̇| < 0.02 rad/s).
+constexpr double kSettled = 1.0;  // s: measurements start here
+
+// Fraction of the time after kSettled during which the load nearly stands still (|θ̇| < 0.02
+// rad/s): the friction hysteresis of the figures, where the load sticks at each reversal.
 double dwell_fraction(const std::vector<Sample>& v) {
-  std::size_t n = 0;
-  for (const Sample& s : v) n += std::abs(s.omega) < 0.02;
-  return static_cast<double>(n) / static_cast<double>(v.size());
+  std::size_t n = 0, all = 0;
+  for (const Sample& s : v) {
+    if (s.t < kSettled) continue;
+    n += std::abs(s.omega) < 0.02;
+    ++all;
+  }
+  return static_cast<double>(n) / static_cast<double>(all);
 }
+
+// Largest |x| after kSettled where `keep` holds for K.
+double max_abs_where(const std::vector<Sample>& v, double Sample::*x, bool (*keep)(double K)) {
+  double m = 0.0;
+  for (const Sample& s : v) {
+    if (s.t >= kSettled && keep(s.K)) m = std::max(m, std::abs(s.*x));
+  }
+  return m;
+}
+bool stiff(double K) {
+  return K > 125.0;
+}  // K = 100 + 50 sin 2πt: the stiff quarter
+bool soft(double K) {
+  return K < 75.0;
+}  // and the soft one
 
 TEST(Section3, FrictionLowersTheAmplitudeOfThetaAndThetaPm) {
   const Runs& r = runs_of("fig2_friction_constant_k.json");
@@ -71,7 +95,9 @@ TEST(Section3, WithFrictionTheLoadDwellsNearZeroVelocityAtReversals) {
 TEST(Section3, ThetaAndThetaPmDifferBecauseTheTransmissionIsCompliant) {
   const auto& v = runs_of("fig2_friction_constant_k.json").at("with friction");
   double worst = 0.0;
-  for (const Sample& s : v) worst = std::max(worst, std::abs(s.theta_pm - s.theta));
+  for (const Sample& s : v) {
+    if (s.t >= kSettled) worst = std::max(worst, std::abs(s.theta_pm - s.theta));
+  }
   // The twist carries T_a ≈ 25 N·m peak: 25 / K_a = 1.8 mrad.
   EXPECT_GT(worst, 1.5e-3);
   EXPECT_LT(worst, 2.5e-3);
@@ -105,6 +131,44 @@ TEST(Section3, FrictionStillLowersTheAmplitudeAtVariableStiffness) {
   const Runs& r = runs_of("fig4_friction_variable_k.json");
   EXPECT_LT(test::max_abs(r.at("with friction"), &Sample::theta, after(1.0)),
             test::max_abs(r.at("without friction"), &Sample::theta, after(1.0)));
+}
+
+// Paper: "the hysteresis due to friction is reduced by gravity". The model agrees in direction:
+// the dwell at the reversals is shorter with gravity, weakly at K = 100 (3.02 % against 3.04 %),
+// by 11 % at variable K (4.03 % against 4.53 %).
+TEST(Section3, GravityShortensTheFrictionDwell) {
+  const Runs& k100 = runs_of("fig3_gravity_constant_k.json");
+  EXPECT_LT(dwell_fraction(k100.at("with gravity")), dwell_fraction(k100.at("without gravity")));
+  const Runs& variable = runs_of("fig5_gravity_variable_k.json");
+  EXPECT_LT(dwell_fraction(variable.at("with gravity")),
+            0.95 * dwell_fraction(variable.at("without gravity")));
+}
+
+// Paper (Figure 4, enlarged view A): the friction hysteresis is more obvious at variable
+// stiffness. Model: the dwell is 4.03 % at variable K against 3.02 % at K = 100.
+TEST(Section3, FrictionHysteresisIsLargerAtVariableStiffness) {
+  EXPECT_GT(dwell_fraction(runs_of("fig4_friction_variable_k.json").at("with friction")),
+            1.2 * dwell_fraction(runs_of("fig2_friction_constant_k.json").at("with friction")));
+}
+
+// Paper (Figure 4b): the velocity fluctuates less as K rises. Model: max |θ̇| is 1.15 rad/s
+// where K > 125 against 3.23 rad/s where K < 75.
+TEST(Section3, TheLoadVelocitySwingsLessWhereTheStiffnessIsHigh) {
+  const auto& v = runs_of("fig4_friction_variable_k.json").at("with friction");
+  EXPECT_LT(max_abs_where(v, &Sample::omega, stiff), 0.5 * max_abs_where(v, &Sample::omega, soft));
+}
+
+// Paper (Figure 5a): gravity's effect is reduced at the high-stiffness point. Model: gravity moves
+// θ by at most 0.93 mrad where K > 125 against 5.6 mrad where K < 75.
+TEST(Section3, GravityMattersLessWhereTheStiffnessIsHigh) {
+  const Runs& r = runs_of("fig5_gravity_variable_k.json");
+  const auto& with = r.at("with gravity");
+  const auto& without = r.at("without gravity");
+  ASSERT_EQ(with.size(), without.size());
+  std::vector<Sample> difference = with;
+  for (std::size_t i = 0; i < with.size(); ++i) difference[i].theta -= without[i].theta;
+  EXPECT_LT(max_abs_where(difference, &Sample::theta, stiff),
+            0.3 * max_abs_where(difference, &Sample::theta, soft));
 }
 
 }  // namespace
