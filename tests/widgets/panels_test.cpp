@@ -8,6 +8,7 @@
 #include <QTableWidget>
 #include <cmath>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 
 #include "vsa/core/keys.hpp"
 #include "vsa/core/lmi.hpp"
