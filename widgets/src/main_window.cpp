@@ -76,7 +76,7 @@ void MainWindow::study_loaded() {
 }
 
 void MainWindow::scenario_loaded() {
-  run_->showVariants();
+  run_->showSelectedVariant();
   docks_->showScenario();
 }
 

@@ -63,6 +63,11 @@ void RunControls::showVariants() {
   variants_->setCurrentIndex(model_.document().variant());
 }
 
+void RunControls::showSelectedVariant() {
+  const QSignalBlocker block(variants_);
+  variants_->setCurrentIndex(model_.document().variant());
+}
+
 void RunControls::showRunState() {
   switch (model_.run_state()) {
     case workbench::RunState::kRunning:

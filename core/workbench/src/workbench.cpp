@@ -49,18 +49,19 @@ bool Workbench::open_study(const std::filesystem::path& path) {
 }
 
 void Workbench::load(Study study, const std::string& path, int variant) {
+  const bool closed_loop = scenario().closed_loop();
   doc_.load(std::move(study), path, variant);
   if (observer_ != nullptr) observer_->study_loaded();
-  load_live();
+  load_live(scenario().closed_loop() != closed_loop);
   say(with_count(
           path.empty() ? "the built-in default" : std::filesystem::path(path).filename().string(),
           doc_.study().variants.size()),
       false);
 }
 
-void Workbench::load_live() {
+void Workbench::load_live(bool layout_changed) {
   if (observer_ != nullptr) observer_->scenario_loaded();
-  restart_live(true);
+  restart_live(layout_changed);
   rerun_study();
 }
 
@@ -76,6 +77,7 @@ void Workbench::rerun_study() {
 }
 
 void Workbench::select_variant(int index) {
+  const bool closed_loop = scenario().closed_loop();
   try {
     if (!doc_.select_variant(index)) return;
   } catch (const std::exception& e) {
@@ -83,7 +85,7 @@ void Workbench::select_variant(int index) {
     return;
   }
   if (observer_ != nullptr) observer_->scenario_loaded();
-  restart_live(true);
+  restart_live(scenario().closed_loop() != closed_loop);
 }
 
 EditResult Workbench::apply_edit(const Edit& edit) {
@@ -244,11 +246,12 @@ bool Workbench::open_session(const std::filesystem::path& path) {
   }
   // The study first, as its file has it (its values are what a reset restores), then the
   // session's edited scenario as the live one.
+  const bool closed_loop = scenario().closed_loop();
   doc_.load(std::move(st), s.study, s.variant);
   if (observer_ != nullptr) observer_->study_loaded();
   doc_.replace_live(s.scenario);
   set_speed(s.speed);
-  load_live();
+  load_live(scenario().closed_loop() != closed_loop);
   tab_ = s.tab;
   session_path_ = path.string();
   if (observer_ != nullptr) {

@@ -27,7 +27,8 @@ class PlotTabs : public QTabWidget {
   void showStudy();
   // The study's runs over the ghost of the previous ones; a zoom the user made stays.
   void showResults(const std::vector<RunResult>& runs);
-  // The live plots start again at t = 0 (with the pinned reference, if any).
+  // The live plots start again at t = 0 (with the pinned reference, if any); their panels are
+  // laid out again when the loop closed or opened (or on the first run).
   void restartLive(bool layout_changed);
   void showReference();
   void autoscale();

@@ -19,6 +19,8 @@ class RunControls : public QObject {
 
   // The open study's variants, the live one selected.
   void showVariants();
+  // The live variant selected (another variant was loaded).
+  void showSelectedVariant();
   // Run, Pause or Resume on the run action.
   void showRunState();
 

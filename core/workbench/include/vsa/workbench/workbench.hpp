@@ -89,7 +89,7 @@ class Workbench {
 
  private:
   void load(Study study, const std::string& path, int variant);
-  void load_live();
+  void load_live(bool layout_changed);
   void restart_live(bool layout_changed);
   void rerun_study();
   void take_results();
