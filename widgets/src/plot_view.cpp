@@ -1,26 +1,16 @@
 #include "vsa/widgets/plot_view.hpp"
 
 #include <qcustomplot.h>
-#include <QFileInfo>
-#include <QPainter>
-#include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "vsa/core/sample.hpp"
+#include "vsa/widgets/plot_style.hpp"
 
 namespace vsa::widgets {
 
 namespace {
-
-QColor palette_color(int i) {
-  static const QColor colors[] = {QColor(31, 119, 180),  QColor(214, 39, 40),   QColor(44, 160, 44),
-                                  QColor(255, 127, 14),  QColor(148, 103, 189), QColor(140, 86, 75),
-                                  QColor(227, 119, 194), QColor(23, 190, 207)};
-  constexpr int n = static_cast<int>(std::size(colors));
-  return colors[((i % n) + n) % n];
-}
 
 QString utf8(std::string_view text) {
   return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
@@ -68,31 +58,8 @@ void PlotView::changeEvent(QEvent* event) {
 
 void PlotView::applyPalette() {
   // Follow the system light/dark palette: background, axes, grid and legends.
-  const QPalette pal = palette();
-  const QColor base = pal.color(QPalette::Base), text = pal.color(QPalette::Text);
-  QColor grid = pal.color(QPalette::Mid);
-  grid.setAlpha(110);
-  plot_->setBackground(base);
-  for (const Panel& p : panels_) {
-    p.rect->setBackground(base);
-    for (QCPAxis* a : p.rect->axes()) {
-      a->setBasePen(QPen(text, 0));
-      a->setTickPen(QPen(text, 0));
-      a->setSubTickPen(QPen(text, 0));
-      a->setTickLabelColor(text);
-      a->setLabelColor(text);
-      a->grid()->setPen(QPen(grid, 0, Qt::DotLine));
-      a->grid()->setZeroLinePen(QPen(grid, 0));
-    }
-    if (auto* legend = qobject_cast<QCPLegend*>(p.rect->insetLayout()->elementAt(0))) {
-      QColor fill = base;
-      fill.setAlpha(210);
-      legend->setBrush(fill);
-      legend->setBorderPen(QPen(text, 0));
-      legend->setTextColor(text);
-    }
-    if (p.cursor != nullptr) p.cursor->setPen(QPen(pal.color(QPalette::Highlight), 0));
-  }
+  plot_->setBackground(palette().color(QPalette::Base));
+  for (const Panel& p : panels_) style_panel(p.rect, p.cursor, palette());
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -240,7 +207,7 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
       QPen pen;
       switch (role) {
         case SeriesRole::kRun:
-          pen = QPen(palette_color(color_cursor_++), 1.0);
+          pen = QPen(trace_color(color_cursor_++), 1.0);
           break;
         case SeriesRole::kReference:
           pen = QPen(QColor(40, 40, 40), 1.0, Qt::DashLine);
@@ -425,34 +392,9 @@ void PlotView::redraw() {
 }
 
 bool PlotView::exportImage(const QString& path, QString* error, int width, int height) {
-  const int w = width > 0 ? width : std::max(plot_->width(), 800);
-  const int h = height > 0 ? height : std::max(plot_->height(), 600);
-  const QString suffix = QFileInfo(path).suffix().toLower();
   if (autoscale_) fitValues();
-  bool ok = false;
-  if (suffix == QStringLiteral("png")) {
-    ok = plot_->savePng(path, w, h);
-  } else if (suffix == QStringLiteral("pdf")) {
-    ok = plot_->savePdf(path, w, h);
-  } else if (suffix == QStringLiteral("svg")) {
-    QSvgGenerator svg;
-    svg.setFileName(path);
-    svg.setSize(QSize(w, h));
-    svg.setViewBox(QRect(0, 0, w, h));
-    svg.setTitle(QStringLiteral("VSA Workbench plot"));
-    QCPPainter painter;
-    ok = painter.begin(&svg);
-    if (ok) {
-      plot_->toPainter(&painter, w, h);
-      ok = painter.end();
-    }
-  } else {
-    if (error != nullptr)
-      *error = tr("unknown image format \"%1\" (use .png, .svg or .pdf)").arg(suffix);
-    return false;
-  }
-  if (!ok && error != nullptr) *error = tr("could not write %1").arg(path);
-  return ok;
+  return export_plot(plot_, path, width > 0 ? width : std::max(plot_->width(), 800),
+                     height > 0 ? height : std::max(plot_->height(), 600), error);
 }
 
 }  // namespace vsa::widgets
