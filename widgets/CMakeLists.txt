@@ -10,6 +10,6 @@ add_library(vsa::widgets ALIAS vsa_widgets)
 set_target_properties(vsa_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(vsa_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsa_widgets
-                      PUBLIC vsa::core vsa::hardware Qt6::Widgets Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
+                      PUBLIC vsa::core vsa::hardware vsa::workbench_model Qt6::Widgets Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
                              QCustomPlotQt6::QCustomPlotQt6
                       PRIVATE vsa_warnings)
