@@ -501,7 +501,7 @@ TEST(BenchPanel, EStopWithoutALinkSaysSo) {
 
 TEST(BenchPanel, TheBenchTabMovesTheSimulationDocksAside) {
   MainWindow w;
-  w.openDefault();
+  w.model().open_default();
   w.show();
   auto* dock = w.findChild<QDockWidget*>();
   ASSERT_NE(dock, nullptr);

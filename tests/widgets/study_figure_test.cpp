@@ -21,9 +21,8 @@ Study short_study(const char* file) {
 
 TEST(StudyFigure, OverlaysEveryVariantUnderTheStudyTitle) {
   const Study st = short_study("fig2_friction_constant_k.json");
-  std::vector<RunResult> runs;
-  for (const Variant& v : st.variants)
-    runs.push_back({QString::fromStdString(v.label), run(v.scenario), {}});
+  std::vector<workbench::RunResult> runs;
+  for (const Variant& v : st.variants) runs.push_back({v.label, run(v.scenario), {}});
   PlotView view;
   show_study(view, st, runs);
   EXPECT_EQ(view.panelCount(), st.plots.size());

@@ -95,7 +95,7 @@ void MainWindow::live_finished() {
 }
 
 void MainWindow::results_changed() {
-  const std::vector<RunResult> runs = to_display(model_.document().results());
+  const std::vector<workbench::RunResult>& runs = model_.document().results();
   tabs_->showResults(runs);
   docks_->showResults(runs);
   emit studyResultsChanged();

@@ -38,7 +38,7 @@ void PlotTabs::showStudy() {
   study_->redraw();
 }
 
-void PlotTabs::showResults(const std::vector<RunResult>& runs) {
+void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
   const auto range = study_->timeRange();
   const bool zoomed = !study_->autoscale();
   show_study(*study_, model_.document().study(), runs);

@@ -27,12 +27,13 @@ std::vector<PlotSpec> study_panels(const Study& study) {
   return live_panels(study.variants.front().scenario);
 }
 
-void show_study(PlotView& view, const Study& study, const std::vector<RunResult>& runs) {
+void show_study(PlotView& view, const Study& study, const std::vector<workbench::RunResult>& runs) {
   view.setPanels(study_panels(study));
   view.setTitle(QString::fromStdString(study.title.empty() ? study.name : study.title));
   double t_end = 0.0;
-  for (const RunResult& r : runs) {
-    const int i = view.addSeries(runs.size() > 1 ? r.label : QString(), SeriesRole::kRun);
+  for (const workbench::RunResult& r : runs) {
+    const int i = view.addSeries(runs.size() > 1 ? QString::fromStdString(r.label) : QString(),
+                                 SeriesRole::kRun);
     view.setSeriesData(i, r.samples);
     if (!r.samples.empty()) t_end = std::max(t_end, r.samples.back().t);
   }
@@ -41,10 +42,10 @@ void show_study(PlotView& view, const Study& study, const std::vector<RunResult>
 }
 
 bool render_study(const Study& study, const QString& path, int width, int height, QString* error) {
-  std::vector<RunResult> runs;
+  std::vector<workbench::RunResult> runs;
   for (const Variant& v : study.variants) {
     try {
-      runs.push_back({QString::fromStdString(v.label), run(v.scenario), QString()});
+      runs.push_back({v.label, run(v.scenario), {}});
     } catch (const DivergenceError& e) {
       // Its own kind (vsa-sim exits 3 for it), with the variant named.
       throw DivergenceError("variant \"" + v.label + "\": " + e.what());

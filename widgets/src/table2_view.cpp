@@ -66,22 +66,24 @@ void Table2View::clearModel(const QString& why) {
   open_->setVisible(true);
 }
 
-void Table2View::setResults(const Study& study, const std::vector<RunResult>& runs) {
+void Table2View::setResults(const Study& study, const std::vector<workbench::RunResult>& runs) {
   if (study.name != kTable2StudyName || study.variants.size() != kPaperTable2.size() ||
       runs.size() != kPaperTable2.size()) {
     clearModel(tr("Open the Table 2 study to measure this model."));
     return;
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!runs[i].error.isEmpty() || runs[i].samples.empty()) {
-      clearModel(tr("%1: %2").arg(runs[i].label, runs[i].error));
+    if (!runs[i].error.empty() || runs[i].samples.empty()) {
+      clearModel(tr("%1: %2").arg(QString::fromStdString(runs[i].label),
+                                  QString::fromStdString(runs[i].error)));
       return;
     }
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const nlohmann::json& s = runs[i].summary;
     if (!s.contains("step")) {
-      clearModel(tr("%1 has no step reference: nothing to compare").arg(runs[i].label));
+      clearModel(tr("%1 has no step reference: nothing to compare")
+                     .arg(QString::fromStdString(runs[i].label)));
       return;
     }
     const nlohmann::json& step = s.at("step");

@@ -122,7 +122,7 @@ void WindowDocks::showSpeed() {
   sim_->setSpeed(model_.worker().speed());
 }
 
-void WindowDocks::showResults(const std::vector<RunResult>& runs) {
+void WindowDocks::showResults(const std::vector<workbench::RunResult>& runs) {
   showMetrics();
   table2_->setResults(model_.document().study(), runs);
 }

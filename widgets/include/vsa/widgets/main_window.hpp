@@ -26,9 +26,6 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
 
   workbench::Workbench& model() { return model_; }
   const workbench::Workbench& model() const { return model_; }
-  // Kept for tests/widgets/bench_panel_test.cpp (not the window's); model().open_default() is the
-  // same.
-  void openDefault() { model_.open_default(); }
   QTabWidget* tabs() const;
   BenchPanel* benchPanel() const;
 

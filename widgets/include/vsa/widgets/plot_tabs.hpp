@@ -7,7 +7,7 @@
 #include <QTimer>
 #include <vector>
 
-#include "vsa/widgets/study_runner.hpp"
+#include "vsa/workbench/run_result.hpp"
 #include "vsa/workbench/workbench.hpp"
 
 namespace vsa::widgets {
@@ -26,7 +26,7 @@ class PlotTabs : public QTabWidget {
   // The study's layout and title, without runs yet.
   void showStudy();
   // The study's runs over the ghost of the previous ones; a zoom the user made stays.
-  void showResults(const std::vector<RunResult>& runs);
+  void showResults(const std::vector<workbench::RunResult>& runs);
   // The live plots start again at t = 0 (with the pinned reference, if any); their panels are
   // laid out again when the loop closed or opened (or on the first run).
   void restartLive(bool layout_changed);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "vsa/core/scenario.hpp"
-#include "vsa/widgets/study_runner.hpp"
+#include "vsa/workbench/run_result.hpp"
 
 namespace vsa::widgets {
 
@@ -17,7 +17,7 @@ std::vector<PlotSpec> study_panels(const Study& study);
 std::vector<PlotSpec> live_panels(const Scenario& s);
 
 // Puts the study's panels, title and runs (one per variant) into `view`.
-void show_study(PlotView& view, const Study& study, const std::vector<RunResult>& runs);
+void show_study(PlotView& view, const Study& study, const std::vector<workbench::RunResult>& runs);
 
 // Simulates every variant and writes the figure as PNG, SVG or PDF (by suffix). Needs a
 // QApplication (the offscreen platform is enough). False with a message on failure; a variant

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "vsa/core/scenario.hpp"
-#include "vsa/widgets/study_runner.hpp"
+#include "vsa/workbench/run_result.hpp"
 
 class QLabel;
 class QPushButton;
@@ -21,7 +21,7 @@ class Table2View : public QWidget {
  public:
   explicit Table2View(QWidget* parent = nullptr);
   // runs[i] is the result of study.variants[i].
-  void setResults(const Study& study, const std::vector<RunResult>& runs);
+  void setResults(const Study& study, const std::vector<workbench::RunResult>& runs);
   QTableWidget* table() const { return table_; }
   bool measured() const { return measured_; }
 

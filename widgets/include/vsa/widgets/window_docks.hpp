@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vsa/widgets/scenario_edit.hpp"
-#include "vsa/widgets/study_runner.hpp"
+#include "vsa/workbench/run_result.hpp"
 #include "vsa/workbench/workbench.hpp"
 
 class QMainWindow;
@@ -37,7 +37,7 @@ class WindowDocks : public QObject {
   // After an accepted edit: the plant panel's reset changes its whole table.
   void showEdited();
   void showSpeed();
-  void showResults(const std::vector<RunResult>& runs);
+  void showResults(const std::vector<workbench::RunResult>& runs);
   void showMetrics();
   // The live run finished: its metrics, and a lesson's explanation when a lesson started it.
   void liveFinished();
