@@ -10,7 +10,7 @@
 
 #include "commands.hpp"
 #include "vsa/core/output_file.hpp"
-#include "vsa/widgets/study_figure.hpp"
+#include "vsa/widgets/plots/study_figure.hpp"
 
 namespace vsa::cli {
 

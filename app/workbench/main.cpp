@@ -5,8 +5,8 @@
 #include <QTabWidget>
 #include <algorithm>
 
-#include "vsa/widgets/bench_panel.hpp"
-#include "vsa/widgets/main_window.hpp"
+#include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/window/main_window.hpp"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);

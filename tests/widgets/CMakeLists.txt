@@ -3,6 +3,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 # The tests mirror the rooms of widgets/ (plots/, panels/, bench/, window/).
 file(GLOB_RECURSE VSA_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(vsa_widgets_tests ${VSA_WIDGETS_TEST_SOURCES} main.cpp)
+target_include_directories(vsa_widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_support.hpp
 target_link_libraries(vsa_widgets_tests PRIVATE vsa::widgets Qt6::Test GTest::gtest vsa_warnings)
 gtest_discover_tests(vsa_widgets_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS widgets ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 60)

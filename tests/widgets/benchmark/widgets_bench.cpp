@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "vsa/core/resources.hpp"
-#include "vsa/widgets/main_window.hpp"
-#include "vsa/widgets/plot_tabs.hpp"
-#include "vsa/widgets/plot_view.hpp"
-#include "vsa/widgets/sim_panel.hpp"
+#include "vsa/widgets/panels/sim_panel.hpp"
+#include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/window/main_window.hpp"
+#include "vsa/widgets/window/plot_tabs.hpp"
 
 namespace vsa::widgets {
 namespace {

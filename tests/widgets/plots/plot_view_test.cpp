@@ -1,0 +1,78 @@
+// PlotView's autoscale: the value axis fits the data in view, appended in batches as the live run
+// streams it, and only the points in view once the user zooms in.
+#include <gtest/gtest.h>
+
+#include <qcustomplot.h>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "vsa/widgets/plots/plot_view.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+std::vector<Sample> ramp(double t0, double t1, int n, double slope) {
+  std::vector<Sample> s(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    Sample& x = s[static_cast<std::size_t>(i)];
+    x.t = t0 + (t1 - t0) * i / (n - 1);
+    x.theta = slope * x.t;
+  }
+  return s;
+}
+
+QCPRange value_axis(const PlotView& view) {
+  return view.customPlot()->axisRect(0)->axis(QCPAxis::atLeft)->range();
+}
+
+// The fitted axis holds [lo, hi] with at most 10 % of their span around it.
+void expect_fits(const QCPRange& axis, double lo, double hi) {
+  const double pad = 0.1 * (hi - lo);
+  EXPECT_LE(axis.lower, lo);
+  EXPECT_GE(axis.lower, lo - pad);
+  EXPECT_GE(axis.upper, hi);
+  EXPECT_LE(axis.upper, hi + pad);
+}
+
+class PlotViewAutoscale : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    view_.show();  // a hidden view defers its redraw until shown
+    view_.setPanels({PlotSpec{"Angles", {"theta"}, "t"}});
+    series_ = view_.addSeries(QString(), SeriesRole::kRun);
+  }
+  PlotView view_;
+  int series_ = 0;
+};
+
+TEST_F(PlotViewAutoscale, FitsEveryBatchAppendedAsTheRunStreams) {
+  view_.appendSeriesData(series_, ramp(0.0, 1.0, 101, 2.0));  // θ from 0 to 2
+  view_.setTimeRange(0.0, 1.0);
+  view_.redraw();  // autoscale fits the value axis
+  expect_fits(value_axis(view_), 0.0, 2.0);
+  view_.appendSeriesData(series_, ramp(1.01, 2.0, 100, -3.0));  // down to −6
+  view_.setTimeRange(0.0, 2.0);
+  view_.redraw();
+  expect_fits(value_axis(view_), -6.0, 2.0);
+}
+
+TEST_F(PlotViewAutoscale, ZoomedInItFitsOnlyThePointsInView) {
+  view_.setSeriesData(series_, ramp(0.0, 4.0, 401, 1.0));  // θ = t
+  view_.setTimeRange(1.0, 2.0);
+  view_.redraw();
+  expect_fits(value_axis(view_), 1.0, 2.0);
+}
+
+TEST_F(PlotViewAutoscale, NewDataReplacesTheOldBoundsAndNaNIsSkipped) {
+  view_.setSeriesData(series_, ramp(0.0, 1.0, 11, 100.0));
+  std::vector<Sample> small = ramp(0.0, 1.0, 11, 1.0);
+  small[5].theta = std::numeric_limits<double>::quiet_NaN();
+  view_.setSeriesData(series_, small);
+  view_.setTimeRange(0.0, 1.0);
+  view_.redraw();
+  expect_fits(value_axis(view_), 0.0, 1.0);
+}
+
+}  // namespace
+}  // namespace vsa::widgets

@@ -1,0 +1,314 @@
+// The workbench window driven like a user: live tuning, invalid input, divergence, studies.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QElapsedTimer>
+#include <QMenu>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTimer>
+#include <cmath>
+#include <iostream>
+
+#include "test_support.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/panels/controller_panel.hpp"
+#include "vsa/widgets/panels/param_slider.hpp"
+#include "vsa/widgets/panels/plant_panel.hpp"
+#include "vsa/widgets/panels/stiffness_panel.hpp"
+#include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/plots/table2_view.hpp"
+#include "vsa/widgets/window/main_window.hpp"
+#include "vsa/widgets/window/plot_tabs.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+// Shortens the live run and every study variant through the same path a panel uses.
+void shorten(MainWindow& w, double duration) {
+  ASSERT_TRUE(test::applied(
+      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
+}
+
+bool results_done(const MainWindow& w, double duration) {
+  const auto& r = w.model().document().results();
+  if (r.size() != w.model().document().study().variants.size()) return false;
+  for (const workbench::RunResult& x : r) {
+    if (!x.error.empty() || x.samples.empty() || std::abs(x.samples.back().t - duration) > 1e-9) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(MainWindow, StartsOnTheFigure7StudyOrTheClosedLoopDefault) {
+  MainWindow w;
+  w.model().open_default();
+  ASSERT_FALSE(w.model().document().study().variants.empty());
+  EXPECT_TRUE(w.model().scenario().closed_loop());
+  EXPECT_GT(test::find<PlotView>(w, "plot.live")->panelCount(), 3u);
+  if (std::filesystem::exists(resource_dir() / "studies" / "fig7_tracking_constant_k.json")) {
+    EXPECT_TRUE(w.model().document().path().ends_with("fig7_tracking_constant_k.json"));
+  }
+  EXPECT_FALSE(w.model().worker().running());  // loaded and ready, not started
+}
+
+TEST(MainWindow, HasTheBenchModeTabDisconnectedAtStart) {
+  MainWindow w;
+  w.model().open_default();
+  auto* bench = test::find<BenchPanel>(w);
+  ASSERT_NE(bench, nullptr);
+  EXPECT_EQ(test::find<QTabWidget>(w, "tabs.plots")->indexOf(bench), 3);
+  EXPECT_FALSE(bench->connected());  // nothing opens a port until Connect
+}
+
+TEST(MainWindow, StiffnessSliderReachesTheRunningSimulation) {
+  MainWindow w;
+  w.model().open_default();
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 20; }));
+  ParamSlider* k0 = test::find<StiffnessPanel>(w)->K0();
+  const double before = w.model().live_samples().back().K;
+  k0->setSliderPosition(k0->sliderPosition() / 2);
+  const double wanted = k0->value();
+  ASSERT_NE(wanted, before);
+  EXPECT_EQ(w.model().scenario().stiffness.K0(), wanted);
+  ASSERT_TRUE(test::wait_until(
+      [&] { return std::abs(w.model().live_samples().back().K - wanted) < 1e-9; }));
+  // The same run continued (no restart): time went on from where it was.
+  EXPECT_EQ(w.model().live_samples().front().t, 0.0);
+  EXPECT_EQ(w.model().live_samples().front().K, before);
+  EXPECT_TRUE(w.model().worker().running());
+}
+
+TEST(MainWindow, GainSliderChangesTheLiveScenarioAndEveryVariant) {
+  MainWindow w;
+  w.model().open_default();
+  ParamSlider* eta = test::find<ControllerPanel>(w)->eta1();
+  eta->setSliderPosition(ParamSlider::kSteps / 4);
+  EXPECT_EQ(w.model().scenario().controller.eta1, eta->value());
+  for (const Variant& v : w.model().document().study().variants)
+    EXPECT_EQ(v.scenario.controller.eta1, eta->value());
+}
+
+TEST(MainWindow, InfeasibleObserverGainShowsAMessageAndKeepsTheGuiResponsive) {
+  MainWindow w;
+  w.model().open_default();
+  const double X = w.model().scenario().controller.X;
+  ParamSlider* slider = test::find<ControllerPanel>(w)->X();
+  ASSERT_TRUE(slider->band().has_value());
+  slider->setSliderPosition(ParamSlider::kSteps);  // X = 100, far above the LMI range
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("X"))) << test::status(w);
+  EXPECT_EQ(w.model().scenario().controller.X, X);
+  // The event loop keeps running: the panel shows the value in effect again, timers fire.
+  ASSERT_TRUE(test::wait_until([&] { return slider->value() == X; }, 1000));
+  const long long frames = test::find<PlotTabs>(w)->framesDrawn();
+  test::trigger(w, "action.run");
+  EXPECT_TRUE(
+      test::wait_until([&] { return test::find<PlotTabs>(w)->framesDrawn() > frames + 3; }));
+}
+
+TEST(MainWindow, TextInThePlantTableShowsAMessage) {
+  MainWindow w;
+  w.model().open_default();
+  const double J = w.model().scenario().plant.J;
+  test::find<PlantPanel>(w)->table()->item(0, 0)->setText(QStringLiteral("heavy"));
+  EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("plant.J"))) << test::status(w);
+  EXPECT_EQ(w.model().scenario().plant.J, J);
+}
+
+TEST(MainWindow, PlantResetRestoresTheValuesOfTheOpenStudy) {
+  MainWindow w;
+  w.model().open_default();
+  const double J = w.model().scenario().plant.J;  // Figure 7 sets its own load inertia
+  test::find<PlantPanel>(w)->table()->item(0, 0)->setText(QStringLiteral("0.05"));
+  ASSERT_EQ(w.model().scenario().plant.J, 0.05);
+  ASSERT_TRUE(
+      test::applied(w.model(), {"friction", [](Scenario& s) { s.friction.enabled = false; }}));
+  QTest::mouseClick(test::find<PlantPanel>(w)->resetButton(), Qt::LeftButton);
+  EXPECT_EQ(w.model().scenario().plant.J, J);
+  EXPECT_FALSE(
+      w.model().scenario().friction.enabled);  // reset restores values, not the on/off choice
+  EXPECT_EQ(test::find<PlantPanel>(w)->table()->item(0, 0)->text().toDouble(), J);
+}
+
+TEST(MainWindow, DivergenceShowsAMessageAndStopsTheRun) {
+  MainWindow w;
+  w.model().open_default();
+  // h = 1 ms is far too coarse for the stiff transmission (K_a/J_pm): the run diverges at once.
+  ASSERT_TRUE(test::applied(w.model(), {"h",
+                                        [](Scenario& s) {
+                                          s.sim.dt = 1e-3;
+                                          s.sim.output_dt = 1e-3;
+                                        },
+                                        true}));
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] {
+    return test::status_message(w).contains(QStringLiteral("diverged"));
+  })) << test::status(w);
+  EXPECT_TRUE(test::wait_until([&] { return !w.model().worker().running(); }));
+  const long long frames = test::find<PlotTabs>(w)->framesDrawn();
+  w.model().reset();
+  EXPECT_TRUE(w.model().live_samples().empty());
+  EXPECT_GE(test::find<PlotTabs>(w)->framesDrawn(), frames);
+}
+
+TEST(MainWindow, EveryShippedStudyOpensAndRuns) {
+  const auto dir = resource_dir() / "studies";
+  int opened = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    MainWindow w;
+    ASSERT_TRUE(w.model().open_study(entry.path())) << test::status(w);
+    shorten(w, 0.02);
+    w.model().set_speed(0.0);
+    test::trigger(w, "action.run");
+    EXPECT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 10000));
+    EXPECT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
+    // The worker may finish before the plots' drain timer has taken the last samples.
+    EXPECT_TRUE(test::wait_until(
+        [&] {
+          return !w.model().live_samples().empty() &&
+                 std::abs(w.model().live_samples().back().t - 0.02) < 1e-9;
+        },
+        10000))
+        << (w.model().live_samples().empty() ? -1.0 : w.model().live_samples().back().t);
+    EXPECT_GT(test::find<PlotView>(w, "plot.study")->seriesCount(), 0);
+    ++opened;
+  }
+  EXPECT_GE(opened, 4);
+}
+
+TEST(MainWindow, StudiesMenuOpensEachStudyInOneClick) {
+  MainWindow w;
+  w.model().open_default();
+  const auto actions = test::find<QMenu>(w, "menu.studies")->actions();
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(resource_dir() / "studies")) {
+    count += e.path().extension() == ".json" ? 1 : 0;
+  }
+  ASSERT_EQ(actions.size(), count);
+  for (QAction* a : actions) {
+    if (!a->text().startsWith(QStringLiteral("fig2"))) continue;
+    a->trigger();
+    EXPECT_TRUE(w.model().document().path().ends_with("fig2_friction_constant_k.json"));
+    EXPECT_EQ(w.model().document().study().variants.size(), 2u);
+  }
+}
+
+TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
+  MainWindow w;
+  ASSERT_TRUE(w.model().open_study((resource_dir() / "studies" / "fig2_friction_constant_k.json")));
+  shorten(w, 0.02);
+  ASSERT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
+  const double theta_before = w.model().document().results().front().samples.back().theta;
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  test::find<StiffnessPanel>(w)->K0()->setValue(30.0);
+  ASSERT_TRUE(test::applied(
+      w.model(), {"K0", [](Scenario& s) { s.stiffness = StiffnessProfile::constant(30.0); }}));
+  ASSERT_TRUE(spy.wait(10000));
+  ASSERT_EQ(w.model().document().ghost().size(), 2u);
+  EXPECT_EQ(w.model().document().ghost().front().samples.back().theta, theta_before);
+  EXPECT_NE(w.model().document().results().front().samples.back().theta, theta_before);
+  EXPECT_EQ(w.model().document().results().front().samples.back().K, 30.0);
+}
+
+// Reads a cell of the Table 2 view (rows: t_r, e_ss, σ, each paper then model; one column per
+// condition).
+double table2_cell(const MainWindow& w, int row, int column) {
+  bool ok = false;
+  const double v = test::find<Table2View>(w)->table()->item(row, column)->text().toDouble(&ok);
+  return ok ? v : std::nan("");
+}
+
+TEST(MainWindow, Table2ViewMeasuresTheTable2StudyBesideThePaper) {
+  MainWindow w;
+  w.model().open_default();  // Figure 7: not the Table 2 study
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  ASSERT_TRUE(spy.wait(30000));
+  EXPECT_FALSE(test::find<Table2View>(w)->measured());
+  EXPECT_TRUE(test::find<Table2View>(w)->table()->item(1, 0)->text().isEmpty());
+  EXPECT_EQ(test::find<Table2View>(w)->table()->item(0, 0)->text(),
+            QStringLiteral("4.15"));  // the paper
+
+  auto* open = test::find<Table2View>(w)->findChild<QPushButton*>();
+  ASSERT_NE(open, nullptr);
+  open->click();  // opens the Table 2 study, which runs
+  EXPECT_EQ(w.model().document().study().name, kTable2StudyName);
+  ASSERT_TRUE(test::wait_until([&] { return test::find<Table2View>(w)->measured(); }, 30000));
+  for (int c = 0; c < 4; ++c) {
+    // As docs/model.md §7 reports: the 0.2 rad step settles in ≈ 3 ms, well inside 1 %.
+    EXPECT_GT(table2_cell(w, 1, c), 1.0) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 1, c), 10.0) << "condition " << c;
+    EXPECT_LT(std::abs(table2_cell(w, 3, c)), 1.0) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 5, c), 1.6) << "condition " << c;
+  }
+  // Another study empties the model's columns again.
+  w.model().open_default();
+  ASSERT_TRUE(test::wait_until([&] { return !test::find<Table2View>(w)->measured(); }, 30000));
+}
+
+TEST(MainWindow, EventLoopStaysResponsiveWithTheSimulationAtFullSpeed) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  w.model().open_default();  // Figure 7: 10 000 samples/s of dense, chattering traces
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  QTest::qWait(200);  // past the first layout and paint of the window
+  const qint64 worst = test::worst_event_loop_gap_ms(1500, 10);
+  EXPECT_GT(w.model().live_samples().size(), 1000u);
+  EXPECT_GT(test::find<PlotTabs>(w)->framesDrawn(), 5);
+  // Issue 4 asks for < 50 ms: measured by BM_EventLoopLatencySimulationAtFullSpeed. The bound
+  // here only catches a GUI thread that waits for the simulation, robustly on a loaded machine.
+  EXPECT_LT(worst, 1000) << "worst event-loop gap " << worst << " ms";
+  std::cout << "worst event-loop gap " << worst << " ms, " << test::find<PlotTabs>(w)->framesDrawn()
+            << " frames, " << w.model().live_samples().size() << " samples in 1.5 s\n";
+}
+
+TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
+  MainWindow w;
+  w.model().open_default();
+  shorten(w, 0.02);
+  EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Run"));
+  w.model().set_speed(0.01);
+  test::trigger(w, "action.run");
+  EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Pause"));
+  ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 2; }));
+  test::trigger(w, "action.run");
+  EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Resume"));
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
+  EXPECT_TRUE(test::wait_until(
+      [&] { return test::find<QAction>(w, "action.run")->text() == QStringLiteral("Run"); }));
+  w.model().set_speed(0.01);       // slow enough that the new run is still going when checked
+  test::trigger(w, "action.run");  // a finished run starts again from t = 0
+  EXPECT_TRUE(w.model().worker().running());
+  EXPECT_LE(w.model().live_samples().size(), 1u);
+}
+
+TEST(MainWindow, PinnedRunStaysAsReferenceAcrossAReset) {
+  MainWindow w;
+  w.model().open_default();
+  shorten(w, 0.01);
+  w.model().set_speed(0.0);
+  test::trigger(w, "action.run");
+  ASSERT_TRUE(test::wait_until(
+      [&] { return w.model().worker().finished() && !w.model().live_samples().empty(); }));
+  test::wait_until([&] { return w.model().live_samples().back().t >= 0.01 - 1e-12; });
+  w.model().pin_reference();
+  EXPECT_TRUE(w.model().document().reference().has_value());
+  w.model().reset();
+  EXPECT_EQ(test::find<PlotView>(w, "plot.live")->seriesCount(),
+            2);  // the live run and the reference
+  EXPECT_GT(test::find<PlotView>(w, "plot.live")->pointCount(1, 0, 0), 5);
+}
+
+}  // namespace
+}  // namespace vsa::widgets

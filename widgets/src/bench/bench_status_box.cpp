@@ -1,0 +1,111 @@
+#include "vsa/widgets/bench/bench_status_box.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "vsa/widgets/bench/bench_text.hpp"
+
+namespace vsa::widgets {
+
+namespace {
+QString banner_style(bool alarm) {
+  return alarm ? QStringLiteral(
+                     "QLabel { background: #c0392b; color: white; padding: 6px; "
+                     "border-radius: 3px; }")
+               : QStringLiteral(
+                     "QLabel { background: #2e86c1; color: white; padding: 6px; "
+                     "border-radius: 3px; }");
+}
+}  // namespace
+
+BenchStatusBox::BenchStatusBox(QWidget* parent) : QGroupBox(tr("Rig"), parent) {
+  auto* v = new QVBoxLayout(this);
+  banner_ = new QLabel;
+  banner_->setWordWrap(true);
+  banner_->setVisible(false);
+  banner_->setStyleSheet(banner_style(true));
+  v->addWidget(banner_);
+  state_label_ = new QLabel;
+  QFont bold = state_label_->font();
+  bold.setBold(true);
+  state_label_->setFont(bold);
+  state_label_->setWordWrap(true);
+  v->addWidget(state_label_);
+  rig_label_ = new QLabel;
+  rig_label_->setWordWrap(true);
+  v->addWidget(rig_label_);
+  link_label_ = new QLabel;
+  link_label_->setWordWrap(true);
+  v->addWidget(link_label_);
+
+  estop_ = new QPushButton(tr("E-STOP  (Esc / F1)"));
+  estop_->setToolTip(
+      tr("Zero torque now and latch: the rig stays disarmed until Clear. Keys: Esc "
+         "or F1, anywhere in the window"));
+  estop_->setMinimumHeight(64);
+  QFont big = estop_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.8);
+  big.setBold(true);
+  estop_->setFont(big);
+  estop_->setStyleSheet(
+      QStringLiteral("QPushButton { background: #d0021b; color: white; border: 3px solid #7a0010; "
+                     "border-radius: 6px; } QPushButton:pressed { background: #8b0000; }"));
+  estop_->setFocusPolicy(Qt::NoFocus);
+  v->addWidget(estop_);
+  arm_ = new QPushButton(tr("Arm"));
+  arm_->setToolTip(tr("Let the controller drive the rig (the reference time starts at 0)"));
+  disarm_ = new QPushButton(tr("Disarm"));
+  clear_estop_ = new QPushButton(tr("Clear E-STOP"));
+  auto* row = new QHBoxLayout;
+  row->addWidget(arm_);
+  row->addWidget(disarm_);
+  row->addWidget(clear_estop_);
+  v->addLayout(row);
+  connect(estop_, &QPushButton::pressed, this, &BenchStatusBox::estopPressed);
+  connect(arm_, &QPushButton::clicked, this, &BenchStatusBox::armClicked);
+  connect(disarm_, &QPushButton::clicked, this, &BenchStatusBox::disarmClicked);
+  connect(clear_estop_, &QPushButton::clicked, this, &BenchStatusBox::clearEstopClicked);
+}
+
+void BenchStatusBox::showBanner(const QString& text, bool alarm) {
+  banner_->setText(text);
+  banner_->setVisible(!text.isEmpty());
+  banner_->setStyleSheet(banner_style(alarm));
+}
+
+QString BenchStatusBox::bannerText() const {
+  return banner_->isHidden() ? QString() : banner_->text();
+}
+
+void BenchStatusBox::showStatus(const hw::BenchStatus& st, bool live, bool closing,
+                                const std::string& describe) {
+  QString state = bench_state_text(live ? st.state : hw::BenchState::kStopped);
+  if (live && st.state != hw::BenchState::kArmed && st.reason != hw::DisarmReason::kNone) {
+    state += tr(" — last disarm: %1").arg(bench_reason_text(st.reason));
+  }
+  if (closing) state += tr(" (closing the link…)");
+  state_label_->setText(state);
+  QString color = QStringLiteral("palette(text)");
+  if (live && st.state == hw::BenchState::kArmed) color = QStringLiteral("#1e8449");
+  if (live && (st.state == hw::BenchState::kEStopped || st.state == hw::BenchState::kError)) {
+    color = QStringLiteral("#c0392b");
+  }
+  state_label_->setStyleSheet(QStringLiteral("QLabel { color: %1; }").arg(color));
+  if (!live) {
+    rig_label_->setText(tr("Choose a link and Connect. The virtual rig needs no hardware."));
+    link_label_->clear();
+  } else {
+    rig_label_->setText(QString::fromStdString(describe) + QStringLiteral("\n") +
+                        bench_rig_text(st));
+    link_label_->setText(bench_link_text(st) +
+                         tr("\ncycles %1 · gain updates %2").arg(st.cycles).arg(st.gain_updates));
+  }
+  arm_->setEnabled(live && st.state == hw::BenchState::kDisarmed);
+  disarm_->setEnabled(live && st.state == hw::BenchState::kArmed);
+  clear_estop_->setEnabled(live && st.state == hw::BenchState::kEStopped);
+  estop_->setEnabled(true);  // always
+}
+
+}  // namespace vsa::widgets

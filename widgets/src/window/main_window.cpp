@@ -1,0 +1,124 @@
+#include "vsa/widgets/window/main_window.hpp"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <algorithm>
+
+#include "vsa/widgets/window/file_actions.hpp"
+#include "vsa/widgets/window/plot_tabs.hpp"
+#include "vsa/widgets/window/run_controls.hpp"
+#include "vsa/widgets/window/status_line.hpp"
+#include "vsa/widgets/window/window_docks.hpp"
+
+namespace vsa::widgets {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), model_(this, [this](std::function<void()> f) {
+        // From a study thread: run it on the GUI thread (dropped if the window is gone).
+        QMetaObject::invokeMethod(this, std::move(f), Qt::QueuedConnection);
+      }) {
+  setWindowTitle(tr("VSA Workbench"));
+  tabs_ = new PlotTabs(model_, this);
+  setCentralWidget(tabs_);
+  files_ = new FileActions(model_, *tabs_, this);
+  run_ = new RunControls(model_, this);
+  docks_ = new WindowDocks(model_, this);
+  status_ = new StatusLine(statusBar());
+  auto* view = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+
+  connect(run_, &RunControls::autoscaleRequested, tabs_, &PlotTabs::autoscale);
+  connect(tabs_, &PlotTabs::drained, run_, &RunControls::showRunState);
+  connect(tabs_, &PlotTabs::readout, status_, &StatusLine::showReadout);
+  connect(tabs_, &PlotTabs::timeShown, status_, &StatusLine::showTime);
+  connect(tabs_, &PlotTabs::message, status_, &StatusLine::showMessage);
+  connect(docks_, &WindowDocks::message, status_, &StatusLine::showMessage);
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int tab) { model_.set_tab(tab); });
+  docks_->loadLessons();
+
+  resize(1500, 950);
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+MainWindow::~MainWindow() {
+  // The widgets outlive the model (they are deleted after the members): from here on, nothing
+  // they emit while they go (a field losing focus, the tabs emptying) may reach it.
+  for (QObject* child : findChildren<QObject*>()) child->blockSignals(true);
+}
+
+QTabWidget* MainWindow::tabs() const {
+  return tabs_;
+}
+
+BenchPanel* MainWindow::benchPanel() const {
+  return tabs_->bench();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::study_loaded() {
+  const Study& study = model_.document().study();
+  run_->showVariants();
+  docks_->showStudy();
+  tabs_->showStudy();
+  setWindowTitle(tr("VSA Workbench — %1")
+                     .arg(QString::fromStdString(study.title.empty() ? study.name : study.title)));
+}
+
+void MainWindow::scenario_loaded() {
+  run_->showSelectedVariant();
+  docks_->showScenario();
+}
+
+void MainWindow::scenario_edited() {
+  docks_->showEdited();
+  run_->showRunState();
+}
+
+void MainWindow::live_restarted(bool layout_changed) {
+  tabs_->restartLive(layout_changed);
+  run_->showRunState();
+}
+
+void MainWindow::live_finished() {
+  docks_->liveFinished();
+}
+
+void MainWindow::results_changed() {
+  const std::vector<workbench::RunResult>& runs = model_.document().results();
+  tabs_->showResults(runs);
+  docks_->showResults(runs);
+  emit studyResultsChanged();
+}
+
+void MainWindow::reference_pinned() {
+  tabs_->showReference();
+}
+
+void MainWindow::speed_changed() {
+  docks_->showSpeed();
+}
+
+void MainWindow::session_opened() {
+  tabs_->setCurrentIndex(std::clamp(model_.tab(), 0, tabs_->count() - 1));
+}
+
+void MainWindow::file_used(const std::string& path) {
+  files_->remember(QString::fromStdString(path));
+}
+
+void MainWindow::message(const std::string& text, bool error) {
+  status_->showMessage(QString::fromStdString(text), error);
+}
+
+}  // namespace vsa::widgets

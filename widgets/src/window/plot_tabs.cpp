@@ -1,0 +1,131 @@
+#include "vsa/widgets/window/plot_tabs.hpp"
+
+#include <qcustomplot.h>
+#include <QFileInfo>
+#include <algorithm>
+#include <exception>
+
+#include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/plots/study_figure.hpp"
+
+namespace vsa::widgets {
+
+PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
+    : QTabWidget(parent), model_(model) {
+  setObjectName(QStringLiteral("tabs.plots"));
+  live_ = new PlotView(this);
+  live_->setObjectName(QStringLiteral("plot.live"));
+  study_ = new PlotView(this);
+  study_->setObjectName(QStringLiteral("plot.study"));
+  xy_ = new PlotView(this);
+  xy_->setObjectName(QStringLiteral("plot.xy"));
+  addTab(live_, tr("Live"));
+  addTab(study_, tr("Study (all variants)"));
+  addTab(xy_, tr("X–Y: torque against deflection"));
+  bench_ = new BenchPanel(this);
+  addTab(bench_, tr("Bench (rig)"));
+  xy_->setPanels({PlotSpec{"T_vs against θ", {"T_vs"}, "theta"},
+                  PlotSpec{"T_a against θ_pm", {"T_a"}, "theta_pm"}});
+  for (PlotView* v : {live_, study_}) connect(v, &PlotView::readout, this, &PlotTabs::readout);
+  connect(&drain_timer_, &QTimer::timeout, this, &PlotTabs::drain);
+  drain_timer_.start(kDrainIntervalMs);
+}
+
+void PlotTabs::showStudy() {
+  show_study(*study_, model_.document().study(), {});
+  study_->setTimeRange(0.0, model_.scenario().sim.duration);
+  study_->redraw();
+}
+
+void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
+  const auto range = study_->timeRange();
+  const bool zoomed = !study_->autoscale();
+  show_study(*study_, model_.document().study(), runs);
+  for (const workbench::RunResult& g : model_.document().ghost()) {  // faint, under the new one
+    const int i = study_->addSeries(QString::fromStdString(g.label), SeriesRole::kGhost);
+    study_->setSeriesData(i, g.samples);
+  }
+  if (zoomed) {  // keep the user's zoom across re-runs
+    study_->setAutoscale(false);
+    study_->setTimeRange(range.first, range.second);
+  }
+  study_->redraw();
+}
+
+void PlotTabs::restartLive(bool layout_changed) {
+  const Scenario& s = model_.scenario();
+  if (layout_changed || !live_->panelCount()) live_->setPanels(live_panels(s));
+  live_->clearSeries();
+  live_->addSeries(QString(), SeriesRole::kRun);
+  xy_->clearSeries();
+  xy_->addSeries(QString(), SeriesRole::kRun);
+  live_->setTimeRange(0.0, s.sim.duration);
+  live_->setAutoscale(true);
+  xy_->setAutoscale(true);
+  showReference();
+  xy_->redraw();
+}
+
+void PlotTabs::showReference() {
+  live_->removeSeries(SeriesRole::kReference);
+  if (const auto& reference = model_.document().reference()) {
+    const int ref = live_->addSeries(tr("ref"), SeriesRole::kReference);
+    live_->setSeriesData(ref, reference->samples);
+  }
+  live_->redraw();
+}
+
+void PlotTabs::autoscale() {
+  for (PlotView* v : {live_, study_, xy_}) {
+    v->setAutoscale(true);
+    v->redraw();
+  }
+}
+
+void PlotTabs::drain() {
+  const std::span<const Sample> batch = model_.drain();
+  emit drained();
+  if (batch.empty()) return;
+  live_->appendSeriesData(0, batch);
+  xy_->appendSeriesData(0, batch);
+  const double t = batch.back().t;
+  if (t > live_->timeRange().second && live_->autoscale()) live_->setTimeRange(0.0, t);
+  live_->redraw();
+  xy_->redraw();
+  ++frames_;
+  // Back off when a redraw is expensive, so drawing never takes more than about half of the GUI
+  // thread (the event loop stays responsive and the simulation keeps its core).
+  const double cost_ms = live_->customPlot()->replotTime(false);
+  drain_timer_.setInterval(std::clamp(static_cast<int>(2.0 * cost_ms), kDrainIntervalMs, 100));
+  emit timeShown(t);
+}
+
+bool PlotTabs::exportTo(const QString& path) {
+  auto* view = qobject_cast<PlotView*>(currentWidget());
+  if (view == nullptr) {
+    emit message(tr("Export works on the Live, Study and X–Y tabs (the bench panel logs to CSV)"),
+                 true);
+    return false;
+  }
+  if (QFileInfo(path).suffix().toLower() == QStringLiteral("csv")) {
+    try {
+      const auto [t0, t1] = view->timeRange();
+      model_.write_csv(path.toStdString(), view == study_, t0, t1);
+    } catch (const std::exception& e) {
+      emit message(QString::fromUtf8(e.what()), true);
+      return false;
+    }
+    emit message(tr("Exported the data to %1").arg(path), false);
+    return true;
+  }
+  QString error;
+  if (!view->exportImage(path, &error)) {
+    emit message(error, true);
+    return false;
+  }
+  emit message(tr("Exported the plots to %1").arg(path), false);
+  return true;
+}
+
+}  // namespace vsa::widgets
