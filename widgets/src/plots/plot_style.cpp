@@ -5,8 +5,62 @@
 #include <QFileInfo>
 #include <QSvgGenerator>
 #include <iterator>
+#include <string_view>
+
+#include "vsa/core/sample.hpp"
 
 namespace vsa::widgets {
+
+namespace {
+
+QString utf8(std::string_view text) {
+  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+QString axis_label(const PlotSpec& spec) {
+  QString unit;
+  if (!spec.y.empty()) {
+    if (const SampleColumn* c = find_sample_column(spec.y.front())) unit = utf8(c->unit);
+  }
+  return unit.isEmpty() ? QString::fromStdString(spec.title)
+                        : QStringLiteral("%1 [%2]").arg(QString::fromStdString(spec.title), unit);
+}
+
+}  // namespace
+
+QCPAxisRect* add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last,
+                       QCPMarginGroup* margins, const QString& font_family) {
+  auto* rect = new QCPAxisRect(plot);
+  plot->plotLayout()->addElement(row, 0, rect);
+  rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+  rect->axis(QCPAxis::atLeft)->setLabel(axis_label(spec));
+  if (spec.x != "t") {
+    const SampleColumn* xc = find_sample_column(spec.x);
+    rect->axis(QCPAxis::atBottom)
+        ->setLabel(xc ? QStringLiteral("%1 [%2]").arg(utf8(xc->symbol), utf8(xc->unit))
+                      : QString::fromStdString(spec.x));
+  } else if (last) {
+    rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("t [s]"));
+  }
+  auto* legend = new QCPLegend;
+  rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setVisible(true);
+  legend->setFont(QFont(font_family, 8));
+  legend->setRowSpacing(0);
+  return rect;
+}
+
+QCPItemStraightLine* add_cursor(QCustomPlot* plot, QCPAxisRect* rect) {
+  auto* cursor = new QCPItemStraightLine(plot);
+  cursor->setClipAxisRect(rect);
+  for (QCPItemPosition* pos : {cursor->point1, cursor->point2}) {
+    pos->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  }
+  cursor->setVisible(false);
+  return cursor;
+}
 
 QColor trace_color(int i) {
   static const QColor colors[] = {QColor(31, 119, 180),  QColor(214, 39, 40),   QColor(44, 160, 44),

@@ -16,15 +16,6 @@ QString utf8(std::string_view text) {
   return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
 
-QString axis_label(const PlotSpec& spec) {
-  QString unit;
-  if (!spec.y.empty()) {
-    if (const SampleColumn* c = find_sample_column(spec.y.front())) unit = utf8(c->unit);
-  }
-  return unit.isEmpty() ? QString::fromStdString(spec.title)
-                        : QStringLiteral("%1 [%2]").arg(QString::fromStdString(spec.title), unit);
-}
-
 }  // namespace
 
 PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
@@ -120,39 +111,14 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     Panel p;
     p.spec = panels[i];
     p.time_axis = p.spec.x == "t";
-    p.rect = new QCPAxisRect(plot_);
-    plot_->plotLayout()->addElement(static_cast<int>(i), 0, p.rect);
-    p.rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-    p.rect->axis(QCPAxis::atLeft)->setLabel(axis_label(p.spec));
-    const bool last = i + 1 == panels.size();
-    if (!p.time_axis) {
-      const SampleColumn* xc = find_sample_column(p.spec.x);
-      p.rect->axis(QCPAxis::atBottom)
-          ->setLabel(xc ? QStringLiteral("%1 [%2]").arg(utf8(xc->symbol), utf8(xc->unit))
-                        : QString::fromStdString(p.spec.x));
-    } else if (last) {
-      p.rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("t [s]"));
-    }
-    auto* legend = new QCPLegend;
-    p.rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
-    legend->setLayer(QStringLiteral("legend"));
-    legend->setVisible(true);
-    legend->setFont(QFont(font().family(), 8));
-    legend->setRowSpacing(0);
+    p.rect = add_panel(plot_, static_cast<int>(i), p.spec, i + 1 == panels.size(), margins,
+                       font().family());
     if (p.time_axis) {
       connect(p.rect->axis(QCPAxis::atBottom),
               QOverload<const QCPRange&>::of(&QCPAxis::rangeChanged), this,
               [this, rect = p.rect] { syncTimeAxes(rect); });
     }
-    if (p.time_axis) {
-      p.cursor = new QCPItemStraightLine(plot_);
-      p.cursor->setClipAxisRect(p.rect);
-      for (QCPItemPosition* pos : {p.cursor->point1, p.cursor->point2}) {
-        pos->setAxes(p.rect->axis(QCPAxis::atBottom), p.rect->axis(QCPAxis::atLeft));
-        pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
-      }
-      p.cursor->setVisible(false);
-    }
+    if (p.time_axis) p.cursor = add_cursor(plot_, p.rect);
     panels_.push_back(p);
   }
   applyPalette();
