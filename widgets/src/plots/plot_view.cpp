@@ -197,6 +197,24 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
   return static_cast<int>(series_.size()) - 1;
 }
 
+void PlotView::reserveSeries(int series, int points) {
+  // QCustomPlot has no reserve: filling a trace and clearing it keeps the capacity (QList::clear
+  // does not shrink).
+  for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
+    for (Trace& trace : panel) {
+      if (trace.curve) {
+        auto* points_of = static_cast<QCPCurve*>(trace.plottable)->data().data();
+        points_of->set(QVector<QCPCurveData>(points), true);
+        points_of->clear();
+      } else {
+        auto* points_of = static_cast<QCPGraph*>(trace.plottable)->data().data();
+        points_of->set(QVector<QCPGraphData>(points), true);
+        points_of->clear();
+      }
+    }
+  }
+}
+
 void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
   for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
     for (Trace& trace : panel) {

@@ -57,9 +57,13 @@ void PlotTabs::restartLive(bool layout_changed) {
   const Scenario& s = model_.scenario();
   if (layout_changed || !live_->panelCount()) live_->setPanels(live_panels(s));
   live_->clearSeries();
-  live_->addSeries(QString(), SeriesRole::kRun);
   xy_->clearSeries();
-  xy_->addSeries(QString(), SeriesRole::kRun);
+  // The whole run's samples, up to a bound (beyond it the traces grow as they must).
+  constexpr double kMaxReserved = 250000.0;
+  const int expected =
+      static_cast<int>(std::min(s.sim.duration / s.sim.output_dt + 2.0, kMaxReserved));
+  live_->reserveSeries(live_->addSeries(QString(), SeriesRole::kRun), expected);
+  xy_->reserveSeries(xy_->addSeries(QString(), SeriesRole::kRun), expected);
   live_->setTimeRange(0.0, s.sim.duration);
   live_->setAutoscale(true);
   xy_->setAutoscale(true);

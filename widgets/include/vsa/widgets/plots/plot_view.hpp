@@ -37,6 +37,9 @@ class PlotView : public QWidget {
 
   // A new series drawn in every panel; returns its index. An empty label names traces by column.
   int addSeries(const QString& label, SeriesRole role);
+  // Room for `points` samples in every trace of `series`, so that appending a live run of that
+  // length never reallocates (and copies) the traces' data on the GUI thread.
+  void reserveSeries(int series, int points);
   void setSeriesData(int series, std::span<const Sample> samples);
   void appendSeriesData(int series, std::span<const Sample> samples);
   void removeSeries(SeriesRole role);
