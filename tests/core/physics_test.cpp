@@ -220,5 +220,51 @@ TEST(Physics, DivergenceStopsTheRunNamingTimeAndState) {
   }
 }
 
+// The stiffness-motor chain (Eq. 1 rows 3, 4 and 6) undamped and unforced, started with a twist:
+// its energy ½J_sm θ̇_sm² + ½J_1 θ̇_1² + ½K_a1(θ_sm − θ_1)² is conserved but for RK4's own
+// dissipation of its 6.4 kHz mode, (hω)⁶/72 per step (as above), and a twist of the chain does not
+// leak into the load (constant K: the chain only sets K when it drives it).
+TEST(Physics, TheUndampedStiffnessChainConservesItsEnergy) {
+  Scenario s = test::conservative_scenario();
+  s.chain.enabled = true;
+  s.plant.C_sm = s.plant.C_a1 = s.plant.C_1 = 0.0;
+  s.stiffness_input = Signal{};
+  const PlantModel m = plant_model(s);
+  StateVector x{};
+  x[kThetaSm] = 0.01;  // rad of twist
+  const double e0 = mechanical_energy(x, m);
+  const double h = s.sim.dt;
+  double worst = 0.0;
+  const PlantParams& p = s.plant;
+  const double w = std::sqrt(p.K_a1 * (1.0 / p.J_sm + 1.0 / p.J_1));  // rad/s
+  const int steps = 20000;                                            // 20 ms, 128 periods
+  const double bound = steps * std::pow(h * w, 6) / 72.0;
+  for (int n = 0; n < steps; ++n) {
+    auto f = [&](double t, const StateVector& y) { return plant_derivative(t, y, {}, m); };
+    x = rk4_step(f, n * h, x, h);
+    worst = std::max(worst, std::abs(mechanical_energy(x, m) - e0) / e0);
+  }
+  EXPECT_GT(std::abs(x[kTheta1]), 1e-4);  // the chain did move
+  EXPECT_LT(worst, 1.05 * bound);
+  EXPECT_GT(worst, 0.5 * bound);  // the formula, not luck: the drift is RK4's
+  EXPECT_EQ(x[kTheta], 0.0);
+}
+
+// resources/studies/stiffness_chain_drive.json: a constant T_sm drives the chain at the closed-form
+// T_sm / (C_sm + C_1) (T_r = 0), and K follows Eq. 2 on the cam angle θ_1 (its rising flank).
+TEST(Physics, TheStiffnessChainDrivesKAtTheClosedFormRate) {
+  const Study st = load_study(test::study_path("stiffness_chain_drive.json"));
+  const Scenario& s = st.variants.at(0).scenario;
+  ASSERT_TRUE(s.stiffness.needs_chain());
+  const std::vector<Sample> v = run(s);
+  const double rate = s.stiffness_input.offset / (s.plant.C_sm + s.plant.C_1);  // rad/s
+  const Sample& a = v[v.size() / 4];
+  const Sample& b = v[3 * v.size() / 4];
+  EXPECT_NEAR((b.theta1 - a.theta1) / (b.t - a.t), rate, 1e-6 * rate);
+  const double slope = s.stiffness.geometry().slope();
+  for (const Sample* x : {&a, &b}) EXPECT_NEAR(x->K, slope * x->theta1, 1e-9 * x->K) << x->t;
+  EXPECT_GT(v.back().K, 3.0 * v.front().K);  // the study sweeps K from 64 to 200 N·m/rad
+}
+
 }  // namespace
 }  // namespace vsa
