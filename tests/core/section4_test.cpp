@@ -242,5 +242,39 @@ TEST(Section4, Table2AgainstThePaper) {
   }
 }
 
+// Table 2's variable-stiffness rows step when K = 100 + 50 cos πt is at its peak (150 N·m/rad).
+// The step at the other phases of K — falling through 100, at the trough 50, rising through 100 —
+// gives the same response: the model-based law cancels T_vs with the exact K (within one 10 µs
+// sample of response time, stationary error < 0.002 %), for both laws.
+TEST(Section4, TheStepResponseIsTheSameAtEveryPhaseOfTheStiffness) {
+  const Runs& r = runs_of("table2_step_response.json");
+  for (const char* label : {"variable stiffness, LMIDOB+SMC", "variable stiffness, SMC"}) {
+    const Scenario base = r.at(label).scenario;
+    const double t_step = base.reference.t0;
+    const double at_step = base.stiffness.stiffness(t_step, 0.0, 0.0);
+    EXPECT_NEAR(at_step, 150.0, 0.1) << label;
+    const double reference_time =
+        summarize(base, r.at(label).samples).at("step").at("response_time_s").get<double>();
+    constexpr double kPi = 3.141592653589793;
+    struct Phase {
+      const char* name;
+      double phase_at_step;  // of 100 + 50 sin(·) at the step
+      double K;              // N·m/rad at the step
+    };
+    for (const Phase& p : {Phase{"falling", kPi, 100.0}, Phase{"trough", 1.5 * kPi, 50.0},
+                           Phase{"rising", 0.0, 100.0}}) {
+      Scenario s = base;
+      StiffnessSettings k = s.stiffness.settings();
+      k.phase_rad = p.phase_at_step - kPi * t_step;
+      s.stiffness = StiffnessProfile::from_settings(k);
+      EXPECT_NEAR(s.stiffness.stiffness(t_step, 0.0, 0.0), p.K, 1e-6) << label << " " << p.name;
+      const auto step = summarize(s, run(s)).at("step");
+      EXPECT_NEAR(step.at("response_time_s").get<double>(), reference_time, 1e-5)
+          << label << " " << p.name;
+      EXPECT_LT(step.at("stationary_error_pct").get<double>(), 0.002) << label << " " << p.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vsa
