@@ -31,6 +31,11 @@ case "$case" in
     echo '{"plant": {"J": 0.1}, "wat": 1}' > "$tmp/unknown.json"
     out=$("$sim" run "$tmp/unknown.json" 2>&1) && fail "an unknown key ran"
     grep -q "key 'wat': unknown key" <<<"$out" || fail "message: $out"
+    out=$("$sim" run "$tmp/missing.json" 2>&1); rc=$?
+    [ "$rc" -eq 105 ] || fail "a missing file: exit $rc (105 documented): $out"
+    grep -q "File does not exist" <<<"$out" || fail "message: $out"
+    out=$("$sim" run "$tmp/bad.json" --no-such-option 2>&1); rc=$?
+    [ "$rc" -eq 109 ] || fail "an unknown option: exit $rc (109 documented): $out"
     echo '{"plant": ' > "$tmp/torn.json"
     out=$("$sim" run "$tmp/torn.json" 2>&1) && fail "torn JSON ran"
     grep -q "not valid JSON" <<<"$out" || fail "message: $out"
@@ -43,6 +48,18 @@ case "$case" in
     rows=$(($(wc -l < "$tmp/run.csv") - 1))
     [ "$rows" -eq 303 ] || fail "rows: $rows (3 variants × 101 samples expected)"
     grep -q '"rms_e1"' "$tmp/summary.json" || fail "summary has no tracking metrics"
+    # Values, not only the shape: θd is the paper's reference 11π/90·sin(2πt − π/2) + 11π/90 held
+    # from the last control instant (one 1 µs step before the sample), the motor torque is not
+    # zero, and the load follows θd to within 1e-4 rad (the first variant's rows).
+    grep '^"LMIDOB+SMC",' "$tmp/run.csv" | awk -F, '{
+      pi = 3.141592653589793; t = $2 - 1e-6; if (t < 0) t = 0
+      td = 11 * pi / 90 * sin(2 * pi * t - pi / 2) + 11 * pi / 90
+      if (($14 - td) > 1e-9 || (td - $14) > 1e-9) { print "theta_d " $14 " at t " $2 " != " td; bad = 1 }
+      if (($3 - td) > 1e-4 || (td - $3) > 1e-4) { print "theta " $3 " far from theta_d at t " $2; bad = 1 }
+      if ($8 != 0) torque = 1
+      n++
+    } END { if (!torque) print "T_pm is zero in every row"; if (n != 101) print n " rows"
+            exit bad || !torque || n != 101 }' || fail "values of run.csv"
     ;;
   keys)
     # Every key `vsa-sim run` accepts, for people and as JSON for tools (the same keys).
@@ -61,10 +78,22 @@ case "$case" in
   lmi)
     out=$("$sim" lmi --xi 0.5 --omega 0.1 --X 3.9) || fail "lmi failed"
     grep -q "feasible 0.05064113103820733 <= X <= 3.9493588689617924" <<<"$out" || fail "range: $out"
+    # The verdict on an X outside the band, and the branch where Eq. 18 has no solution.
+    out=$("$sim" lmi --xi 0.5 --omega 0.1 --X 5) || fail "lmi --X 5 failed"
+    grep -q "X = 5 is INFEASIBLE" <<<"$out" || fail "verdict: $out"
+    out=$("$sim" lmi --xi 2 --omega 1) || fail "lmi without solution failed"
+    grep -q "Eq. 18 has no feasible X (needs xi\*Omega <= 1)" <<<"$out" || fail "no solution: $out"
     ;;
   table2)
     out=$("$sim" table2) || fail "table2 failed"
     [ "$(grep -c 'stiffness, ' <<<"$out")" -eq 4 ] || fail "rows: $out"
+    # The model's side of every row (docs/model.md, Table 2): response s, stationary %, overshoot %.
+    for row in "constant stiffness, LMIDOB+SMC.*0.00315    0.0001    0.0001" \
+               "constant stiffness, SMC .*0.00315    0.0012    0.0000" \
+               "variable stiffness, LMIDOB+SMC.*0.00315    0.0001    0.0001" \
+               "variable stiffness, SMC .*0.00315    0.0012    0.0000"; do
+      grep -q "$row" <<<"$out" || fail "row '$row' not in: $out"
+    done
     ;;
   io-errors)
     # Every output is checked: exit 4 and a message naming the path and the reason.
