@@ -52,7 +52,7 @@ for target in "${targets[@]}"; do
       ;;
     scenario)
       # The core sources the reader and validation use (not the simulation, metrics or reports).
-      compile_objects "${core_inc[@]}" -- core/src/{json_reader,scenario_json,scenario_validate}.cpp \
+      compile_objects "${core_inc[@]}" -- core/src/{json_reader,keys,scenario_json,scenario_validate}.cpp \
         core/src/{study,stiffness,controller,lmi,reference,signal,plant,friction,sample}.cpp \
         core/src/{pd_controller,smc_controller,observer}.cpp
       clang++ "${flags[@]}" "${core_inc[@]}" tests/hardware/fuzz/scenario_fuzz.cpp "${OBJS[@]}" \
