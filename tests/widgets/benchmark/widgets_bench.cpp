@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <qcustomplot.h>
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -100,8 +101,10 @@ void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
   spy.wait(30000);  // the study's own background run is over
   std::vector<double> late_ms;
   for (auto _ : state) {
-    w.model().reset();
-    w.model().run_pause();
+    // Reset and Run as a user presses them: the toolbar shows "Pause" at once (its relayout is
+    // part of the press, not of the run being measured).
+    w.findChild<QAction*>(QStringLiteral("action.reset"))->trigger();
+    w.findChild<QAction*>(QStringLiteral("action.run"))->trigger();
     QElapsedTimer clock;
     clock.start();
     qint64 last = 0;
