@@ -1,7 +1,8 @@
 // The paper's Section 3 claims, each measured on the shipped studies at the paper's setting
 // (RK4, h = 1e-6, 4 s). docs/model.md tabulates the numbers these tests measure. One definition
-// throughout: everything is measured after t = 1 s (the start-up transient), except what is
-// about the first period by its nature (the first peak, the first half period).
+// throughout: everything is measured after t = 1 s (the start-up transient), except the first
+// peak (the first period's by its nature) and the half-period comparison, which holds in every
+// period.
 #include <gtest/gtest.h>
 
 #include <map>

@@ -3,13 +3,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "vsa/widgets/utf8.hpp"
+
 namespace vsa::widgets {
 
 namespace {
-
-QString utf8(std::string_view text) {
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
 
 const ScenarioKey& slider_key(std::string_view path) {
   const ScenarioKey& k = scenario_key(path);
@@ -37,7 +35,10 @@ ParamSpec key_spec(const ScenarioKey& key) {
 }
 
 KeySlider::KeySlider(std::string_view path, QWidget* parent)
-    : ParamSlider(key_spec(slider_key(path)), parent), key_(slider_key(path)) {
+    : KeySlider(slider_key(path), parent) {}
+
+KeySlider::KeySlider(const ScenarioKey& key, QWidget* parent)
+    : ParamSlider(key_spec(key), parent), key_(key) {
   setObjectName(utf8(key_.path));
   connect(this, &ParamSlider::valueChanged, this, [this](double v) {
     emit edited({QStringLiteral("%1 = %2").arg(utf8(key_.path)).arg(v, 0, 'g', 5),

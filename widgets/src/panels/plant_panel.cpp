@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "vsa/core/keys.hpp"
+#include "vsa/widgets/utf8.hpp"
 
 namespace vsa::widgets {
 
@@ -23,10 +24,6 @@ constexpr std::string_view kRowKeys[] = {
 
 const ScenarioKey& row_key(int row) {
   return scenario_key(kRowKeys[static_cast<std::size_t>(row)]);
-}
-
-QString utf8(std::string_view text) {
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
 
 }  // namespace

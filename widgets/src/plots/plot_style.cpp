@@ -8,14 +8,11 @@
 #include <string_view>
 
 #include "vsa/core/sample.hpp"
+#include "vsa/widgets/utf8.hpp"
 
 namespace vsa::widgets {
 
 namespace {
-
-QString utf8(std::string_view text) {
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
 
 QString axis_label(const PlotSpec& spec) {
   QString unit;

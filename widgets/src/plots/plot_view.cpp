@@ -7,16 +7,9 @@
 
 #include "vsa/core/sample.hpp"
 #include "vsa/widgets/plots/plot_style.hpp"
+#include "vsa/widgets/utf8.hpp"
 
 namespace vsa::widgets {
-
-namespace {
-
-QString utf8(std::string_view text) {
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
-
-}  // namespace
 
 PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
   auto* layout = new QVBoxLayout(this);

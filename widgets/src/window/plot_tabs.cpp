@@ -58,8 +58,9 @@ void PlotTabs::restartLive(bool layout_changed) {
   if (layout_changed || !live_->panelCount()) live_->setPanels(live_panels(s));
   live_->clearSeries();
   xy_->clearSeries();
-  // The whole run's samples, up to a bound (beyond it the traces grow as they must).
-  constexpr double kMaxReserved = 250000.0;
+  // The whole run's samples, up to a bound (beyond it the traces grow as they must): a reset
+  // allocates at most 100 000 points per trace (1.6 MB; 14 + 2 traces) on the GUI thread.
+  constexpr double kMaxReserved = 100000.0;
   const int expected =
       static_cast<int>(std::min(s.sim.duration / s.sim.output_dt + 2.0, kMaxReserved));
   live_->reserveSeries(live_->addSeries(QString(), SeriesRole::kRun), expected);

@@ -25,6 +25,8 @@ class KeySlider : public ParamSlider {
   void edited(const vsa::widgets::ScenarioEdit& edit);
 
  private:
+  KeySlider(const ScenarioKey& key, QWidget* parent);  // `key` checked by slider_key
+
   const ScenarioKey& key_;
 };
 
