@@ -154,7 +154,7 @@ bool Workbench::pin_reference() {
     say("Nothing to pin yet: run the simulation first");
     return false;
   }
-  doc_.pin_reference(RunResult{"reference", live_samples_, std::string(), nullptr});
+  doc_.pin_reference(RunResult{"reference", live_samples_.to_vector(), std::string(), nullptr});
   if (observer_ != nullptr) observer_->reference_pinned();
   std::ostringstream msg;
   msg << "Pinned the run up to t = " << live_samples_.back().t << " s as the reference";
@@ -163,14 +163,15 @@ bool Workbench::pin_reference() {
 }
 
 std::span<const Sample> Workbench::drain() {
-  const std::size_t before = live_samples_.size();
-  worker_.drain([this](const Sample& s) { live_samples_.push_back(s); });
+  batch_.clear();
+  worker_.drain([this](const Sample& s) { batch_.push_back(s); });
+  live_samples_.append(batch_);
   if (auto error = worker_.take_error()) say("Simulation stopped: " + *error);
   if (worker_.finished() && !was_finished_) {
     was_finished_ = true;
     if (observer_ != nullptr) observer_->live_finished();
   }
-  return std::span<const Sample>(live_samples_).subspan(before);
+  return batch_;
 }
 
 RunState Workbench::run_state() const {
@@ -182,7 +183,11 @@ std::vector<MetricsColumn> Workbench::metrics() const {
   // The study's columns were summarised on the study threads; only the live run is scanned here.
   std::vector<MetricsColumn> columns;
   for (const RunResult& r : doc_.results()) columns.push_back({r.label, r.summary});
-  if (live_samples_.size() > 1) columns.push_back({"live", summarize(scenario(), live_samples_)});
+  if (live_samples_.size() > 1) {
+    RunSummary live(scenario());  // equals summarize() of the samples, without copying them
+    live_samples_.for_each([&](const Sample& s) { live.add(s); });
+    columns.push_back({"live", live.result()});
+  }
   return columns;
 }
 
@@ -192,7 +197,8 @@ void Workbench::write_csv(const std::filesystem::path& file, bool study, double 
   if (study) {
     workbench::write_csv(file, doc_.results(), closed_loop, t0, t1);
   } else {
-    workbench::write_csv(file, {RunResult{"live", live_samples_, std::string(), nullptr}},
+    workbench::write_csv(file,
+                         {RunResult{"live", live_samples_.to_vector(), std::string(), nullptr}},
                          closed_loop, t0, t1);
   }
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vsa/workbench/lesson.hpp"
+#include "vsa/workbench/sample_log.hpp"
 #include "vsa/workbench/sim_worker.hpp"
 #include "vsa/workbench/study_document.hpp"
 #include "vsa/workbench/study_run.hpp"
@@ -80,7 +81,7 @@ class Workbench {
 
   const StudyDocument& document() const { return doc_; }
   const Scenario& scenario() const { return doc_.scenario(); }
-  const std::vector<Sample>& live_samples() const { return live_samples_; }
+  const SampleLog& live_samples() const { return live_samples_; }
   const SimWorker& worker() const { return worker_; }
   // The study's runs, then the live run when it has samples.
   std::vector<MetricsColumn> metrics() const;
@@ -98,7 +99,8 @@ class Workbench {
   WorkbenchObserver* observer_;
   Post post_;
   StudyDocument doc_;
-  std::vector<Sample> live_samples_;
+  SampleLog live_samples_;
+  std::vector<Sample> batch_;  // the last drain's samples (its capacity is kept)
   std::string session_path_;
   int tab_ = 0;
   bool was_finished_ = false;
