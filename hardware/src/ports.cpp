@@ -55,4 +55,24 @@ std::vector<PortInfo> list_ports(const fs::path& root) {
   return out;
 }
 
+std::optional<PortInfo> port_from_text(const std::string& text, const fs::path& root) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return std::nullopt;
+  const auto last = text.find_last_not_of(" \t\r\n");
+  const std::string name = text.substr(first, last - first + 1);
+  PortInfo p;
+  if (name.find('/') != std::string::npos) {
+    p.path = name;
+    return p;
+  }
+  std::error_code ec;
+  if (fs::exists(root / "sys/class/net" / name, ec)) {
+    p.kind = PortInfo::Kind::kCan;
+    p.path = name;
+    return p;
+  }
+  p.path = "/dev/" + name;
+  return p;
+}
+
 }  // namespace vsa::hw

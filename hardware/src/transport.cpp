@@ -2,6 +2,7 @@
 #include "vsa/hardware/transport.hpp"
 
 #include <fcntl.h>
+#include <grp.h>
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <linux/serial.h>
@@ -11,6 +12,7 @@
 #include <sched.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -571,6 +573,54 @@ void make_raw(int fd) {
   }
 }
 
+namespace {
+// The name of the group that owns `path`; empty when it cannot be found.
+std::string owning_group(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  group g{};
+  group* found = nullptr;
+  std::array<char, 4096> buf{};
+  if (::getgrgid_r(st.st_gid, &g, buf.data(), buf.size(), &found) != 0 || found == nullptr) {
+    return {};
+  }
+  return found->gr_name;
+}
+}  // namespace
+
+std::string port_open_error(const std::string& device, int err) {
+  std::string text = "cannot open " + device + ": " + errno_text(err);
+  switch (err) {
+    case EACCES:
+    case EPERM: {
+      // Serial ports belong to a group (dialout on Debian, Ubuntu and Fedora; uucp on Arch) whose
+      // members may open them; a newcomer's user usually is not in it yet.
+      const std::string group = owning_group(device);
+      const std::string join = group.empty() || group == "root" ? "dialout" : group;
+      text += " (permission: ";
+      text += group.empty() || group == "root" ? "serial ports normally belong to the group dialout"
+                                               : "the port belongs to the group " + group;
+      text += "; add your user to it with `sudo usermod -aG " + join + " $USER` and log in again)";
+      break;
+    }
+    case ENOENT:
+      text +=
+          " (no such port: unplugged, or a mistyped name? `ls /dev/serial/by-id` lists the "
+          "USB adapters plugged in)";
+      break;
+    case ENXIO:
+    case ENODEV:
+      text += " (the device has no driver or was unplugged)";
+      break;
+    case EISDIR:
+      text += " (a directory, not a port)";
+      break;
+    default:
+      break;
+  }
+  return text;
+}
+
 int open_serial_fd(const std::string& device, unsigned baud) {
   if (baud > 3000000) {
     throw TransportError(device + ": baud " + std::to_string(baud) + " is above 3 Mbaud");
@@ -580,7 +630,7 @@ int open_serial_fd(const std::string& device, unsigned baud) {
     const int err = errno;
     // TIOCEXCL of another host refuses the open itself (for non-root processes).
     if (err == EBUSY) throw_port_in_use(device);
-    throw TransportError("cannot open " + device + ": " + errno_text(err));
+    throw TransportError(port_open_error(device, err));
   }
   try {
     if (::isatty(fd) == 0) throw TransportError(device + ": not a serial port");

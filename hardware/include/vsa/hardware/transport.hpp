@@ -90,6 +90,10 @@ std::unique_ptr<Transport> make_slcan_fd_transport(int fd, const std::string& na
 // Opens a tty in raw mode (8N1, no flow control, VMIN/VTIME for low latency, ASYNC_LOW_LATENCY
 // where the driver has it) at the given baud (0 = leave as is). Returns a non-blocking fd.
 int open_serial_fd(const std::string& device, unsigned baud);
+// Why open(2) of `device` failed with errno `err`, in words a user can act on: "cannot open
+// <device>: <strerror>" and, for a permission, the group that owns the port (dialout) and how to
+// join it; for a missing port, where the plugged-in adapters are listed.
+std::string port_open_error(const std::string& device, int err);
 // Puts an open tty descriptor into raw mode (used for both ends of a pseudo-terminal).
 void make_raw(int fd);
 

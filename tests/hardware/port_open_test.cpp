@@ -1,0 +1,128 @@
+// Ports a user types (issue 11, item 5): what a typed name means, and why a port that cannot be
+// opened could not be, in words the user can act on.
+#include <fcntl.h>
+#include <grp.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <boost/asio/io_context.hpp>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "vsa/hardware/ports.hpp"
+#include "vsa/hardware/transport.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What opening `device` as a serial port throws.
+std::string open_failure(const std::string& device) {
+  boost::asio::io_context io;
+  auto t = vsa::hw::make_serial_transport(device, 115200);
+  try {
+    t->open(io);
+  } catch (const vsa::hw::TransportError& e) {
+    return e.what();
+  }
+  return "opened";
+}
+
+// A path that open(O_RDWR) refuses with EACCES for this process. Not root: a file of mode 000.
+// Root passes mode 000 (CAP_DAC_OVERRIDE), but the kernel refuses to open a read-only sysfs
+// attribute for writing to anyone.
+std::string path_denied(const fs::path& scratch) {
+  std::string path;
+  if (::geteuid() != 0) {
+    path = (scratch / "mode000").string();
+    std::ofstream(path).put('x');
+    fs::permissions(path, fs::perms::none);
+  } else {
+    path = "/sys/class/tty/tty0/dev";
+  }
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  if (fd >= 0) {
+    ::close(fd);
+    return {};
+  }
+  return errno == EACCES ? path : std::string();
+}
+
+fs::path scratch_dir(const char* name) {
+  const fs::path d = fs::temp_directory_path() / (name + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(PortOpen, APortThatDoesNotExistSaysSo) {
+  const std::string what = open_failure("/dev/serial/by-id/usb-no-such-rig-if00");
+  EXPECT_NE(what.find("cannot open /dev/serial/by-id/usb-no-such-rig-if00"), std::string::npos)
+      << what;
+  EXPECT_NE(what.find("no such port"), std::string::npos) << what;
+}
+
+TEST(PortOpen, APermissionDeniedNamesTheDialoutGroup) {
+  const fs::path dir = scratch_dir("vsa_port_open_");
+  const std::string denied = path_denied(dir);
+  if (denied.empty()) GTEST_SKIP() << "no path this process is refused (EACCES) on this machine";
+  const std::string what = open_failure(denied);
+  EXPECT_NE(what.find("cannot open " + denied + ": Permission denied"), std::string::npos) << what;
+  EXPECT_NE(what.find("usermod -aG dialout"), std::string::npos) << what;
+  fs::remove_all(dir);
+}
+
+TEST(PortOpen, APermissionDeniedNamesTheGroupThatOwnsThePort) {
+  // A port owned by another group than root is named by that group (uucp on Arch, say). The
+  // message is made from the errno and the port's owner, tested here without needing the kernel
+  // to refuse (the tests may run as root).
+  const fs::path dir = scratch_dir("vsa_port_group_");
+  const std::string port = (dir / "ttyFAKE0").string();
+  std::ofstream(port).put('x');
+  const group* g = ::getgrnam("dialout");
+  if (g == nullptr) g = ::getgrnam("nogroup");
+  if (g == nullptr || ::chown(port.c_str(), static_cast<uid_t>(-1), g->gr_gid) != 0) {
+    GTEST_SKIP() << "cannot give a file another group here";
+  }
+  const std::string name = g->gr_name;
+  const std::string what = vsa::hw::port_open_error(port, EACCES);
+  EXPECT_NE(what.find("the port belongs to the group " + name), std::string::npos) << what;
+  EXPECT_NE(what.find("sudo usermod -aG " + name + " $USER"), std::string::npos) << what;
+  fs::remove_all(dir);
+}
+
+TEST(PortOpen, AFileIsNotASerialPort) {
+  const fs::path dir = scratch_dir("vsa_port_file_");
+  const std::string file = (dir / "rig.log").string();
+  std::ofstream(file).put('x');
+  EXPECT_NE(open_failure(file).find("not a serial port"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(PortText, PathsAreSerialPortsAsTypedAndBareNamesAreLookedUp) {
+  const fs::path root = scratch_dir("vsa_port_text_");
+  fs::create_directories(root / "sys/class/net/can0");
+  using Kind = vsa::hw::PortInfo::Kind;
+  const auto pty = vsa::hw::port_from_text("  /dev/pts/7 \n", root);
+  ASSERT_TRUE(pty);
+  EXPECT_EQ(pty->path, "/dev/pts/7");
+  EXPECT_EQ(pty->kind, Kind::kSerial);
+  const auto link = vsa::hw::port_from_text("/tmp/vsa-rig", root);
+  ASSERT_TRUE(link);
+  EXPECT_EQ(link->path, "/tmp/vsa-rig");
+  const auto uart = vsa::hw::port_from_text("ttyAMA0", root);
+  ASSERT_TRUE(uart);
+  EXPECT_EQ(uart->path, "/dev/ttyAMA0");
+  EXPECT_EQ(uart->kind, Kind::kSerial);
+  const auto can = vsa::hw::port_from_text("can0", root);
+  ASSERT_TRUE(can);
+  EXPECT_EQ(can->path, "can0");
+  EXPECT_EQ(can->kind, Kind::kCan);
+  EXPECT_FALSE(vsa::hw::port_from_text("  ", root));
+  fs::remove_all(root);
+}
