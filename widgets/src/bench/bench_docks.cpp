@@ -11,10 +11,12 @@ BenchDocks::BenchDocks(QWidget* panel) : QObject(panel), panel_(panel) {
 }
 
 bool BenchDocks::eventFilter(QObject* watched, QEvent* event) {
-  // Spontaneous show and hide events are the window's (minimised, restored), not the tab's.
+  // Spontaneous show and hide events are the window's (minimised, restored), not the tab's. Nor
+  // is a hide while the window itself goes (hidden or destroyed; a close restored already): the
+  // window's layout may be half gone then.
   if (watched == panel_ && !event->spontaneous()) {
     if (event->type() == QEvent::Show) hideDocks();
-    if (event->type() == QEvent::Hide) restoreDocks();
+    if (event->type() == QEvent::Hide && panel_->window()->isVisible()) restoreDocks();
   }
   if (watched == window_.data() && event->type() == QEvent::Close) restoreDocks();
   return QObject::eventFilter(watched, event);
@@ -22,24 +24,24 @@ bool BenchDocks::eventFilter(QObject* watched, QEvent* event) {
 
 void BenchDocks::hideDocks() {
   auto* main = qobject_cast<QMainWindow*>(panel_->window());
-  if (main == nullptr || !hidden_.empty()) return;
+  if (main == nullptr || window_ != nullptr) return;
+  // The window's own record of its layout: which docks are shown, their order in each tab group,
+  // the tab in front, sizes, floating ones. Showing hidden docks one by one again gets the tab in
+  // front wrong (the last one shown comes to the front).
+  layout_ = main->saveState();
   for (QDockWidget* dock : main->findChildren<QDockWidget*>()) {
-    if (dock->isVisible() && !panel_->isAncestorOf(dock)) {
-      hidden_.emplace_back(dock);
-      dock->hide();
-    }
+    if (dock->isVisible() && !panel_->isAncestorOf(dock)) dock->hide();
   }
   window_ = main;
   main->installEventFilter(this);
 }
 
 void BenchDocks::restoreDocks() {
-  for (const QPointer<QDockWidget>& dock : hidden_) {
-    if (dock) dock->show();
-  }
-  hidden_.clear();
-  if (window_) window_->removeEventFilter(this);
+  if (window_ == nullptr) return;
+  window_->restoreState(layout_);
+  window_->removeEventFilter(this);
   window_ = nullptr;
+  layout_.clear();
 }
 
 }  // namespace vsa::widgets

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QSpinBox>
+#include <optional>
 
 #include "vsa/hardware/ports.hpp"
 
@@ -20,10 +21,17 @@ constexpr double kVirtualRigWatchdogS = 0.2;
 BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
   auto* form = new QFormLayout(this);
   link_ = new QComboBox;
+  link_->setObjectName(QStringLiteral("bench.port"));
+  // Editable: a port the scan does not find (the pty vsa-rig-sim prints, a by-id name, ttyAMA0,
+  // ttyTHS1, rfcomm0) is typed; the scan's ports are the suggestions.
+  link_->setEditable(true);
+  link_->setInsertPolicy(QComboBox::NoInsert);
   link_->setToolTip(
       tr("The in-process virtual rig (the core plant behind the rig protocol on a "
-         "pseudo-terminal), a USB serial port or a SocketCAN interface"));
+         "pseudo-terminal), a serial port or a SocketCAN interface. Pick one the scan found or "
+         "type any: the pty vsa-rig-sim prints, /dev/serial/by-id/…, ttyAMA0, rfcomm0, can0"));
   refresh_ = new QPushButton(tr("Rescan"));
+  refresh_->setObjectName(QStringLiteral("bench.rescan"));
   refresh_->setToolTip(tr("Look for serial ports and CAN interfaces again"));
   auto* row = new QHBoxLayout;
   row->addWidget(link_, 1);
@@ -68,23 +76,35 @@ BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
          "loaded the machine is; off for real-time behaviour"));
   form->addRow(QString(), lockstep_);
   connect_ = new QPushButton(tr("Connect"));
+  connect_->setObjectName(QStringLiteral("bench.connect"));
   disconnect_ = new QPushButton(tr("Disconnect"));
+  disconnect_->setObjectName(QStringLiteral("bench.disconnect"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(connect_);
   buttons->addWidget(disconnect_);
   form->addRow(buttons);
   connect(refresh_, &QPushButton::clicked, this, &BenchLinkBox::refreshPorts);
   connect(link_, &QComboBox::currentIndexChanged, this, &BenchLinkBox::updateEnabled);
+  connect(link_, &QComboBox::editTextChanged, this, &BenchLinkBox::updateEnabled);
   connect(framing_, &QComboBox::currentIndexChanged, this, &BenchLinkBox::updateEnabled);
   connect(connect_, &QPushButton::clicked, this, &BenchLinkBox::connectClicked);
   connect(disconnect_, &QPushButton::clicked, this, &BenchLinkBox::disconnectClicked);
   refreshPorts();
 }
 
+QVariantList BenchLinkBox::chosenPort() const {
+  // A suggestion picked (or typed out in full) is that entry; any other text is a port typed.
+  const int picked = link_->findText(link_->currentText());
+  if (picked >= 0) return link_->itemData(picked).toList();
+  const std::optional<hw::PortInfo> typed = hw::port_from_text(link_->currentText().toStdString());
+  if (!typed) return {static_cast<int>(hw::BenchLinkKind::kSerial), QString()};
+  const bool can = typed->kind == hw::PortInfo::Kind::kCan;
+  return {static_cast<int>(can ? hw::BenchLinkKind::kSocketCan : hw::BenchLinkKind::kSerial),
+          QString::fromStdString(typed->path)};
+}
+
 hw::BenchLinkKind BenchLinkBox::chosenKind() const {
-  const QVariantList d = link_->currentData().toList();
-  return d.isEmpty() ? hw::BenchLinkKind::kVirtualRig
-                     : static_cast<hw::BenchLinkKind>(d[0].toInt());
+  return static_cast<hw::BenchLinkKind>(chosenPort().at(0).toInt());
 }
 
 hw::BenchLinkOptions BenchLinkBox::options() const {
@@ -93,7 +113,7 @@ hw::BenchLinkOptions BenchLinkBox::options() const {
   if (o.kind == hw::BenchLinkKind::kSerial) {
     o.kind = static_cast<hw::BenchLinkKind>(framing_->currentData().toInt());
   }
-  const QVariantList d = link_->currentData().toList();
+  const QVariantList d = chosenPort();
   if (d.size() > 1) o.device = d[1].toString().toStdString();
   o.virtual_slcan = d.size() > 2 && d[2].toBool();
   o.baud = baud_->currentText().toUInt();
@@ -107,6 +127,8 @@ hw::BenchLinkOptions BenchLinkBox::options() const {
 
 void BenchLinkBox::refreshPorts() {
   const QSignalBlocker block(link_);
+  // A port typed before the rescan stays (the first scan starts at the virtual rig).
+  const QString before = link_->count() == 0 ? QString() : link_->currentText();
   link_->clear();
   link_->addItem(tr("Virtual rig (in-process)"),
                  QVariantList{static_cast<int>(hw::BenchLinkKind::kVirtualRig), QString()});
@@ -116,12 +138,15 @@ void BenchLinkBox::refreshPorts() {
     const QString path = QString::fromStdString(p.path);
     const QString desc = QString::fromStdString(p.description);
     const bool can = p.kind == hw::PortInfo::Kind::kCan;
-    const QString label = (can ? tr("SocketCAN %1") : tr("Serial %1")).arg(path) +
-                          (desc.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(desc));
+    // The path first, so that typing it completes to the entry.
+    const QString label = path + QStringLiteral(" (%1)").arg(can              ? tr("SocketCAN")
+                                                             : desc.isEmpty() ? tr("serial")
+                                                                              : desc);
     link_->addItem(label, QVariantList{static_cast<int>(can ? hw::BenchLinkKind::kSocketCan
                                                             : hw::BenchLinkKind::kSerial),
                                        path});
   }
+  if (!before.isEmpty()) link_->setEditText(before);
   updateEnabled();
 }
 

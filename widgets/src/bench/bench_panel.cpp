@@ -253,20 +253,31 @@ void BenchPanel::poll() {
 
 void BenchPanel::reportDisarm(const hw::BenchStatus& st, hw::BenchState before,
                               hw::DisarmReason reason_before) {
-  const bool went_down = st.state == hw::BenchState::kError ||
-                         (st.state == hw::BenchState::kDisarmed &&
-                          (before == hw::BenchState::kArmed || st.reason != reason_before));
-  if (!went_down || !bench_reason_is_alarm(st.reason) || st.reason == hw::DisarmReason::kEStop) {
-    return;
+  // Once per event: the link failing (whatever the reason: a handshake that never came has none),
+  // or a disarm the user did not ask for (an e-stop has its own banner already).
+  const bool failed = st.state == hw::BenchState::kError && before != hw::BenchState::kError;
+  const bool disarmed = st.state == hw::BenchState::kDisarmed &&
+                        (before == hw::BenchState::kArmed || st.reason != reason_before) &&
+                        bench_reason_is_alarm(st.reason) && st.reason != hw::DisarmReason::kEStop;
+  if (!failed && !disarmed) return;
+  QString text;
+  if (failed && !st.handshake) {
+    // The port opened, but no rig answered in its protocol: silence or frames it refused.
+    const double timeout_ms = connection()->config().handshake_timeout_s * 1e3;
+    text = tr("No handshake within %1 ms: check the port and the baud rate. Rig not armed, zero "
+              "torque")
+               .arg(timeout_ms, 0, 'f', 0);
+  } else if (failed) {
+    const QString reason = bench_reason_text(st.reason);  // none when it was not armed
+    text = reason.isEmpty() ? tr("Link lost, rig disarmed")
+                            : tr("Link lost, rig disarmed: %1").arg(reason);
+  } else {
+    text = tr("Rig disarmed: %1").arg(bench_reason_text(st.reason));
   }
-  QString text = st.state == hw::BenchState::kError ? tr("Link lost, rig disarmed: %1")
-                                                    : tr("Rig disarmed: %1");
-  text = text.arg(bench_reason_text(st.reason));
   // The disarm's own words (a later event may have replaced the latest message).
-  const std::string& why =
-      st.state == hw::BenchState::kError || st.reason_text.empty() ? st.message : st.reason_text;
+  const std::string& why = failed || st.reason_text.empty() ? st.message : st.reason_text;
   if (!why.empty()) text += QStringLiteral(" — %1").arg(QString::fromStdString(why));
-  if (st.state == hw::BenchState::kError) text += tr(". Disconnect, then Connect again.");
+  if (failed) text += tr(". Disconnect, then Connect again.");
   showBanner(text, true);
   emit alarm(text);
 }

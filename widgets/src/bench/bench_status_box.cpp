@@ -10,37 +10,43 @@
 namespace vsa::widgets {
 
 namespace {
+constexpr int kBannerPaddingPx = 6;
+
 QString banner_style(bool alarm) {
-  return alarm ? QStringLiteral(
-                     "QLabel { background: #c0392b; color: white; padding: 6px; "
-                     "border-radius: 3px; }")
-               : QStringLiteral(
-                     "QLabel { background: #2e86c1; color: white; padding: 6px; "
-                     "border-radius: 3px; }");
+  return QStringLiteral(
+             "QLabel { background: %1; color: white; padding: %2px; "
+             "border-radius: 3px; }")
+      .arg(alarm ? QStringLiteral("#c0392b") : QStringLiteral("#2e86c1"))
+      .arg(kBannerPaddingPx);
+}
+
+// Lines of text each label keeps room for, shown or not, so that the box never changes height
+// as the state, the banner and the statistics come and go (on a safety screen nothing moves).
+constexpr int kStateLines = 2;
+constexpr int kBannerLines = 4;
+constexpr int kRigLines = 3;
+constexpr int kLinkLines = 4;
+
+QLabel* make_label(int lines, bool bold) {
+  auto* label = new QLabel;
+  if (bold) {
+    QFont f = label->font();
+    f.setBold(true);
+    label->setFont(f);
+  }
+  label->setWordWrap(true);
+  label->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  label->setMinimumHeight(label->fontMetrics().lineSpacing() * lines);
+  return label;
 }
 }  // namespace
 
 BenchStatusBox::BenchStatusBox(QWidget* parent) : QGroupBox(tr("Rig"), parent) {
   auto* v = new QVBoxLayout(this);
-  banner_ = new QLabel;
-  banner_->setWordWrap(true);
-  banner_->setVisible(false);
-  banner_->setStyleSheet(banner_style(true));
-  v->addWidget(banner_);
-  state_label_ = new QLabel;
-  QFont bold = state_label_->font();
-  bold.setBold(true);
-  state_label_->setFont(bold);
-  state_label_->setWordWrap(true);
-  v->addWidget(state_label_);
-  rig_label_ = new QLabel;
-  rig_label_->setWordWrap(true);
-  v->addWidget(rig_label_);
-  link_label_ = new QLabel;
-  link_label_->setWordWrap(true);
-  v->addWidget(link_label_);
-
+  // The buttons first: the text below them may need another line now and then, and must never
+  // move what a hand is reaching for.
   estop_ = new QPushButton(tr("E-STOP  (Esc / F1)"));
+  estop_->setObjectName(QStringLiteral("bench.estop"));
   estop_->setToolTip(
       tr("Zero torque now and latch: the rig stays disarmed until Clear. Keys: Esc "
          "or F1, anywhere in the window"));
@@ -55,14 +61,35 @@ BenchStatusBox::BenchStatusBox(QWidget* parent) : QGroupBox(tr("Rig"), parent) {
   estop_->setFocusPolicy(Qt::NoFocus);
   v->addWidget(estop_);
   arm_ = new QPushButton(tr("Arm"));
+  arm_->setObjectName(QStringLiteral("bench.arm"));
   arm_->setToolTip(tr("Let the controller drive the rig (the reference time starts at 0)"));
   disarm_ = new QPushButton(tr("Disarm"));
+  disarm_->setObjectName(QStringLiteral("bench.disarm"));
   clear_estop_ = new QPushButton(tr("Clear E-STOP"));
+  clear_estop_->setObjectName(QStringLiteral("bench.clearEstop"));
   auto* row = new QHBoxLayout;
   row->addWidget(arm_);
   row->addWidget(disarm_);
   row->addWidget(clear_estop_);
   v->addLayout(row);
+
+  state_label_ = make_label(kStateLines, true);
+  state_label_->setObjectName(QStringLiteral("bench.state"));
+  v->addWidget(state_label_);
+  banner_ = make_label(kBannerLines, false);
+  banner_->setObjectName(QStringLiteral("bench.banner"));
+  // Its room stays when it is hidden; the padding of its style is room too.
+  banner_->setMinimumHeight(banner_->minimumHeight() + 2 * kBannerPaddingPx);
+  QSizePolicy keep = banner_->sizePolicy();
+  keep.setRetainSizeWhenHidden(true);
+  banner_->setSizePolicy(keep);
+  banner_->setVisible(false);
+  banner_->setStyleSheet(banner_style(true));
+  v->addWidget(banner_);
+  rig_label_ = make_label(kRigLines, false);
+  v->addWidget(rig_label_);
+  link_label_ = make_label(kLinkLines, false);
+  v->addWidget(link_label_);
   connect(estop_, &QPushButton::pressed, this, &BenchStatusBox::estopPressed);
   connect(arm_, &QPushButton::clicked, this, &BenchStatusBox::armClicked);
   connect(disarm_, &QPushButton::clicked, this, &BenchStatusBox::disarmClicked);

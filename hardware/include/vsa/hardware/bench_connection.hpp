@@ -64,6 +64,8 @@ class BenchConnection {
   BenchLoop& loop() { return *loop_; }
   const BenchLoop& loop() const { return *loop_; }
   VirtualRigOnPty* virtual_rig() { return rig_.get(); }
+  // The loop's settings as connected (rate, watchdog, handshake timeout, limits).
+  const BenchConfig& config() const { return config_; }
   // "serial /dev/ttyUSB0 at 3000000 baud": the link kind and the transport's own description.
   const std::string& describe() const { return describe_; }
   const std::string& transport_description() const { return transport_description_; }

@@ -1,12 +1,12 @@
 #pragma once
 // Room for the bench plots: while the bench panel is shown as a tab of a QMainWindow, the window's
 // (simulation) docks step aside; they come back when another tab is picked, and before the window
-// closes (it saves its layout then, which must have them shown).
+// closes (it saves its layout then, which must have them shown). They come back exactly as the user
+// left them: the same docks, the same tab in front of each group, the same sizes.
+#include <QByteArray>
 #include <QObject>
 #include <QPointer>
-#include <vector>
 
-class QDockWidget;
 class QMainWindow;
 class QWidget;
 
@@ -28,7 +28,7 @@ class BenchDocks : public QObject {
 
   QWidget* panel_;
   QPointer<QMainWindow> window_;  // the window whose docks are hidden, watched for Close
-  std::vector<QPointer<QDockWidget>> hidden_;
+  QByteArray layout_;             // its saveState() from before they were hidden
 };
 
 }  // namespace vsa::widgets

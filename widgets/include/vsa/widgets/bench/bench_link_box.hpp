@@ -1,8 +1,10 @@
 #pragma once
-// The bench panel's "Link" box: the port (virtual rig, serial ports, CAN interfaces), framing,
+// The bench panel's "Link" box: the port (virtual rig, the serial ports and CAN interfaces the
+// scan found, or any port typed into the editable box), framing,
 // baud and CAN rates, loop rate, host watchdog, lockstep, Connect / Disconnect. Its settings are
 // read at Connect and locked while a link is live or closing.
 #include <QGroupBox>
+#include <QVariantList>
 
 #include "vsa/hardware/bench_connection.hpp"
 
@@ -34,6 +36,8 @@ class BenchLinkBox : public QGroupBox {
   void disconnectClicked();
 
  private:
+  // {kind, device[, virtual SLCAN]}: the suggestion the box's text names, or the port typed.
+  QVariantList chosenPort() const;
   hw::BenchLinkKind chosenKind() const;  // kSerial for any serial port, whatever its framing
   void updateEnabled();
 
