@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <tuple>
 
 #include "vsa/core/lmi.hpp"
 #include "vsa/widgets/panels/key_slider.hpp"
@@ -12,12 +13,20 @@ namespace vsa::widgets {
 ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   layout_ = new QVBoxLayout(this);
   type_ = new QComboBox(this);
-  type_->addItem(tr("Open loop (T_pm from the input signal)"),
-                 static_cast<int>(ControllerType::kNone));
-  type_->addItem(tr("PD"), static_cast<int>(ControllerType::kPd));
-  type_->addItem(tr("SMC (Eq. 24, no observer)"), static_cast<int>(ControllerType::kSmc));
-  type_->addItem(tr("DOB-SMC (observer-based, Eq. 9–29)"),
-                 static_cast<int>(ControllerType::kDobSmc));
+  // Short names, so that the box fits a docked panel at 1024×700; the details are tooltips.
+  for (const auto& [name, what, type] :
+       {std::tuple{tr("Open loop"), tr("No controller: T_pm comes from the input signal"),
+                   ControllerType::kNone},
+        std::tuple{tr("PD"), tr("Proportional-derivative control of the load angle"),
+                   ControllerType::kPd},
+        std::tuple{tr("SMC (Eq. 24)"), tr("Sliding-mode control without the observer (Eq. 24)"),
+                   ControllerType::kSmc},
+        std::tuple{tr("DOB-SMC (Eq. 9–29)"),
+                   tr("Sliding-mode control with the LMI disturbance observer (Eq. 9–29)"),
+                   ControllerType::kDobSmc}}) {
+    type_->addItem(name, static_cast<int>(type));
+    type_->setItemData(type_->count() - 1, what, Qt::ToolTipRole);
+  }
   type_->setToolTip(tr("Control law of the position motor"));
   layout_->addWidget(type_);
   connect(type_, &QComboBox::activated, this, [this] {

@@ -21,6 +21,7 @@ const ScenarioKey& slider_key(std::string_view path) {
 
 ParamSpec key_spec(const ScenarioKey& key) {
   ParamSpec spec;
+  spec.name = utf8(key.path);
   spec.symbol = utf8(key.symbol.empty() ? key.path : key.symbol);
   spec.unit = utf8(key.unit);
   spec.tooltip =

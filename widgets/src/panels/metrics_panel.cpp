@@ -1,8 +1,10 @@
 #include "vsa/widgets/panels/metrics_panel.hpp"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -36,6 +38,23 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent), table_(new QTable
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setDefaultSectionSize(20);
   table_->setToolTip(tr("Metrics of each run (definitions in docs/model.md, \"Metrics\")"));
+  table_->setTextElideMode(Qt::ElideNone);  // a value is shown whole, or scrolled to
+  table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
+}
+
+void MetricsPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  fitNames();
+}
+
+// The names give way to the first run's values (down to a few characters; the full name is the
+// name's tooltip), so that a narrow dock shows a value next to each name; further runs scroll.
+void MetricsPanel::fitNames() {
+  const int first = table_->columnCount() > 0 ? table_->columnWidth(0) : 0;
+  const int room = table_->width() - 2 * table_->frameWidth() - first -
+                   table_->verticalScrollBar()->sizeHint().width();
+  const int floor = table_->fontMetrics().horizontalAdvance(QStringLiteral("tracking"));
+  table_->verticalHeader()->setMaximumWidth(std::max(room, floor));
 }
 
 void MetricsPanel::setColumns(const std::vector<workbench::MetricsColumn>& runs) {
@@ -61,6 +80,9 @@ void MetricsPanel::setColumns(const std::vector<workbench::MetricsColumn>& runs)
   QStringList row_names;
   for (const std::string& r : rows) row_names << QString::fromStdString(r);
   table_->setVerticalHeaderLabels(row_names);
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    table_->verticalHeaderItem(r)->setToolTip(row_names[r]);
+  }
   for (std::size_t c = 0; c < columns.size(); ++c) {
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const auto it = columns[c].find(rows[r]);
@@ -72,6 +94,7 @@ void MetricsPanel::setColumns(const std::vector<workbench::MetricsColumn>& runs)
     }
   }
   table_->resizeColumnsToContents();
+  fitNames();
 }
 
 }  // namespace vsa::widgets

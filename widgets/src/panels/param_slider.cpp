@@ -1,34 +1,55 @@
 #include "vsa/widgets/panels/param_slider.hpp"
 
-#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "vsa/widgets/panels/band_slider.hpp"
+#include "vsa/widgets/panels/number_field.hpp"
 
 namespace vsa::widgets {
 
+namespace {
+
+// A label that never shrinks below its text: the row gives way in the slider, not in the symbol
+// or the unit (a docked panel at 1024×700 cut "N·m·s/rad" to "N·m·s/").
+QLabel* fixed_label(const QString& text, int min_width, QWidget* parent) {
+  auto* label = new QLabel(text, parent);
+  label->setMinimumWidth(std::max(min_width, label->fontMetrics().horizontalAdvance(text)));
+  label->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
+  return label;
+}
+
+}  // namespace
+
 ParamSlider::ParamSlider(const ParamSpec& spec, QWidget* parent)
-    : QWidget(parent), spec_(spec), slider_(new BandSlider(this)), spin_(new QDoubleSpinBox(this)) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(0, 0, 0, 0);
-  auto* symbol = new QLabel(spec.symbol, this);
-  symbol->setMinimumWidth(44);
+    : QWidget(parent),
+      spec_(spec),
+      slider_(new BandSlider(this)),
+      spin_(new NumberField(this)),
+      refusal_(new QLabel(this)) {
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  auto* row = new QHBoxLayout;
+  column->addLayout(row);
+  auto* symbol = fixed_label(spec.symbol, 44, this);
   row->addWidget(symbol);
   slider_->setRange(0, kSteps);
-  slider_->setMinimumWidth(90);
+  slider_->setMinimumWidth(60);
   row->addWidget(slider_, 1);
-  spin_->setDecimals(spec.decimals);
-  spin_->setRange(spec.min, spec.max);
-  spin_->setSingleStep((spec.max - spec.min) / 100.0);
-  spin_->setKeyboardTracking(false);
+  spin_->setStepRange(spec.min, spec.max);
   spin_->setMinimumWidth(84);
   row->addWidget(spin_);
-  auto* unit = new QLabel(spec.unit, this);
-  unit->setMinimumWidth(58);
+  auto* unit = fixed_label(spec.unit, 58, this);
   row->addWidget(unit);
+  refusal_->setObjectName(QStringLiteral("refusal"));
+  refusal_->setWordWrap(true);
+  refusal_->setStyleSheet(QStringLiteral("color: #c0392b;"));
+  refusal_->setVisible(false);
+  column->addWidget(refusal_);
   const QString tip =
       QStringLiteral("<b>%1</b> [%2]<br>%3").arg(spec.symbol, spec.unit, spec.tooltip);
   for (QWidget* w : {static_cast<QWidget*>(symbol), static_cast<QWidget*>(slider_),
@@ -41,14 +62,45 @@ ParamSlider::ParamSlider(const ParamSpec& spec, QWidget* parent)
     spin_->blockSignals(true);
     spin_->setValue(v);
     spin_->blockSignals(false);
-    emit valueChanged(spin_->value());
-  });
-  connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-    slider_->blockSignals(true);
-    slider_->setValue(toSlider(v));
-    slider_->blockSignals(false);
+    shown_ = v;
+    refusal_->setVisible(false);
+    refusal_->clear();
     emit valueChanged(v);
   });
+  connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) { typed(v); });
+  connect(spin_, &NumberField::unreadable, this, [this](const QString& text) {
+    refuse(tr("%1: “%2” is not a number").arg(spec_.name, text));
+  });
+}
+
+void ParamSlider::typed(double v) {
+  if (v < spec_.min || v > spec_.max) {
+    refuse(tr("%1 = %2 %3 refused: the workbench takes %4 … %5 %3")
+               .arg(spec_.name, QString::number(v, 'g', 6), spec_.unit,
+                    QString::number(spec_.min, 'g', 6), QString::number(spec_.max, 'g', 6)));
+    return;
+  }
+  slider_->blockSignals(true);
+  slider_->setValue(toSlider(v));
+  slider_->blockSignals(false);
+  shown_ = v;
+  refusal_->setVisible(false);
+  refusal_->clear();
+  emit valueChanged(v);
+}
+
+void ParamSlider::refuse(const QString& why) {
+  {
+    const QSignalBlocker block(spin_);
+    spin_->setValue(shown_);
+  }
+  refusal_->setText(why);
+  refusal_->setVisible(true);
+  emit refused(why);
+}
+
+QString ParamSlider::refusal() const {
+  return refusal_->text();
 }
 
 double ParamSlider::value() const {
@@ -59,6 +111,7 @@ void ParamSlider::setValue(double v) {
   const QSignalBlocker a(slider_), b(spin_);
   spin_->setValue(v);
   slider_->setValue(toSlider(v));
+  shown_ = v;
 }
 
 void ParamSlider::setSliderPosition(int position) {
@@ -98,10 +151,13 @@ int ParamSlider::toSlider(double v) const {
   return static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kSteps));
 }
 
+// The value at a slider position, rounded to the spec's decimals (within [min, max]).
 double ParamSlider::fromSlider(int pos) const {
   const double f = static_cast<double>(pos) / kSteps;
-  if (spec_.log) return spec_.min * std::pow(spec_.max / spec_.min, f);
-  return spec_.min + f * (spec_.max - spec_.min);
+  const double v = spec_.log ? spec_.min * std::pow(spec_.max / spec_.min, f)
+                             : spec_.min + f * (spec_.max - spec_.min);
+  const double scale = std::pow(10.0, spec_.decimals);
+  return std::clamp(std::round(v * scale) / scale, spec_.min, spec_.max);
 }
 
 }  // namespace vsa::widgets

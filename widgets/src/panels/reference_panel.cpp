@@ -14,8 +14,11 @@ ReferencePanel::ReferencePanel(QWidget* parent) : QWidget(parent) {
   type_->addItem(tr("None"), static_cast<int>(Reference::Type::kNone));
   type_->addItem(tr("Constant"), static_cast<int>(Reference::Type::kConstant));
   type_->addItem(tr("Step at t0"), static_cast<int>(Reference::Type::kStep));
-  type_->addItem(tr("Sine (paper: 11π/90·sin(2πt − π/2) + 11π/90)"),
-                 static_cast<int>(Reference::Type::kSine));
+  type_->addItem(tr("Sine"), static_cast<int>(Reference::Type::kSine));
+  type_->setItemData(type_->count() - 1,
+                     tr("A_d·sin(2π·f_d·t + φ_d) + θd0; the paper's is "
+                        "11π/90·sin(2πt − π/2) + 11π/90"),
+                     Qt::ToolTipRole);
   type_->setToolTip(tr("Desired load angle θd(t) (Section 4)"));
   layout->addWidget(type_);
   connect(type_, &QComboBox::activated, this, [this] {

@@ -1,6 +1,8 @@
 #pragma once
 // Metrics panel: the step, tracking and chattering metrics of each run side by side (one column per
 // run), the same numbers `vsa-sim run --summary` prints; for the Table 2 study this is Table 2.
+// In a narrow dock the metric names give way (the full name in their tooltip) so that the first
+// run's values stay in view; the other runs scroll.
 #include <QWidget>
 #include <vector>
 
@@ -19,7 +21,12 @@ class MetricsPanel : public QWidget {
   void setColumns(const std::vector<workbench::MetricsColumn>& columns);
   QTableWidget* table() const { return table_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void fitNames();
+
   QTableWidget* table_ = nullptr;
 };
 

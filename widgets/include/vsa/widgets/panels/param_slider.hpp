@@ -1,26 +1,29 @@
 #pragma once
-// One tunable parameter: symbol, slider, spin box and unit on one row. The slider is linear or
+// One tunable parameter: symbol, slider, number field and unit on one row. The slider is linear or
 // logarithmic; an optional band (e.g. the LMI-feasible range of X) is drawn on the groove.
-// valueChanged is emitted for user changes only, never for setValue.
+// valueChanged is emitted for user changes only, never for setValue. A typed value outside
+// [min, max], or text that is not a number, is refused with a message under the row naming the
+// parameter, the value and the range; the field shows the value in effect again.
 #include <QWidget>
 #include <optional>
 #include <utility>
 
-class QDoubleSpinBox;
 class QLabel;
 
 namespace vsa::widgets {
 
 class BandSlider;
+class NumberField;
 
 struct ParamSpec {
+  QString name;     // what messages call it, e.g. "controller.kp2"
   QString symbol;   // paper notation, e.g. "k_p2"
   QString unit;     // e.g. "N·m·s/rad"
   QString tooltip;  // what the parameter is, with the equation it enters
   double min = 0.0;
   double max = 1.0;
   bool log = false;  // logarithmic slider (min > 0)
-  int decimals = 3;
+  int decimals = 3;  // a slider position's value is rounded to these decimals
 };
 
 class ParamSlider : public QWidget {
@@ -38,18 +41,26 @@ class ParamSlider : public QWidget {
   // Moves the slider as a user would (tests drive the GUI through this).
   void setSliderPosition(int position);
   int sliderPosition() const;
+  NumberField* field() const { return spin_; }
+  // Why the last typed value was refused; empty after an accepted change.
+  QString refusal() const;
   static constexpr int kSteps = 1000;
 
  signals:
   void valueChanged(double value);
+  void refused(const QString& why);
 
  private:
   int toSlider(double v) const;
   double fromSlider(int pos) const;
+  void refuse(const QString& why);
+  void typed(double v);
 
   ParamSpec spec_;
   BandSlider* slider_ = nullptr;
-  QDoubleSpinBox* spin_ = nullptr;
+  NumberField* spin_ = nullptr;
+  QLabel* refusal_ = nullptr;
+  double shown_ = 0.0;  // the value in effect (the field shows it again after a refusal)
   std::optional<std::pair<double, double>> band_;
 };
 
