@@ -1,6 +1,8 @@
 #include "vsa/widgets/plots/plot_view.hpp"
 
 #include <qcustomplot.h>
+#include <QApplication>
+#include <QFontMetrics>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,67 @@
 
 namespace vsa::widgets {
 
-PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+namespace {
+
+constexpr int kHoverGapPx = 8;  // between the cursor line and its read-out
+
+// Left edge of a read-out `width` px wide beside the cursor at `cursor_px`: to its right, or to its
+// left where the right side would leave the data area [left, right]; never outside it.
+int hover_left(int cursor_px, int width, int left, int right) {
+  int x = cursor_px + kHoverGapPx;
+  if (x + width > right) x = cursor_px - kHoverGapPx - width;
+  return std::clamp(x, left, std::max(left, right - width));
+}
+
+struct AxisLabel {
+  QString text;
+  QFont font;
+};
+
+// The first of these whose widest line fits `height_px` (the rotated label's room): the full label,
+// the short one ("symbol [unit]"), the short one on two lines, and that one point and two points
+// smaller; the last of them when none fits.
+AxisLabel fitted_label(const QString& full, const QString& short_label, const QFont& base,
+                       int height_px) {
+  QString two_lines = short_label;
+  two_lines.replace(QStringLiteral(" ["), QStringLiteral("\n["));
+  const double points = base.pointSizeF() > 0.0 ? base.pointSizeF() : 9.0;
+  const std::pair<const QString*, double> candidates[] = {
+      {&full, 0.0}, {&short_label, 0.0}, {&two_lines, 0.0}, {&two_lines, 1.0}, {&two_lines, 2.0}};
+  AxisLabel label;
+  for (const auto& [text, smaller] : candidates) {
+    label = {*text, base};
+    label.font.setPointSizeF(points - smaller);
+    if (QFontMetrics(label.font).boundingRect(QRect(), 0, label.text).width() <= height_px) break;
+  }
+  return label;
+}
+
+// A QCustomPlot whose size hints leave the legends' column out: its width changes as entries come
+// and go (and wrap), and that must not move the widgets beside the plot.
+class Canvas : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  QSize minimumSizeHint() const override { return withoutLegends(QCustomPlot::minimumSizeHint()); }
+  QSize sizeHint() const override { return withoutLegends(QCustomPlot::sizeHint()); }
+
+ private:
+  QSize withoutLegends(QSize hint) const {
+    QCPLayoutGrid* grid = plotLayout();
+    if (grid->columnCount() < 2) return hint;
+    int legends_px = 0;
+    for (int row = 0; row < grid->rowCount(); ++row) {
+      if (QCPLayoutElement* cell = grid->element(row, 1)) {
+        legends_px = std::max(legends_px, cell->minimumOuterSizeHint().width());
+      }
+    }
+    return {std::max(0, hint.width() - legends_px - grid->columnSpacing()), hint.height()};
+  }
+};
+
+}  // namespace
+
+PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new Canvas(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(plot_);
@@ -19,14 +81,19 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(thi
   plot_->setNoAntialiasingOnDrag(true);
   plot_->setPlottingHint(QCP::phFastPolylines, true);
   plot_->setAutoAddPlottableToLegend(false);
-  // Any zoom or pan by the user ends autoscale; a double click brings it back.
-  connect(plot_, &QCustomPlot::mousePress, this, [this] { autoscale_ = false; });
+  // A zoom or pan by the user ends autoscale (a wheel turn, or a drag beyond the drag distance:
+  // a click is neither); a double click brings it back.
+  connect(plot_, &QCustomPlot::mousePress, this,
+          [this](QMouseEvent* event) { press_pos_ = event->position().toPoint(); });
   connect(plot_, &QCustomPlot::mouseWheel, this, [this] { autoscale_ = false; });
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
     setAutoscale(true);
     redraw();
   });
   connect(plot_, &QCustomPlot::mouseMove, this, &PlotView::onMouseMove);
+  connect(plot_, &QCustomPlot::legendClick, this,
+          [this](QCPLegend*, QCPAbstractLegendItem* item) { toggleTrace(item); });
+  connect(plot_, &QCustomPlot::afterLayout, this, &PlotView::fitLayout);
   applyPalette();
 }
 
@@ -40,26 +107,109 @@ void PlotView::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
+void PlotView::leaveEvent(QEvent* event) {
+  QWidget::leaveEvent(event);
+  setCursor(std::nan(""));
+}
+
 void PlotView::applyPalette() {
   // Follow the system light/dark palette: background, axes, grid and legends.
   plot_->setBackground(palette().color(QPalette::Base));
-  for (const Panel& p : panels_) style_panel(p.rect, p.cursor, palette());
+  for (const Panel& p : panels_) style_panel({p.rect, p.legend}, p.cursor, hover_, palette());
+  if (title_ != nullptr) title_->setTextColor(palette().color(QPalette::Text));
+  dimHiddenEntries();
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
+void PlotView::fitLayout() {
+  // Runs inside each replot, after the layout: what depends on the panels' heights is chosen here
+  // and the layout redone once if anything changed (labels change only the left margin, legend
+  // columns only the legends' width, so the heights stay).
+  if (panels_.empty()) return;
+  int row_px = panels_.front().rect->outerRect().height();
+  for (const Panel& p : panels_) row_px = std::min(row_px, p.rect->outerRect().height());
+  bool changed = false;
+  for (const Panel& p : panels_) {
+    // A label longer than its panel would run into the next one's.
+    QCPAxis* y = p.rect->axis(QCPAxis::atLeft);
+    const AxisLabel wanted = fitted_label(p.label, p.short_label, plot_->font(), p.rect->height());
+    if (y->label() != wanted.text || y->labelFont() != wanted.font) {
+      y->setLabel(wanted.text);
+      y->setLabelFont(wanted.font);
+      y->setSelectedLabelFont(wanted.font);
+      changed = true;
+    }
+    // Legend entries in as many columns as its row's height needs.
+    if (p.legend->itemCount() == 0) continue;
+    const int entry_px = p.legend->item(0)->minimumOuterSizeHint().height();
+    const QMargins m = p.legend->margins();
+    const int rows = std::max(1, (row_px - 8 - m.top() - m.bottom()) / std::max(1, entry_px));
+    if (p.legend->wrap() != rows) {
+      p.legend->setWrap(rows);
+      p.legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
+      changed = true;
+    }
+  }
+  if (!changed) return;
+  QCPLayoutGrid* layout = plot_->plotLayout();
+  layout->update(QCPLayoutElement::upPreparation);
+  layout->update(QCPLayoutElement::upMargins);
+  layout->update(QCPLayoutElement::upLayout);
+}
+
 void PlotView::onMouseMove(QMouseEvent* event) {
-  const QPointF pos = event->position();
+  const QPoint pos = event->position().toPoint();
+  if (event->buttons() != Qt::NoButton &&
+      (pos - press_pos_).manhattanLength() >= QApplication::startDragDistance()) {
+    autoscale_ = false;  // a drag pans the view
+  }
   for (std::size_t i = 0; i < panels_.size(); ++i) {
     const Panel& p = panels_[i];
-    if (!p.time_axis || !p.rect->rect().contains(pos.toPoint())) continue;
+    if (!p.time_axis || !p.rect->rect().contains(pos)) continue;
     const double t = p.rect->axis(QCPAxis::atBottom)->pixelToCoord(pos.x());
     setCursor(t);
+    showHover(i, t, pos.x());
     emit readout(readoutAt(static_cast<int>(i), t));
     return;
   }
+  setCursor(std::nan(""));
+}
+
+void PlotView::showHover(std::size_t panel, double t, double x_px) {
+  if (hover_ == nullptr) return;
+  const Panel& p = panels_[panel];
+  QStringList lines{QStringLiteral("t = %1 s").arg(t, 0, 'f', 4)};
+  for (const Series& s : series_) {
+    if (s.role == SeriesRole::kGhost) continue;
+    for (const Trace& trace : s.traces[panel]) {
+      const auto* graph = static_cast<const QCPGraph*>(trace.plottable);
+      if (!graph->visible()) continue;
+      const auto it = graph->data()->findBegin(t, false);
+      if (it == graph->data()->constEnd()) continue;
+      lines << QStringLiteral("%1 = %2").arg(graph->name()).arg(it->value, 0, 'g', 4);
+    }
+  }
+  if (lines.size() == 1) {
+    hover_->setVisible(false);
+    return;
+  }
+  hover_->setText(lines.join(QLatin1Char('\n')));
+  const QMargins pad = hover_->padding();
+  const QRect text =
+      QFontMetrics(hover_->font()).boundingRect(QRect(), Qt::AlignLeft, hover_->text());
+  const int w = text.width() + pad.left() + pad.right() + 2;
+  const int h = text.height() + pad.top() + pad.bottom() + 2;
+  const QRect area = p.rect->rect();
+  // Inside the hovered panel's data area; a read-out taller than the panel starts at the panel's
+  // top and stays inside the plot.
+  const int x = hover_left(static_cast<int>(x_px), w, area.left(), area.right());
+  const int y = std::clamp(area.top() + 2, 0, std::max(0, plot_->height() - h));
+  hover_->position->setCoords(x, y);
+  hover_->setVisible(true);
 }
 
 void PlotView::setCursor(double t) {
+  if (hover_ != nullptr && !std::isfinite(t)) hover_->setVisible(false);
   for (const Panel& p : panels_) {
     if (p.cursor == nullptr) continue;
     p.cursor->setVisible(std::isfinite(t));
@@ -78,6 +228,7 @@ QString PlotView::readoutAt(int panel, double t) const {
     if (s.role == SeriesRole::kGhost) continue;
     for (const Trace& trace : s.traces[pi]) {
       const auto* graph = static_cast<const QCPGraph*>(trace.plottable);
+      if (!graph->visible()) continue;
       const auto it = graph->data()->findBegin(t, false);
       if (it == graph->data()->constEnd()) continue;
       parts << QStringLiteral("%1 = %2").arg(graph->name()).arg(it->value, 0, 'g', 4);
@@ -97,15 +248,21 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
   plot_->clearItems();
   plot_->plotLayout()->clear();
   title_ = nullptr;
+  hover_ = nullptr;
   panels_.clear();
   color_cursor_ = 0;
+  span_t0_s_ = span_t1_s_ = 0.0;
   auto* margins = new QCPMarginGroup(plot_);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Panel p;
     p.spec = panels[i];
     p.time_axis = p.spec.x == "t";
-    p.rect = add_panel(plot_, static_cast<int>(i), p.spec, i + 1 == panels.size(), margins,
-                       font().family());
+    const PanelParts parts = add_panel(plot_, static_cast<int>(i), p.spec, i + 1 == panels.size(),
+                                       margins, font().family());
+    p.rect = parts.rect;
+    p.legend = parts.legend;
+    p.label = p.rect->axis(QCPAxis::atLeft)->label();
+    p.short_label = short_axis_label(p.spec);
     if (p.time_axis) {
       connect(p.rect->axis(QCPAxis::atBottom),
               QOverload<const QCPRange&>::of(&QCPAxis::rangeChanged), this,
@@ -114,6 +271,7 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     if (p.time_axis) p.cursor = add_cursor(plot_, p.rect);
     panels_.push_back(p);
   }
+  hover_ = add_hover_label(plot_, font().family());
   applyPalette();
 }
 
@@ -140,18 +298,20 @@ QString PlotView::title() const {
   return title_ != nullptr ? title_->text() : QString();
 }
 
-int PlotView::addSeries(const QString& label, SeriesRole role) {
+int PlotView::addSeries(const QString& label, SeriesRole role, int colour) {
   Series s;
   s.role = role;
   for (Panel& p : panels_) {
     std::vector<Trace> traces;
-    auto* legend = qobject_cast<QCPLegend*>(p.rect->insetLayout()->elementAt(0));
+    QCPLegend* legend = p.legend;
+    const XColumn xc = x_column(p.spec.x);
+    int column = 0;
     for (const std::string& col : p.spec.y) {
       const SampleColumn* yc = find_sample_column(col);
-      const SampleColumn* xc = find_sample_column(p.spec.x);
-      if (yc == nullptr || xc == nullptr) continue;
+      if (yc == nullptr || xc.column == nullptr) continue;
       Trace trace;
-      trace.x = xc->member;
+      trace.x = xc.column->member;
+      trace.x_minus = xc.minus != nullptr ? xc.minus->member : nullptr;
       trace.y = yc->member;
       trace.curve = !p.time_axis;
       QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
@@ -166,7 +326,8 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
       QPen pen;
       switch (role) {
         case SeriesRole::kRun:
-          pen = QPen(trace_color(color_cursor_++), 1.0);
+          pen = colour >= 0 ? QPen(QBrush(trace_color(colour)), 1.0, trace_style(column))
+                            : QPen(trace_color(color_cursor_++), 1.0);
           break;
         case SeriesRole::kReference:
           pen = QPen(QColor(40, 40, 40), 1.0, Qt::DashLine);
@@ -183,6 +344,7 @@ int PlotView::addSeries(const QString& label, SeriesRole role) {
       trace.plottable->setName(role == SeriesRole::kReference ? name + tr(" (ref)") : name);
       if (legend != nullptr && role != SeriesRole::kGhost) trace.plottable->addToLegend(legend);
       traces.push_back(trace);
+      ++column;
     }
     s.traces.push_back(std::move(traces));
   }
@@ -221,6 +383,22 @@ void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
     }
   }
   appendSeriesData(series, samples);
+  Series& s = series_.at(static_cast<std::size_t>(series));
+  for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
+    for (Trace& trace : s.traces[pi]) {
+      // Zero throughout says nothing (no observer, no friction) and would cover the axis line.
+      const bool zero = trace.y_lo == 0.0 && trace.y_hi == 0.0;
+      trace.plottable->setVisible(!zero);
+      QCPLegend* legend = panels_[pi].legend;
+      if (zero) {
+        if (QCPPlottableLegendItem* item = legend->itemWithPlottable(trace.plottable)) {
+          legend->removeItem(item);
+        }
+      } else if (s.role != SeriesRole::kGhost && !legend->hasItemWithPlottable(trace.plottable)) {
+        trace.plottable->addToLegend(legend);
+      }
+    }
+  }
 }
 
 void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
@@ -229,7 +407,9 @@ void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
   for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
     for (Trace& trace : panel) {
       for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double x = samples[i].*trace.x, y = samples[i].*trace.y;
+        const double x = trace.x_minus != nullptr ? samples[i].*trace.x - samples[i].*trace.x_minus
+                                                  : samples[i].*trace.x;
+        const double y = samples[i].*trace.y;
         xs[static_cast<int>(i)] = x;
         ys[static_cast<int>(i)] = y;
         if (!std::isfinite(x) || !std::isfinite(y)) continue;  // QCustomPlot draws a gap
@@ -266,12 +446,10 @@ void PlotView::removeSeries(SeriesRole role) {
 void PlotView::dropTraces(Series& series) {
   // QCustomPlot only cleans its default legend when a plottable goes; these legends are ours.
   for (std::size_t pi = 0; pi < series.traces.size(); ++pi) {
-    auto* legend = qobject_cast<QCPLegend*>(panels_[pi].rect->insetLayout()->elementAt(0));
+    QCPLegend* legend = panels_[pi].legend;
     for (Trace& trace : series.traces[pi]) {
-      if (legend != nullptr) {
-        if (QCPPlottableLegendItem* item = legend->itemWithPlottable(trace.plottable)) {
-          legend->removeItem(item);
-        }
+      if (QCPPlottableLegendItem* item = legend->itemWithPlottable(trace.plottable)) {
+        legend->removeItem(item);
       }
       plot_->removePlottable(trace.plottable);
     }
@@ -293,7 +471,27 @@ int PlotView::pointCount(int series, int panel, int column) const {
                      : static_cast<QCPGraph*>(trace.plottable)->dataCount();
 }
 
+SeriesRole PlotView::seriesRole(int series) const {
+  return series_.at(static_cast<std::size_t>(series)).role;
+}
+
+QCPAbstractPlottable* PlotView::plottable(int series, int panel, int column) const {
+  return series_.at(static_cast<std::size_t>(series))
+      .traces.at(static_cast<std::size_t>(panel))
+      .at(static_cast<std::size_t>(column))
+      .plottable;
+}
+
 void PlotView::setTimeRange(double t0, double t1) {
+  span_t0_s_ = t0;
+  span_t1_s_ = t1;
+  for (Panel& p : panels_) {
+    if (p.time_axis) p.rect->axis(QCPAxis::atBottom)->setRange(t0, t1);
+  }
+}
+
+void PlotView::zoomTime(double t0, double t1) {
+  autoscale_ = false;
   for (Panel& p : panels_) {
     if (p.time_axis) p.rect->axis(QCPAxis::atBottom)->setRange(t0, t1);
   }
@@ -328,11 +526,13 @@ void PlotView::fitValues() {
     Panel& p = panels_[pi];
     QCPAxis* ya = p.rect->axis(QCPAxis::atLeft);
     QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
+    // Autoscale undoes a time zoom as well: the whole span again.
+    if (p.time_axis && span_t1_s_ > span_t0_s_) xa->setRange(span_t0_s_, span_t1_s_);
     bool first = true;
     QCPRange yr, xr;
     for (const Series& s : series_) {
       for (const Trace& trace : s.traces[pi]) {
-        if (trace.x_lo > trace.x_hi) continue;  // no finite point
+        if (trace.x_lo > trace.x_hi || !trace.plottable->visible()) continue;
         const QCPRange k(trace.x_lo, trace.x_hi);
         QCPRange r(trace.y_lo, trace.y_hi);
         // Zoomed into part of a run: scan the points in view.
@@ -370,8 +570,45 @@ void PlotView::redraw() {
 
 bool PlotView::exportImage(const QString& path, QString* error, int width, int height) {
   if (autoscale_) fitValues();
-  return export_plot(plot_, path, width > 0 ? width : std::max(plot_->width(), 800),
-                     height > 0 ? height : std::max(plot_->height(), 600), error);
+  const bool asked = width > 0 && height > 0;
+  const int panels = static_cast<int>(std::max<std::size_t>(1, panels_.size()));
+  const QSize size = asked         ? QSize(width, height)
+                     : isVisible() ? plot_->size()
+                                   : QSize(800, 60 + 260 * panels);
+  // The figure, not the pointer: the cursor line and its read-out stay out of the file.
+  std::vector<QCPAbstractItem*> hidden;
+  for (int i = 0; i < plot_->itemCount(); ++i) {
+    QCPAbstractItem* item = plot_->item(i);
+    if (item->visible()) {
+      item->setVisible(false);
+      hidden.push_back(item);
+    }
+  }
+  const bool ok =
+      export_plot(plot_, path, size.width(), size.height(), asked ? 1.0 : kPngScale, error);
+  for (QCPAbstractItem* item : hidden) item->setVisible(true);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+  return ok;
+}
+
+void PlotView::toggleTrace(QCPAbstractLegendItem* item) {
+  auto* entry = qobject_cast<QCPPlottableLegendItem*>(item);
+  if (entry == nullptr) return;
+  entry->plottable()->setVisible(!entry->plottable()->visible());
+  dimHiddenEntries();
+  redraw();
+}
+
+void PlotView::dimHiddenEntries() {
+  // A hidden trace keeps its entry, greyed, so that a second click shows it again.
+  const QColor shown = palette().color(QPalette::Text);
+  const QColor hidden = palette().color(QPalette::Disabled, QPalette::Text);
+  for (const Panel& p : panels_) {
+    for (int i = 0; i < p.legend->itemCount(); ++i) {
+      auto* entry = qobject_cast<QCPPlottableLegendItem*>(p.legend->item(i));
+      if (entry != nullptr) entry->setTextColor(entry->plottable()->visible() ? shown : hidden);
+    }
+  }
 }
 
 }  // namespace vsa::widgets

@@ -31,9 +31,12 @@ void show_study(PlotView& view, const Study& study, const std::vector<workbench:
   view.setPanels(study_panels(study));
   view.setTitle(QString::fromStdString(study.title.empty() ? study.name : study.title));
   double t_end = 0.0;
+  int colour = 0;
   for (const workbench::RunResult& r : runs) {
-    const int i = view.addSeries(runs.size() > 1 ? QString::fromStdString(r.label) : QString(),
-                                 SeriesRole::kRun);
+    // Several variants: one colour per variant in every panel, so each can be followed.
+    const bool several = runs.size() > 1;
+    const int i = view.addSeries(several ? QString::fromStdString(r.label) : QString(),
+                                 SeriesRole::kRun, several ? colour++ : -1);
     view.setSeriesData(i, r.samples);
     if (!r.samples.empty()) t_end = std::max(t_end, r.samples.back().t);
   }

@@ -25,8 +25,10 @@ PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
   addTab(xy_, tr("X–Y: torque against deflection"));
   bench_ = new BenchPanel(this);
   addTab(bench_, tr("Bench (rig)"));
-  xy_->setPanels({PlotSpec{"T_vs against θ", {"T_vs"}, "theta"},
-                  PlotSpec{"T_a against θ_pm", {"T_a"}, "theta_pm"}});
+  // Each torque against the deflection that makes it (Eq. 1): the mechanism's T_vs = ∫K dθ against
+  // θ, the transmission's T_a = K_a(θ_pm − θ) + … against θ_pm − θ.
+  xy_->setPanels({PlotSpec{"T_vs (mechanism)", {"T_vs"}, "theta"},
+                  PlotSpec{"T_a (transmission)", {"T_a"}, "theta_pm-theta"}});
   for (PlotView* v : {live_, study_}) connect(v, &PlotView::readout, this, &PlotTabs::readout);
   connect(&drain_timer_, &QTimer::timeout, this, &PlotTabs::drain);
   drain_timer_.start(kDrainIntervalMs);
@@ -46,10 +48,7 @@ void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
     const int i = study_->addSeries(QString::fromStdString(g.label), SeriesRole::kGhost);
     study_->setSeriesData(i, g.samples);
   }
-  if (zoomed) {  // keep the user's zoom across re-runs
-    study_->setAutoscale(false);
-    study_->setTimeRange(range.first, range.second);
-  }
+  if (zoomed) study_->zoomTime(range.first, range.second);  // the user's zoom stays
   study_->redraw();
 }
 
@@ -73,12 +72,14 @@ void PlotTabs::restartLive(bool layout_changed) {
 }
 
 void PlotTabs::showReference() {
-  live_->removeSeries(SeriesRole::kReference);
-  if (const auto& reference = model_.document().reference()) {
-    const int ref = live_->addSeries(tr("ref"), SeriesRole::kReference);
-    live_->setSeriesData(ref, reference->samples);
+  for (PlotView* v : {live_, xy_}) {
+    v->removeSeries(SeriesRole::kReference);
+    if (const auto& reference = model_.document().reference()) {
+      const int ref = v->addSeries(tr("ref"), SeriesRole::kReference);
+      v->setSeriesData(ref, reference->samples);
+    }
+    v->redraw();
   }
-  live_->redraw();
 }
 
 void PlotTabs::autoscale() {
@@ -91,6 +92,13 @@ void PlotTabs::autoscale() {
 void PlotTabs::drain() {
   const std::span<const Sample> batch = model_.drain();
   emit drained();
+  // Run shows the whole run again, whatever the user zoomed into before.
+  const bool running = model_.run_state() == workbench::RunState::kRunning;
+  if (running && !live_running_) {
+    live_->setAutoscale(true);
+    xy_->setAutoscale(true);
+  }
+  live_running_ = running;
   if (batch.empty()) return;
   live_->appendSeriesData(0, batch);
   xy_->appendSeriesData(0, batch);

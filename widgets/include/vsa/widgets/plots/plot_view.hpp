@@ -14,7 +14,10 @@
 class QCustomPlot;
 class QCPAbstractPlottable;
 class QCPAxisRect;
+class QCPAbstractLegendItem;
 class QCPItemStraightLine;
+class QCPItemText;
+class QCPLegend;
 class QCPTextElement;
 class QMouseEvent;
 
@@ -36,21 +39,35 @@ class PlotView : public QWidget {
   QString title() const;
 
   // A new series drawn in every panel; returns its index. An empty label names traces by column.
-  int addSeries(const QString& label, SeriesRole role);
+  // A run series gets a colour per column, or with `colour` >= 0 that one colour in every panel
+  // (trace_color(colour): one per study variant) and a line style per column.
+  int addSeries(const QString& label, SeriesRole role, int colour = -1);
   // Room for `points` samples in every trace of `series`, so that appending a live run of that
   // length never reallocates (and copies) the traces' data on the GUI thread.
   void reserveSeries(int series, int points);
+  // A complete run. A trace that is zero throughout (T̂d of a law without an observer) is not
+  // drawn and has no legend entry.
   void setSeriesData(int series, std::span<const Sample> samples);
+  // More samples of a streaming run (every trace stays drawn).
   void appendSeriesData(int series, std::span<const Sample> samples);
   void removeSeries(SeriesRole role);
   void clearSeries();
   int seriesCount() const { return static_cast<int>(series_.size()); }
   // Points of one trace (series, panel, column index in that panel), for tests and read-outs.
   int pointCount(int series, int panel, int column) const;
+  SeriesRole seriesRole(int series) const;
+  // The drawn object of one trace (series, panel, column index in that panel).
+  QCPAbstractPlottable* plottable(int series, int panel, int column) const;
+  QCPLegend* legend(int panel) const { return panels_.at(static_cast<std::size_t>(panel)).legend; }
+  QCPAxisRect* axisRect(int panel) const {
+    return panels_.at(static_cast<std::size_t>(panel)).rect;
+  }
 
-  // Time range shown by every time panel; autoscale fits the values (and the x range of X–Y
-  // panels).
+  // The run's time span: shown by every time panel now and whenever autoscale is on (autoscale
+  // fits the values in it, and the x range of X–Y panels).
   void setTimeRange(double t0, double t1);
+  // Shows [t0, t1] of the time span as a user's zoom does: autoscale off until it is asked for.
+  void zoomTime(double t0, double t1);
   void setAutoscale(bool on);
   bool autoscale() const { return autoscale_; }
   std::pair<double, double> timeRange() const;
@@ -58,7 +75,11 @@ class PlotView : public QWidget {
   // Queued redraw (coalesced by Qt): call after changing data.
   void redraw();
 
-  // Writes the panels as PNG, SVG or PDF (by the file's suffix). False with a message on failure.
+  // PNG exports have kPngScale × the pixels of the size shown (sharp on print and HiDPI).
+  static constexpr double kPngScale = 2.0;
+  // Writes the panels as PNG, SVG or PDF (by the file's suffix) at the size shown (a hidden view
+  // at 800 × 260 per panel), or at width × height (then PNG at scale 1), without the cursor and
+  // its read-out. False with a message on failure.
   bool exportImage(const QString& path, QString* error, int width = 0, int height = 0);
 
   QCustomPlot* customPlot() const { return plot_; }
@@ -68,6 +89,8 @@ class PlotView : public QWidget {
   QString readoutAt(int panel, double t) const;
   // Draws the cursor line at time t in every time panel (NaN hides it).
   void setCursor(double t);
+  // The box beside the cursor with the hovered panel's values (one line per trace).
+  QCPItemText* hoverLabel() const { return hover_; }
 
  signals:
   // The cursor read-out while the mouse moves over a panel.
@@ -76,11 +99,13 @@ class PlotView : public QWidget {
  protected:
   void changeEvent(QEvent* event) override;
   void showEvent(QShowEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
  private:
   struct Trace {
     QCPAbstractPlottable* plottable = nullptr;
     double Sample::*x = nullptr;
+    double Sample::*x_minus = nullptr;  // x is x − x_minus (a deflection) when set
     double Sample::*y = nullptr;
     bool curve = false;
     // Bounds of all the data, kept as it is appended: autoscale over the whole run then reads
@@ -94,21 +119,30 @@ class PlotView : public QWidget {
   struct Panel {
     PlotSpec spec;
     QCPAxisRect* rect = nullptr;
+    QCPLegend* legend = nullptr;
     QCPItemStraightLine* cursor = nullptr;
+    QString label, short_label;  // the y label, and the one for a panel too short for it
     bool time_axis = true;
   };
 
   void fitValues();
+  void fitLayout();
   void applyPalette();
   void onMouseMove(QMouseEvent* event);
+  void showHover(std::size_t panel, double t, double x_px);
+  void toggleTrace(QCPAbstractLegendItem* item);
+  void dimHiddenEntries();
   void dropTraces(Series& series);
   void syncTimeAxes(QCPAxisRect* source);
 
   QCustomPlot* plot_ = nullptr;
   QCPTextElement* title_ = nullptr;
+  QCPItemText* hover_ = nullptr;
   std::vector<Panel> panels_;
   std::vector<Series> series_;
   bool autoscale_ = true;
+  double span_t0_s_ = 0.0, span_t1_s_ = 0.0;  // the time span (empty: the axis as it is)
+  QPoint press_pos_;                          // where the mouse went down (drag or click)
   bool syncing_ = false;
   bool stale_ = false;  // data changed while hidden
   int color_cursor_ = 0;

@@ -54,6 +54,7 @@ class PlotTabs : public QTabWidget {
   BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
   QTimer drain_timer_;
   long long frames_ = 0;
+  bool live_running_ = false;  // as of the last drain: Run turns autoscale back on
 };
 
 }  // namespace vsa::widgets
