@@ -2,23 +2,88 @@
 // paper's Figure 7 study loaded (or the study / session given on the command line).
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QLabel>
 #include <QTabWidget>
-#include <algorithm>
+#include <QTextStream>
+#include <cstdio>
+#include <vector>
 
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("VSA Workbench"));
-  QApplication::setApplicationName(QStringLiteral("vsa-workbench"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+namespace {
 
-  QCommandLineParser cli;
-  cli.setApplicationDescription(
-      QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
-  cli.addHelpOption();
-  cli.addVersionOption();
+const QStringList kTabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
+                           QStringLiteral("bench")};
+
+// QGuiApplication takes some options for itself and removes them from argv, with one dash or
+// two: "--session FILE" went to Qt's session manager and never reached the parser ("--session=F"
+// did, as Qt does not know that spelling). So the workbench's own options are taken out before
+// Qt sees the arguments; whatever Qt leaves is parsed after them (unknown options are refused).
+struct SplitArguments {
+  QStringList ours;           // the program name, then our options with their values
+  std::vector<char*> for_qt;  // the program name and the rest, for QApplication
+};
+
+SplitArguments split_arguments(int argc, char** argv, const QStringList& with_value,
+                               const QStringList& flags, const QStringList& short_with_value) {
+  SplitArguments split;
+  split.ours << QString::fromLocal8Bit(argv[0]);
+  split.for_qt.push_back(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    const QString arg = QString::fromLocal8Bit(argv[i]);
+    if (arg == QStringLiteral("--")) {  // the rest are file names: ours
+      for (; i < argc; ++i) split.ours << QString::fromLocal8Bit(argv[i]);
+      break;
+    }
+    const QString name =
+        arg.startsWith(QStringLiteral("--")) ? arg.mid(2).section(u'=', 0, 0) : QString();
+    const bool long_value = with_value.contains(name);
+    const bool short_value =
+        arg.size() >= 2 && arg[0] == u'-' && arg[1] != u'-' && short_with_value.contains(arg[1]);
+    if (long_value || short_value) {
+      split.ours << arg;
+      // "--study FILE" and "-s FILE" take the next word; "--study=FILE" and "-sFILE" do not.
+      const bool value_follows = long_value ? !arg.contains(u'=') : arg.size() == 2;
+      if (value_follows && i + 1 < argc) split.ours << QString::fromLocal8Bit(argv[++i]);
+    } else if (flags.contains(name)) {
+      split.ours << arg;
+    } else {
+      split.for_qt.push_back(argv[i]);
+    }
+  }
+  split.for_qt.push_back(nullptr);  // argv[argc] is null
+  return split;
+}
+
+// --print-loaded: what the window opened, one "key: value" a line (for scripts and the tests).
+void print_loaded(const vsa::widgets::MainWindow& window) {
+  const vsa::workbench::Workbench& model = window.model();
+  const auto& doc = model.document();
+  const auto* status = window.findChild<QLabel*>(QStringLiteral("status.message"));
+  QTextStream out(stdout);
+  out << "study: "
+      << (doc.path().empty() ? QStringLiteral("(built-in default)")
+                             : QString::fromStdString(doc.path()))
+      << '\n'
+      << "variants: " << doc.study().variants.size() << '\n'
+      << "variant: "
+      << QString::fromStdString(doc.study().variants[static_cast<std::size_t>(doc.variant())].label)
+      << '\n'
+      << "session: "
+      << (model.session_path().empty() ? QStringLiteral("(none)")
+                                       : QString::fromStdString(model.session_path()))
+      << '\n'
+      << "tab: " << kTabs.value(window.tabs()->currentIndex()) << '\n'
+      << "running: " << (model.worker().running() ? "yes" : "no") << '\n'
+      << "bench: " << (window.benchPanel()->connected() ? "connected" : "not connected") << '\n'
+      << "title: " << window.windowTitle() << '\n'
+      << "status: " << (status != nullptr ? status->text() : QString()) << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   const QCommandLineOption study({QStringLiteral("s"), QStringLiteral("study")},
                                  QStringLiteral("Open this study or scenario file."),
                                  QStringLiteral("FILE"));
@@ -31,23 +96,49 @@ int main(int argc, char** argv) {
   const QCommandLineOption bench_arm(
       QStringLiteral("bench-arm"),
       QStringLiteral("Bench tab: connect to the virtual rig and arm at once (for demos)."));
-  cli.addOptions({study, session, run, tab, bench_arm});
-  cli.process(app);
+  const QCommandLineOption print(
+      QStringLiteral("print-loaded"),
+      QStringLiteral("Open what the other options say, print what was opened and exit."));
+
+  SplitArguments args = split_arguments(
+      argc, argv, {QStringLiteral("study"), QStringLiteral("session"), QStringLiteral("tab")},
+      {QStringLiteral("run"), QStringLiteral("bench-arm"), QStringLiteral("print-loaded")},
+      {QStringLiteral("s")});
+  int qt_argc = static_cast<int>(args.for_qt.size()) - 1;
+  QApplication app(qt_argc, args.for_qt.data());
+  QApplication::setOrganizationName(QStringLiteral("VSA Workbench"));
+  QApplication::setApplicationName(QStringLiteral("vsa-workbench"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(
+      QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addOptions({study, session, run, tab, bench_arm, print});
+  cli.process(args.ours + QApplication::arguments().mid(1));
+
+  const qsizetype tab_index = kTabs.indexOf(cli.value(tab).toLower());
+  if (tab_index < 0) {
+    std::fprintf(stderr, "vsa-workbench: unknown tab \"%s\" (live, study, xy or bench)\n",
+                 qPrintable(cli.value(tab)));
+    return 2;
+  }
 
   vsa::widgets::MainWindow window;
-  vsa::workbench::Workbench& model = window.model();
-  if (cli.isSet(session)) {
-    model.open_session(cli.value(session).toStdString());
-  } else if (cli.isSet(study)) {
-    model.open_study(cli.value(study).toStdString());
-  } else {
-    model.open_default();
+  // A file that cannot be opened is reported (status bar and stderr) and the default opens.
+  if (!window.openAtStart(cli.value(study), cli.value(session))) {
+    const auto* status = window.findChild<QLabel*>(QStringLiteral("status.message"));
+    std::fprintf(stderr, "vsa-workbench: %s\n", qPrintable(status->text()));
   }
-  const QStringList tabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
-                            QStringLiteral("bench")};
-  window.tabs()->setCurrentIndex(std::max(0, static_cast<int>(tabs.indexOf(cli.value(tab)))));
-  window.show();
-  if (cli.isSet(run)) model.run();
+  // A session shows the tab it was saved with, unless --tab says otherwise.
+  if (cli.isSet(tab)) window.tabs()->setCurrentIndex(static_cast<int>(tab_index));
+  if (cli.isSet(run)) window.model().run();
   if (cli.isSet(bench_arm)) window.benchPanel()->connectAndArm();
+  if (cli.isSet(print)) {
+    print_loaded(window);
+    return 0;
+  }
+  window.show();
   return QApplication::exec();
 }

@@ -1,6 +1,8 @@
 #include "vsa/workbench/study_document.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <utility>
 
 namespace vsa::workbench {
@@ -20,6 +22,42 @@ Study default_study() {
   return st;
 }
 
+bool natural_less(const std::string& a, const std::string& b) {
+  auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      // Compare the two numbers: without leading zeros, the longer is larger, else digit by digit.
+      const std::size_t a0 = i, b0 = j;
+      while (i < a.size() && digit(a[i])) ++i;
+      while (j < b.size() && digit(b[j])) ++j;
+      std::string_view x(a.data() + a0, i - a0), y(b.data() + b0, j - b0);
+      x.remove_prefix(std::min(x.find_first_not_of('0'), x.size()));
+      y.remove_prefix(std::min(y.find_first_not_of('0'), y.size()));
+      if (x.size() != y.size()) return x.size() < y.size();
+      if (x != y) return x < y;
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::vector<std::filesystem::path> list_studies(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end(), [](const auto& x, const auto& y) {
+    return natural_less(x.filename().string(), y.filename().string());
+  });
+  return files;
+}
+
 StudyDocument::StudyDocument()
     : study_(default_study()),
       live_(ValidatedScenario::check(study_.variants.front().scenario, kOrigin)) {}
@@ -36,6 +74,7 @@ void StudyDocument::load(Study study, std::string path, int variant) {
   results_.clear();
   ghost_.clear();
   reference_.reset();
+  edits_ = 0;
 }
 
 EditEffect StudyDocument::apply_edit(const Edit& edit) {
@@ -46,6 +85,7 @@ EditEffect StudyDocument::apply_edit(const Edit& edit) {
   const EditEffect effect{edit.restart, checked.get().closed_loop() != live_.get().closed_loop()};
   live_ = std::move(checked);
   for (Variant& v : study_.variants) edit.apply(v.scenario);
+  ++edits_;
   return effect;
 }
 

@@ -3,6 +3,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QMenuBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <algorithm>
@@ -25,21 +26,28 @@ MainWindow::MainWindow(QWidget* parent)
   setCentralWidget(tabs_);
   files_ = new FileActions(model_, *tabs_, this);
   run_ = new RunControls(model_, this);
-  docks_ = new WindowDocks(model_, this);
+  docks_ = new WindowDocks(model_, this,
+                           [this](const QString& action) { return files_->mayDiscard(action); });
   status_ = new StatusLine(statusBar());
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
   connect(run_, &RunControls::autoscaleRequested, tabs_, &PlotTabs::autoscale);
+  connect(run_, &RunControls::runCommanded, status_, &StatusLine::clearError);
   connect(tabs_, &PlotTabs::drained, run_, &RunControls::showRunState);
   connect(tabs_, &PlotTabs::readout, status_, &StatusLine::showReadout);
   connect(tabs_, &PlotTabs::timeShown, status_, &StatusLine::showTime);
   connect(tabs_, &PlotTabs::message, status_, &StatusLine::showMessage);
   connect(docks_, &WindowDocks::message, status_, &StatusLine::showMessage);
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int tab) { model_.set_tab(tab); });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int tab) {
+    model_.set_tab(tab);
+    status_->clearReadout();  // it read another tab's plot
+  });
   docks_->loadLessons();
 
-  resize(1500, 950);
+  // 1500×950, or the screen's free area when it is smaller (a window larger than its screen
+  // hides its right side and its status bar).
+  resize(QSize(1500, 950).boundedTo(screen()->availableGeometry().size()));
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
@@ -59,7 +67,30 @@ BenchPanel* MainWindow::benchPanel() const {
   return tabs_->bench();
 }
 
+bool MainWindow::openAtStart(const QString& study, const QString& session) {
+  bool opened = true;
+  if (!session.isEmpty()) {
+    opened = model_.open_session(session.toStdString());
+  } else if (!study.isEmpty()) {
+    opened = model_.open_study(study.toStdString());
+  } else {
+    model_.open_default();
+  }
+  if (opened) return true;
+  // The failed open changed nothing, and nothing was shown yet: the default study is opened so
+  // that every panel, the variant box and the plots are built; its "Opened" message would hide
+  // why the file given was not opened, so the error comes back after it.
+  const QString error = status_->message();
+  model_.open_default();
+  status_->showMessage(tr("%1 — opened the default study instead").arg(error), true);
+  return false;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!files_->mayDiscard(tr("Closing the workbench"))) {
+    event->ignore();
+    return;
+  }
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
@@ -68,6 +99,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::study_loaded() {
   const Study& study = model_.document().study();
+  files_->documentLoaded();
+  status_->clearReadout();
   run_->showVariants();
   docks_->showStudy();
   tabs_->showStudy();
@@ -87,6 +120,8 @@ void MainWindow::scenario_edited() {
 
 void MainWindow::live_restarted(bool layout_changed) {
   tabs_->restartLive(layout_changed);
+  status_->restartLive(model_.scenario().sim.output_dt);
+  run_->showOutputStep(model_.scenario().sim.output_dt);
   run_->showRunState();
 }
 
@@ -97,6 +132,7 @@ void MainWindow::live_finished() {
 void MainWindow::results_changed() {
   const std::vector<workbench::RunResult>& runs = model_.document().results();
   tabs_->showResults(runs);
+  status_->clearReadout();  // it read the previous results
   docks_->showResults(runs);
   emit studyResultsChanged();
 }
@@ -110,6 +146,7 @@ void MainWindow::speed_changed() {
 }
 
 void MainWindow::session_opened() {
+  files_->documentLoaded();  // the session's own edits are saved in it
   tabs_->setCurrentIndex(std::clamp(model_.tab(), 0, tabs_->count() - 1));
 }
 

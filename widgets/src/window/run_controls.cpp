@@ -28,14 +28,17 @@ RunControls::RunControls(workbench::Workbench& model, QMainWindow* window)
              [this] {
                model_.run_pause();
                showRunState();
+               emit runCommanded();
              });
   add(tr("Reset"), "action.reset", Qt::Key_R, tr("Back to t = 0 (R)"), [this] {
     model_.reset();
     showRunState();
+    emit runCommanded();
   });
-  add(tr("Step"), "action.step", Qt::Key_Period, tr("One output sample (.)"), [this] {
+  step_ = add(tr("Step"), "action.step", Qt::Key_Period, tr("One output sample (.)"), [this] {
     model_.step();
     showRunState();
+    emit runCommanded();
   });
   add(tr("Pin as reference"), "action.pin", Qt::Key_P,
       tr("Keep the live run as a dashed reference (P)"), [this] { model_.pin_reference(); });
@@ -66,6 +69,10 @@ void RunControls::showVariants() {
 void RunControls::showSelectedVariant() {
   const QSignalBlocker block(variants_);
   variants_->setCurrentIndex(model_.document().variant());
+}
+
+void RunControls::showOutputStep(double output_dt_s) {
+  step_->setToolTip(tr("Advance one output sample, %1 ms (.)").arg(output_dt_s * 1e3, 0, 'g', 4));
 }
 
 void RunControls::showRunState() {

@@ -2,9 +2,13 @@
 
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QResizeEvent>
 #include <QScrollArea>
+#include <QTabBar>
 #include <QTimer>
+#include <algorithm>
 #include <exception>
+#include <utility>
 
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/panels/controller_panel.hpp"
@@ -19,6 +23,10 @@
 namespace vsa::widgets {
 
 namespace {
+constexpr int kLeftWidthPx = 380;     // controller, plant, …: a slider row with its spin box
+constexpr int kRightWidthPx = 330;    // lessons, metrics, Table 2
+constexpr int kMinPlotWidthPx = 400;  // what the plots keep when the docks grow back
+
 QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString& name,
                        QWidget* content, bool scroll) {
   auto* dock = new QDockWidget(title, window);
@@ -36,8 +44,9 @@ QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString&
 }
 }  // namespace
 
-WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window)
-    : QObject(window), model_(model) {
+WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window,
+                         std::function<bool(const QString&)> may_discard)
+    : QObject(window), model_(model), window_(window), may_discard_(std::move(may_discard)) {
   controller_ = new ControllerPanel;
   plant_ = new PlantPanel;
   stiffness_ = new StiffnessPanel;
@@ -68,7 +77,12 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window)
   window->addDockWidget(Qt::RightDockWidgetArea, metrics);
   window->tabifyDockWidget(metrics, table2);
   metrics->raise();
-  window->resizeDocks({controller, lessons}, {380, 330}, Qt::Horizontal);
+  window->resizeDocks({controller, lessons}, {kLeftWidthPx, kRightWidthPx}, Qt::Horizontal);
+  left_ = controller;
+  right_ = lessons;
+  keepTabTitlesWhole({plant, stiffness, reference, sim});
+  keepTabTitlesWhole({metrics, table2});
+  window->installEventFilter(this);
 
   connect(controller_, &ControllerPanel::edited, this, &WindowDocks::forward);
   connect(plant_, &PlantPanel::edited, this, &WindowDocks::forward);
@@ -76,10 +90,53 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window)
   connect(reference_, &ReferencePanel::edited, this, &WindowDocks::forward);
   connect(sim_, &SimPanel::edited, this, &WindowDocks::forward);
   connect(sim_, &SimPanel::speedChanged, this, [this](double f) { model_.set_speed(f); });
-  connect(lessons_, &LessonsPanel::lessonStarted, this,
-          [this](const workbench::Lesson& l) { lesson_pending_ = model_.start_lesson(l); });
-  connect(table2_, &Table2View::openTable2Requested, this,
-          [this] { model_.open_study(resource_dir() / "studies" / "table2_step_response.json"); });
+  connect(lessons_, &LessonsPanel::lessonStarted, this, [this](const workbench::Lesson& l) {
+    if (may_discard_(tr("Starting the lesson"))) lesson_pending_ = model_.start_lesson(l);
+  });
+  connect(table2_, &Table2View::openTable2Requested, this, [this] {
+    if (may_discard_(tr("Opening the Table 2 study")))
+      model_.open_study(resource_dir() / "studies" / "table2_step_response.json");
+  });
+}
+
+void WindowDocks::keepTabTitlesWhole(const std::vector<QDockWidget*>& group) {
+  // QMainWindow elides the titles of a dock area's tab bar ("Pl…", "Stiffn…") once the area is
+  // narrower than its tabs. A tab bar with the same titles says how wide that is.
+  QTabBar probe;
+  probe.setFont(window_->font());
+  for (QDockWidget* dock : group) probe.addTab(dock->windowTitle());
+  const int width_px = probe.sizeHint().width();
+  for (QDockWidget* dock : group) dock->setMinimumWidth(std::max(dock->minimumWidth(), width_px));
+}
+
+bool WindowDocks::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == window_ && event->type() == QEvent::Resize && window_->isVisible()) {
+    const auto* resize = static_cast<QResizeEvent*>(event);
+    // Before the window's own layout gives the new width out (else all of it to the plots).
+    if (resize->oldSize().isValid() && resize->size().width() > resize->oldSize().width())
+      growDocksBack(resize->size().width());
+  }
+  return QObject::eventFilter(watched, event);
+}
+
+void WindowDocks::growDocksBack(int window_width_px) {
+  // A grown window gives all its new width to the central plots, so docks squeezed by a small
+  // window stayed squeezed. They get their start width back, in proportion when the window is
+  // too small for both and the plots' share.
+  const double scale = std::clamp(
+      static_cast<double>(window_width_px - kMinPlotWidthPx) / (kLeftWidthPx + kRightWidthPx), 0.0,
+      1.0);
+  QList<QDockWidget*> docks;
+  QList<int> widths;
+  const std::pair<QDockWidget*, int> sides[] = {{left_, kLeftWidthPx}, {right_, kRightWidthPx}};
+  for (const auto& [dock, width_px] : sides) {
+    const int want = static_cast<int>(scale * width_px);
+    if (dock->isVisible() && !dock->isFloating() && dock->width() < want) {
+      docks << dock;
+      widths << want;
+    }
+  }
+  if (!docks.isEmpty()) window_->resizeDocks(docks, widths, Qt::Horizontal);
 }
 
 void WindowDocks::loadLessons() {

@@ -2,6 +2,8 @@
 // The study document: the open study and its variants, the variant that runs live, the live
 // scenario with every edit, the study's last results, the previous ones (the ghost) and the
 // pinned reference. State and its rules only: Workbench runs it.
+#include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -30,6 +32,12 @@ struct EditEffect {
 // The study shown when no file is open: one DOB-SMC variant of the default scenario.
 Study default_study();
 
+// The study files (*.json) in `dir` in natural order, as a reader counts: fig2 … fig9, fig10,
+// fig12, then the others (a run of digits compares as a number). Empty when `dir` is missing.
+std::vector<std::filesystem::path> list_studies(const std::filesystem::path& dir);
+// The natural order of list_studies: true when `a` comes before `b`.
+bool natural_less(const std::string& a, const std::string& b);
+
 class StudyDocument {
  public:
   StudyDocument();  // default_study()
@@ -56,6 +64,10 @@ class StudyDocument {
   const std::vector<RunResult>& results() const { return results_; }
   const std::vector<RunResult>& ghost() const { return ghost_; }
   const std::optional<RunResult>& reference() const { return reference_; }
+  // Accepted edits since the study was loaded: what opening another file would throw away (a
+  // session's own edited scenario is what it loaded, not an edit). The view compares it with the
+  // count at its last save.
+  std::uint64_t edits() const { return edits_; }
 
  private:
   Study study_;
@@ -64,6 +76,7 @@ class StudyDocument {
   ValidatedScenario live_;
   std::vector<RunResult> results_, ghost_;
   std::optional<RunResult> reference_;
+  std::uint64_t edits_ = 0;
 };
 
 }  // namespace vsa::workbench

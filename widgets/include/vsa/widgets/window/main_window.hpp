@@ -29,6 +29,11 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   QTabWidget* tabs() const;
   BenchPanel* benchPanel() const;
 
+  // The start-up files (vsa-workbench --session / --study; empty = not given): the session, else
+  // the study, else the default study. A file that cannot be opened leaves its error in red in
+  // the status bar and the default study opens, fully built; false then.
+  bool openAtStart(const QString& study, const QString& session);
+
  signals:
   // The study's new results are drawn (the Study tab, metrics and Table 2).
   void studyResultsChanged();

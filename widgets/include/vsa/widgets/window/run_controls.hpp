@@ -23,13 +23,18 @@ class RunControls : public QObject {
   void showSelectedVariant();
   // Run, Pause or Resume on the run action.
   void showRunState();
+  // Step advances one output sample: its tooltip says how long that is.
+  void showOutputStep(double output_dt_s);
 
  signals:
   void autoscaleRequested();
+  // Run / pause, Reset or Step was pressed (an error about the previous run is answered).
+  void runCommanded();
 
  private:
   workbench::Workbench& model_;
   QAction* run_ = nullptr;
+  QAction* step_ = nullptr;
   QComboBox* variants_ = nullptr;
 };
 

@@ -1,14 +1,18 @@
 #pragma once
 // The window's docked panels: controller, plant, stiffness, reference and simulation on the left;
 // lessons, metrics and Table 2 on the right. Forwards every panel edit to the model and shows the
-// scenario the model holds.
+// scenario the model holds. Keeps the tab titles of the tabbed docks whole, and gives the docks
+// their width back when a shrunk window grows again.
 #include <QObject>
+#include <QString>
+#include <functional>
 #include <vector>
 
 #include "vsa/widgets/panels/scenario_edit.hpp"
 #include "vsa/workbench/run_result.hpp"
 #include "vsa/workbench/workbench.hpp"
 
+class QDockWidget;
 class QMainWindow;
 
 namespace vsa::widgets {
@@ -26,7 +30,10 @@ class WindowDocks : public QObject {
   Q_OBJECT
 
  public:
-  WindowDocks(workbench::Workbench& model, QMainWindow* window);
+  // `may_discard(action)`: whether the user lets the edits and the pin go before a lesson or
+  // the Table 2 button opens another study (FileActions::mayDiscard).
+  WindowDocks(workbench::Workbench& model, QMainWindow* window,
+              std::function<bool(const QString&)> may_discard);
   // The shipped lessons (resources/lessons), or a message why not.
   void loadLessons();
 
@@ -45,10 +52,21 @@ class WindowDocks : public QObject {
  signals:
   void message(const QString& text, bool error);
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void forward(const ScenarioEdit& edit);
+  // The docks tabbed together are never narrower than their whole tab titles.
+  void keepTabTitlesWhole(const std::vector<QDockWidget*>& group);
+  // Widens the side docks back towards their width at start (never narrows them).
+  void growDocksBack(int window_width_px);
 
   workbench::Workbench& model_;
+  QMainWindow* window_;
+  QDockWidget* left_ = nullptr;   // the controller dock: the left side's width
+  QDockWidget* right_ = nullptr;  // the lessons dock: the right side's width
+  std::function<bool(const QString&)> may_discard_;
   ControllerPanel* controller_ = nullptr;
   PlantPanel* plant_ = nullptr;
   StiffnessPanel* stiffness_ = nullptr;

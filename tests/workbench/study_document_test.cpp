@@ -1,0 +1,55 @@
+// The study document's bookkeeping for the window: the shipped studies in a reader's order and
+// the edits that opening another file would throw away.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "support.hpp"
+#include "vsa/workbench/study_document.hpp"
+
+namespace vsa::workbench {
+namespace {
+
+TEST(StudyList, NumbersInNamesCountAsNumbersNotText) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("vsa_study_list_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"fig10_a.json", "fig2_b.json", "fig12_c.json", "table2_d.json",
+                           "fig9_e.json", "stiffness_f.json", "notes.txt"}) {
+    std::ofstream(dir / name) << "{}";
+  }
+  std::vector<std::string> names;
+  for (const auto& p : list_studies(dir)) names.push_back(p.filename().string());
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(names, (std::vector<std::string>{"fig2_b.json", "fig9_e.json", "fig10_a.json",
+                                             "fig12_c.json", "stiffness_f.json", "table2_d.json"}));
+  EXPECT_TRUE(list_studies(dir).empty());  // gone: no studies, no throw
+}
+
+TEST(StudyList, NaturalOrderIsAStrictOrder) {
+  EXPECT_TRUE(natural_less("fig2", "fig10"));
+  EXPECT_FALSE(natural_less("fig10", "fig2"));
+  EXPECT_FALSE(natural_less("fig2", "fig2"));
+  EXPECT_TRUE(natural_less("fig2", "fig2a"));
+  EXPECT_TRUE(natural_less("fig1", "fig01a"));  // equal numbers: the rest decides
+  EXPECT_TRUE(natural_less("a9", "b1"));
+}
+
+TEST(StudyDocument, CountsTheAcceptedEditsSinceTheStudyWasLoaded) {
+  StudyDocument doc;
+  EXPECT_EQ(doc.edits(), 0u);
+  doc.apply_edit({"kp2 = 60", [](Scenario& s) { s.controller.kp2 = 60.0; }});
+  doc.apply_edit({"kp2 = 70", [](Scenario& s) { s.controller.kp2 = 70.0; }});
+  EXPECT_EQ(doc.edits(), 2u);
+  EXPECT_THROW(doc.apply_edit({"J = -1", [](Scenario& s) { s.plant.J = -1.0; }}), ScenarioError);
+  EXPECT_EQ(doc.edits(), 2u);  // refused: nothing to lose
+  doc.replace_live(doc.scenario());
+  EXPECT_EQ(doc.edits(), 2u);  // a session's edited scenario is loaded, not edited
+  doc.load(default_study(), std::string(), 0);
+  EXPECT_EQ(doc.edits(), 0u);
+}
+
+}  // namespace
+}  // namespace vsa::workbench
