@@ -196,6 +196,8 @@ TEST(StatusBar, AnOldRedErrorAndTheReadoutGoWithTheStateTheyDescribed) {
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
   ASSERT_TRUE(test::wait_until([&] { return shows_red(w); })) << test::status(w);
   EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("bmp"))) << test::status(w);
+  QApplication::setActiveWindow(&w);  // back from the dialog (offscreen does not do it)
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
   QTest::keyClick(&w, Qt::Key_Space);  // the user goes on: Run; the old error goes
   EXPECT_FALSE(shows_red(w)) << test::status(w);
   EXPECT_FALSE(test::status_message(w).contains(QStringLiteral("bmp")));
@@ -207,19 +209,25 @@ TEST(StatusBar, AnOldRedErrorAndTheReadoutGoWithTheStateTheyDescribed) {
   QTest::keyClick(&w, Qt::Key_Space);  // pause
   auto* readout = test::find<QLabel>(w, "status.readout");
   auto* time = test::find<QLabel>(w, "status.time");
-  auto hover = [&] {
+  auto hover = [&](int dx_px) {  // a move to a new point over the first panel
     QCustomPlot* plot = live->customPlot();
     const QRect r = plot->axisRect(0)->rect();
-    QTest::mouseMove(plot, QPoint(r.left() + r.width() / 100, r.center().y()));  // t ≈ 0.04 s
+    QTest::mouseMove(plot,
+                     QPoint(r.left() + r.width() / 100 + dx_px, r.center().y()));  // t ≈ 0.04 s
     return test::wait_until([&] { return !readout->text().isEmpty(); });
   };
-  ASSERT_TRUE(hover());
+  ASSERT_TRUE(hover(0));
   ASSERT_NE(time->text(), QStringLiteral("t = 0.0000 s"));
   QTest::keyClick(&w, Qt::Key_R);  // reset: the run they read is gone
   EXPECT_TRUE(readout->text().isEmpty()) << readout->text().toStdString();
   EXPECT_EQ(time->text(), QStringLiteral("t = 0.0000 s"));
 
-  ASSERT_TRUE(hover());
+  QTest::keyClick(&w, Qt::Key_Space);  // a new run to read
+  ASSERT_TRUE(test::wait_until([&] {
+    return !w.model().live_samples().empty() && w.model().live_samples().back().t > 0.1;
+  }));
+  QTest::keyClick(&w, Qt::Key_Space);
+  ASSERT_TRUE(hover(3));
   ASSERT_TRUE(click_menu_entry(w, QStringLiteral("Studies"), QStringLiteral("fig2_")));
   EXPECT_TRUE(w.model().document().path().ends_with("fig2_friction_constant_k.json"));
   EXPECT_TRUE(readout->text().isEmpty()) << readout->text().toStdString();
