@@ -4,11 +4,13 @@
 
 #include <QFile>
 #include <QImage>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSvgRenderer>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QTimer>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -147,7 +149,15 @@ TEST(Lessons, EachOpensItsStudyRunsAndExplains) {
     SCOPED_TRACE(l.file);
     panel->select(i);
     EXPECT_FALSE(panel->text()->toPlainText().contains(QStringLiteral("What the plots show")));
+    // The previous lesson's shortened duration is an edit: starting the next one asks first.
+    QTimer discard(&w);
+    QObject::connect(&discard, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        box->button(QMessageBox::Discard)->click();
+    });
+    discard.start(20);
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+    discard.stop();
     EXPECT_TRUE(w.model().document().path().ends_with(l.study));
     EXPECT_TRUE(w.model().worker().running());
     ASSERT_TRUE(
