@@ -22,7 +22,7 @@ QString banner_style(bool alarm) {
 
 // Lines of text each label keeps room for, shown or not, so that the box never changes height
 // as the state, the banner and the statistics come and go (on a safety screen nothing moves).
-constexpr int kStateLines = 2;
+constexpr int kStateLines = 3;
 constexpr int kBannerLines = 4;
 constexpr int kRigLines = 3;
 constexpr int kLinkLines = 4;
