@@ -46,5 +46,18 @@ TEST(LiveSamples, DrainsReturnTheNewSamplesAndTheHistoryNeverMoves) {
   EXPECT_EQ(metrics.back().summary, summarize(wb.scenario(), drained));
 }
 
+TEST(LiveSamples, TheStartSampleAloneIsNothingToPin) {
+  test::Inbox inbox;
+  test::Recorder seen;
+  Workbench wb(&seen, inbox.post());
+  wb.open_default();
+  ASSERT_TRUE(test::wait_until([&] { return !wb.live_samples().empty(); }, 5000, &inbox,
+                               [&] { wb.drain(); }));
+  ASSERT_EQ(wb.live_samples().size(), 1u);  // paused at t = 0
+  EXPECT_FALSE(wb.pin_reference());
+  EXPECT_NE(seen.last().find("Nothing to pin yet"), std::string::npos) << seen.last();
+  EXPECT_FALSE(wb.document().reference().has_value());
+}
+
 }  // namespace
 }  // namespace vsa::workbench

@@ -150,7 +150,7 @@ void Workbench::set_speed(double realtime_factor) {
 }
 
 bool Workbench::pin_reference() {
-  if (live_samples_.empty()) {
+  if (live_samples_.size() < 2) {  // the t = 0 sample alone is no run to compare with
     say("Nothing to pin yet: run the simulation first");
     return false;
   }
