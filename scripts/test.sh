@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# One command: install what is missing, build, and run every test (release and sanitizer builds).
+# One command: install what is missing, build, and run every test (release, ASan/UBSan and TSan builds).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
@@ -8,5 +8,13 @@ bash scripts/build.sh default
 QT_QPA_PLATFORM=offscreen ctest --preset default -j "$(nproc)"
 bash scripts/build.sh sanitize
 ctest --preset sanitize -j "$(nproc)"
+# ThreadSanitizer over the threaded code (simulation thread, study threads, bench loop, logger,
+# virtual rig). Its preset leaves out the single-threaded Section 3/4 physics runs (minutes under
+# TSan, nothing to race) and the eight tests that hold a 1 kHz deadline, which a 5–15× slower
+# host misses by design of the safety checks (they disarm it): docs/architecture.md, "Tests".
+# The bench tests run one at a time there: each runs a real-time loop that two at once slow further.
+bash scripts/build.sh tsan
+ctest --preset tsan -LE hardware -j "$(nproc)"
+ctest --preset tsan -L hardware -j 1
 # The wire decoder under libFuzzer + ASan/UBSan for a short while (hardware/, issue 5).
 bash scripts/fuzz.sh 20
