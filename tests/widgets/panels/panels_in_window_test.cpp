@@ -34,18 +34,8 @@ std::string study_file(const char* name) {
 // What WindowDocks is to do (the lead's wiring, see the report): tell the lessons panel which
 // study is open (WindowDocks::showStudy) and hand it the metrics (WindowDocks::showMetrics).
 // Calling it again once the window does is harmless: the same study keeps its lesson.
-void tell_lessons_the_study(MainWindow& w) {
-  test::find<LessonsPanel>(w)->studyLoaded(QString::fromStdString(w.model().document().path()));
-}
-void tell_lessons_the_metrics(MainWindow& w) {
-  QObject::connect(&w, &MainWindow::studyResultsChanged, &w,
-                   [&w] { test::find<LessonsPanel>(w)->showMetrics(w.model().metrics()); });
-}
-
 bool open(MainWindow& w, const char* study) {
-  const bool ok = w.model().open_study(study_file(study));
-  tell_lessons_the_study(w);
-  return ok;
+  return w.model().open_study(study_file(study));  // the window tells the Lessons panel
 }
 
 QString shown_lesson(const LessonsPanel& panel) {
@@ -57,7 +47,6 @@ TEST(LessonsInTheWindow, ShowTheLessonOfTheOpenStudyOrNone) {
   MainWindow w;
   auto* panel = test::find<LessonsPanel>(w);
   w.model().open_default();  // Figure 7, as the workbench starts
-  tell_lessons_the_study(w);
   EXPECT_EQ(shown_lesson(*panel), QStringLiteral("Why a disturbance observer"));
   EXPECT_TRUE(panel->text()->toPlainText().contains(QStringLiteral("disturbance observer")));
   EXPECT_FALSE(panel->text()->toPlainText().contains(QStringLiteral("What friction does")));
@@ -83,7 +72,6 @@ TEST(LessonsInTheWindow, AnExplanationQuotesTheNumbersTheMetricsPanelShows) {
   w.resize(1500, 950);
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  tell_lessons_the_metrics(w);
   auto* panel = test::find<LessonsPanel>(w);
   QListWidget* list = panel->list();
   const QList<QListWidgetItem*> items =
@@ -94,7 +82,6 @@ TEST(LessonsInTheWindow, AnExplanationQuotesTheNumbersTheMetricsPanelShows) {
   EXPECT_TRUE(panel->text()->toPlainText().contains(QStringLiteral("25 N·m at 1 Hz")))
       << panel->text()->toPlainText().toStdString();
   QTest::mouseClick(panel->runButton(), Qt::LeftButton);
-  tell_lessons_the_study(w);
   ASSERT_TRUE(w.model().document().path().ends_with("fig2_friction_constant_k.json"));
   w.model().set_speed(0.0);
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 50000));

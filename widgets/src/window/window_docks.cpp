@@ -159,6 +159,7 @@ void WindowDocks::showStudy() {
                          study.name.empty() || study.name == "default"
                              ? tr("the paper's values")
                              : tr("%1's values").arg(QString::fromStdString(study.name)));
+  lessons_->studyLoaded(QString::fromStdString(model_.document().path()));
 }
 
 void WindowDocks::showScenario() {
@@ -185,7 +186,9 @@ void WindowDocks::showResults(const std::vector<workbench::RunResult>& runs) {
 }
 
 void WindowDocks::showMetrics() {
-  metrics_->setColumns(model_.metrics());
+  const std::vector<workbench::MetricsColumn> columns = model_.metrics();
+  metrics_->setColumns(columns);
+  lessons_->showMetrics(columns);  // a shown explanation quotes the run's numbers
 }
 
 void WindowDocks::liveFinished() {
