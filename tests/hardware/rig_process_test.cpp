@@ -2,6 +2,7 @@
 // to the pty it prints, runs, and sees a clear error when the rig process goes away.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -44,6 +45,9 @@ pid_t spawn_rig(std::string& path) {
   if (::pipe(out) != 0) return -1;
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // A test killed by CTest's timeout must not leave its rig running (two orphaned rigs under
+    // TSan took 1.3 cores for an hour): the child goes with its parent.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     ::dup2(out[1], STDOUT_FILENO);
     ::close(out[0]);
     ::close(out[1]);
@@ -102,6 +106,9 @@ void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
+    // A test killed by CTest's timeout must not leave its rig running (two orphaned rigs under
+    // TSan took 1.3 cores for an hour): the child goes with its parent.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     ::dup2(out[1], STDOUT_FILENO);
     ::close(out[0]);
     ::close(out[1]);
