@@ -2,18 +2,20 @@
 # Takes a screenshot of the running workbench under Xvfb; builds nothing (run scripts/build.sh).
 #   scripts/screenshot.sh                        → docs/screenshots/workbench.png (Live tab)
 #   OUT=docs/screenshots/workbench-study.png scripts/screenshot.sh --tab study
-# Environment: BUILD_DIR (default build), WAIT_S (seconds before the shot, default 10), OUT.
+# Environment: BUILD_DIR (default build), WAIT_S (seconds before the shot, default 10), OUT,
+# SCREEN (the virtual screen, default 1500x950; e.g. SCREEN=1024x700 for a small laptop's).
 # Arguments are passed to vsa-workbench after --run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build=${BUILD_DIR:-build}
 wait_s=${WAIT_S:-10}
+screen=${SCREEN:-1500x950}
 out=${OUT:-docs/screenshots/workbench.png}
 app="$build/app/vsa-workbench"
 [ -x "$app" ] || { echo "screenshot: $app not found; build first (scripts/build.sh)" >&2; exit 1; }
 mkdir -p "$(dirname "$out")"
 display=":$(( 90 + RANDOM % 100 ))"
-Xvfb "$display" -screen 0 1500x950x24 -nolisten tcp >/dev/null 2>&1 &
+Xvfb "$display" -screen 0 "${screen}x24" -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 app_pid=
 settings=$(mktemp -d)
