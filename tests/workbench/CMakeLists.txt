@@ -10,3 +10,9 @@ add_test(NAME workbench.qt_free_check_refuses_qt
                  -B ${CMAKE_CURRENT_BINARY_DIR}/qt_free_check -DVSA_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake)
 set_tests_properties(workbench.qt_free_check_refuses_qt PROPERTIES LABELS workbench
                      PASS_REGULAR_EXPRESSION "fake_model must not link Qt")
+
+# GCC 12 with -fsanitize=address at -O2 warns -Wmaybe-uninitialized inside libstdc++'s <regex>
+# (std::function in _StateT, a known false positive); the lesson test's number scan uses regex.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(lesson_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
