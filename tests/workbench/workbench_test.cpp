@@ -171,9 +171,12 @@ TEST(Workbench, TheLiveRunStreamsFinishesAndRunsAgainFromTheStart) {
   ASSERT_TRUE(wb.apply_edit(duration_edit(0.02)).applied);
   EXPECT_EQ(wb.run_state(), RunState::kReady);
   EXPECT_FALSE(wb.pin_reference());  // nothing to pin yet
-  wb.set_speed(0.0);
+  // Started at 1/100 of real time so that it is still running when looked at (unthrottled, a
+  // 0.02 s run can finish before run_pause() returns), then let run as fast as it can.
+  wb.set_speed(0.01);
   wb.run_pause();
   EXPECT_EQ(wb.run_state(), RunState::kRunning);
+  wb.set_speed(0.0);
   ASSERT_TRUE(
       test::wait_until([&] { return seen.finished == 1; }, 10000, &inbox, [&] { wb.drain(); }));
   test::wait_until([&] { return wb.live_samples().back().t >= 0.02 - 1e-12; }, 5000, &inbox,
@@ -186,6 +189,8 @@ TEST(Workbench, TheLiveRunStreamsFinishesAndRunsAgainFromTheStart) {
   EXPECT_EQ(metrics.back().label, "live");
   EXPECT_TRUE(wb.pin_reference());
   EXPECT_EQ(wb.document().reference()->samples.size(), n);
+  // Slowed again, so that the second run too is still running when looked at.
+  wb.set_speed(0.01);
   wb.run_pause();  // finished: back to t = 0, the reference stays
   EXPECT_LE(wb.live_samples().size(), 1u);
   EXPECT_TRUE(wb.document().reference().has_value());
