@@ -3,11 +3,13 @@ find_package(Threads REQUIRED)
 find_library(VSA_MATIO_LIB matio)
 find_path(VSA_MATIO_INCLUDE matio.h)
 
+add_subdirectory(rig)
+
 file(GLOB VSA_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(vsa_hardware STATIC ${VSA_HARDWARE_SOURCES})
 add_library(vsa::hardware ALIAS vsa_hardware)
 target_include_directories(vsa_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsa_hardware PUBLIC vsa::core Boost::headers Threads::Threads
+target_link_libraries(vsa_hardware PUBLIC vsa::core vsa::rig_core Boost::headers Threads::Threads
                                    PRIVATE vsa_warnings)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_include_directories(vsa_hardware SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})

@@ -1,0 +1,90 @@
+#pragma once
+// The rig core (issue 12): the rig side of protocol v1 as firmware runs it, freestanding like the
+// codec (no heap, no exceptions, no RTTI, no clock but the port's). It owns every firmware rule:
+// the Hello/RigInfo handshake, the telemetry schedule at the negotiated rate, Command handling,
+// the drive's torque clamp, the command watchdog, the angle and velocity limits, latched faults,
+// enable/disable and the Fault messages. The hardware sits behind a RigPort. The virtual rig
+// (hardware/src/virtual_rig.cpp) runs this very code on a simulated plant.
+//
+// Firmware calls service() from its main loop: the command watchdog on every call, and at each
+// telemetry instant finish_period() (encoders, θ̇ estimate, limits, the period's frame). The
+// virtual rig calls check_watchdog() and finish_period() itself around its plant integration.
+#include <cstdint>
+
+#include "vsa/hardware/protocol.hpp"
+#include "vsa/rig/rig_port.hpp"
+#include "vsa/rig/velocity_estimator.hpp"
+
+namespace vsa::rig {
+
+struct RigConfig {
+  unsigned telemetry_rate_hz = 1000;  // until a Hello asks for another (1…20000)
+  std::uint32_t watchdog_us = 20000;  // no command for this long while enabled → zero torque
+  double torque_limit_Nm = 100.0;     // |T_pm| the drive never exceeds; 0 = none
+  double angle_limit_rad = 0.0;       // |θ| beyond → angle fault, zero torque; 0 = none
+  double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → velocity fault, zero torque; 0 = none
+  int encoder_bits = 0;               // counts per revolution 2^bits; 0 = 1 µrad per count
+  double velocity_cutoff_Hz = kDefaultVelocityCutoff_Hz;  // of the θ̇ estimator
+  bool stream_before_hello = false;  // firmware that streams telemetry from power-up
+};
+
+class RigCore {
+ public:
+  RigCore(RigPort& port, const RigConfig& config);
+
+  // One valid message from the host (a serial port's SerialLink, a CAN reassembler, the virtual
+  // rig's transport). Applies a command at once.
+  void handle(const proto::Message& m);
+
+  // The command watchdog: enabled, and no valid command for watchdog_us of the port's clock →
+  // zero torque, the watchdog fault, a Fault message. The clock is the rig's own, so a rig whose
+  // clock stalls (the virtual rig on a loaded host) does not trip falsely; a clock that jumps
+  // (forward, or back: the unsigned age is then huge) trips it, which is the safe side.
+  void check_watchdog();
+  // The end of a telemetry period: both encoders, θ̇, the angle and velocity limits, and (if
+  // report) the telemetry frame. report = false: the period is checked but its frame is not
+  // sent (the virtual rig's skipped or silent periods); the host counts a missed cycle.
+  void finish_period(bool report = true);
+
+  // Firmware main loop: the watchdog, then the period that is due by the port's clock. A
+  // deadline more than half a period past is not caught up with a burst of stale frames: the
+  // missed periods are counted and skipped, and the schedule stays on its grid. A clock that
+  // jumped back by more than a period restarts the grid at now.
+  void service();
+
+  bool connected() const { return connected_; }  // a Hello has been received
+  bool enabled() const { return enabled_; }      // the drive is applying the commanded torque
+  std::uint8_t faults() const { return faults_; }
+  double torque_pm_Nm() const { return T_pm_; }  // applied, after the clamp
+  unsigned telemetry_rate_hz() const { return rate_hz_; }
+  std::uint32_t period_us() const { return 1'000'000u / rate_hz_; }
+  double rad_per_count() const { return q_; }
+  std::uint64_t commands() const { return commands_; }
+  std::uint64_t watchdog_trips() const { return watchdog_trips_; }
+  std::uint64_t missed_deadlines() const { return missed_deadlines_; }  // service() ran late
+  proto::RigInfo info() const;
+
+ private:
+  void on_command(const proto::Command& c);
+  void set_rate(unsigned hz);
+  void trip(std::uint8_t bit, proto::FaultCode code, std::int16_t detail);
+  void zero_torque();
+  std::uint8_t status() const;
+
+  RigPort& port_;
+  RigConfig cfg_;
+  double q_;  // rad per count
+  unsigned rate_hz_ = 1000;
+  VelocityEstimator omega_est_, omega_pm_est_;
+
+  bool connected_ = false, enabled_ = false, limited_ = false, stiffness_active_ = false;
+  std::uint8_t faults_ = 0;
+  double T_pm_ = 0.0, T_sm_ = 0.0;  // N·m, applied
+  std::uint16_t tlm_seq_ = 0, last_cmd_seq_ = 0;
+  std::uint32_t last_command_us_ = 0;
+  std::uint64_t commands_ = 0, watchdog_trips_ = 0, missed_deadlines_ = 0;
+  bool scheduled_ = false;
+  std::uint32_t deadline_us_ = 0;
+};
+
+}  // namespace vsa::rig

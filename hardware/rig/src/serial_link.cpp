@@ -1,0 +1,24 @@
+#include "vsa/rig/serial_link.hpp"
+
+namespace vsa::rig {
+
+void SerialRigPort::send(const proto::Message& m) {
+  std::uint8_t frame[proto::kMaxWireFrame];
+  const std::size_t n = proto::encode_frame(m, frame, sizeof frame);
+  if (n == 0 || !write_bytes(frame, n)) ++frames_dropped_;
+}
+
+void SerialLink::poll() {
+  // A bounded drain: a flood of bytes must not starve the telemetry schedule below.
+  constexpr int kMaxChunks = 8;
+  std::uint8_t buf[64];
+  for (int i = 0; i < kMaxChunks; ++i) {
+    const std::size_t n = port_.read_bytes(buf, sizeof buf);
+    if (n == 0) break;
+    decoder_.feed(buf, n, [this](const proto::Message& m) { core_.handle(m); });
+    if (n < sizeof buf) break;
+  }
+  core_.service();
+}
+
+}  // namespace vsa::rig
