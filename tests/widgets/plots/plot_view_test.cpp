@@ -74,5 +74,44 @@ TEST_F(PlotViewAutoscale, NewDataReplacesTheOldBoundsAndNaNIsSkipped) {
   expect_fits(value_axis(view_), 0.0, 1.0);
 }
 
+// Where a trace's points live: moves when its storage is reallocated (and copied).
+const void* storage(const QCPAbstractPlottable* p) {
+  if (const auto* graph = qobject_cast<const QCPGraph*>(p)) return &*graph->data()->constBegin();
+  return &*qobject_cast<const QCPCurve*>(p)->data()->constBegin();
+}
+
+// The live run streams into traces reserved for its whole length at restart: no batch may
+// reallocate them, or every trace copies its points at the same drain and the GUI thread blocks
+// (15–25 ms late in a Figure 7 run before the first batch kept the reserve).
+TEST(PlotViewStorage, AReservedTraceTakesTheWholeRunWithoutMovingItsPoints) {
+  PlotView view;
+  view.show();
+  view.setPanels({PlotSpec{"Angles", {"theta"}, "t"}, PlotSpec{"X-Y", {"theta"}, "omega"}});
+  const int series = view.addSeries(QString(), SeriesRole::kRun);
+  constexpr int kBatches = 50, kBatch = 400;
+  view.reserveSeries(series, kBatches * kBatch);
+  ASSERT_EQ(view.customPlot()->plottableCount(), 2);
+  std::vector<const void*> first;
+  for (int b = 0; b < kBatches; ++b) {
+    view.appendSeriesData(series, ramp(b, b + 0.999, kBatch, 1.0));
+    for (int i = 0; i < 2; ++i) {
+      const QCPAbstractPlottable* p = view.customPlot()->plottable(i);
+      if (b == 0) {
+        first.push_back(storage(p));
+      } else {
+        ASSERT_EQ(storage(p), first[static_cast<std::size_t>(i)])
+            << "trace " << i << ", batch " << b;
+      }
+    }
+  }
+  const auto* graph = qobject_cast<const QCPGraph*>(view.customPlot()->plottable(0));
+  ASSERT_EQ(graph->data()->size(), kBatches * kBatch);
+  EXPECT_EQ(graph->data()->constBegin()->key, 0.0);
+  EXPECT_DOUBLE_EQ((graph->data()->constEnd() - 1)->key, kBatches - 1 + 0.999);
+  const auto* curve = qobject_cast<const QCPCurve*>(view.customPlot()->plottable(1));
+  ASSERT_EQ(curve->data()->size(), kBatches * kBatch);
+  EXPECT_EQ((curve->data()->constEnd() - 1)->t, kBatches * kBatch - 1);  // in order, none lost
+}
+
 }  // namespace
 }  // namespace vsa::widgets

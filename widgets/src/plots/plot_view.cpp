@@ -423,12 +423,34 @@ void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
           trace.y_hi = std::max(trace.y_hi, y);
         }
       }
-      if (trace.curve) {
-        static_cast<QCPCurve*>(trace.plottable)->addData(xs, ys);
-      } else {
-        static_cast<QCPGraph*>(trace.plottable)->addData(xs, ys, true);
-      }
+      appendPoints(trace, xs, ys);
     }
+  }
+}
+
+void PlotView::appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys) {
+  // A batch added to an empty QCustomPlot container replaces its vector (QCPDataContainer::add
+  // calls set()), which would drop the capacity reserveSeries() kept: then every trace of the
+  // view reallocates and copies at the same drain, a 15–25 ms block on the GUI thread late in a
+  // long run. One point appended alone goes into the kept capacity, so the first one is.
+  auto* graph = trace.curve ? nullptr : static_cast<QCPGraph*>(trace.plottable);
+  auto* curve = trace.curve ? static_cast<QCPCurve*>(trace.plottable) : nullptr;
+  qsizetype from = 0;
+  if (graph != nullptr ? graph->data()->isEmpty() : curve->data()->isEmpty()) {
+    if (graph != nullptr) {
+      graph->addData(xs.front(), ys.front());
+    } else {
+      curve->addData(xs.front(), ys.front());
+    }
+    from = 1;
+    if (xs.size() == 1) return;
+  }
+  const QVector<double> x = from == 0 ? xs : xs.mid(from);
+  const QVector<double> y = from == 0 ? ys : ys.mid(from);
+  if (graph != nullptr) {
+    graph->addData(x, y, true);
+  } else {
+    curve->addData(x, y);
   }
 }
 

@@ -133,6 +133,7 @@ class PlotView : public QWidget {
   void toggleTrace(QCPAbstractLegendItem* item);
   void dimHiddenEntries();
   void dropTraces(Series& series);
+  static void appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys);
   void syncTimeAxes(QCPAxisRect* source);
 
   QCustomPlot* plot_ = nullptr;
