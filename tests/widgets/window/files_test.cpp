@@ -156,6 +156,7 @@ TEST(Lessons, EachOpensItsStudyRunsAndExplains) {
         box->button(QMessageBox::Discard)->click();
     });
     discard.start(20);
+    w.model().set_speed(1.0);  // real time, so the run is still going when looked at
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
     discard.stop();
     EXPECT_TRUE(w.model().document().path().ends_with(l.study));
