@@ -12,23 +12,52 @@
 #include "vsa/core/plant.hpp"
 #include "vsa/core/rk4.hpp"
 #include "vsa/core/simd_state.hpp"
+#include "vsa/rig/rig_core.hpp"
+#include "vsa/rig/rig_port.hpp"
 
 namespace vsa::hw {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr double kPi = 3.14159265358979323846;
+
+// The options with the scenario's loop filling in what was left at "< 0".
+RigOptions resolved(RigOptions o, const Scenario& s) {
+  if (o.noise_rad < 0) o.noise_rad = s.loop.noise_rad;
+  if (o.noise_rad_s < 0) o.noise_rad_s = s.loop.noise_rad_s;
+  if (o.encoder_bits < 0) o.encoder_bits = s.loop.encoder_bits;
+  return o;
+}
+
+rig::RigConfig core_config(const RigOptions& o) {
+  rig::RigConfig c;
+  c.telemetry_rate_hz = o.telemetry_rate_hz;
+  c.watchdog_us = static_cast<std::uint32_t>(std::clamp(o.watchdog_s * 1e6, 0.0, 4.0e9));
+  c.torque_limit_Nm = o.torque_limit_Nm;
+  c.angle_limit_rad = o.angle_limit_rad;
+  c.velocity_limit_rad_s = o.velocity_limit_rad_s;
+  c.encoder_bits = o.encoder_bits;
+  c.velocity_cutoff_Hz = o.velocity_cutoff_Hz;
+  c.stream_before_hello = o.stream_before_hello;
+  return c;
+}
 }  // namespace
 
-struct VirtualRig::Impl {
+// The host side of the virtual rig, and the rig core's port onto the simulated plant: encoder
+// counts from the plant state (with the injected noise), torque into the plant's input, the
+// plant's own time as the rig's µs clock, messages onto the transport (with the injected
+// latency). Every firmware rule is the rig core's.
+struct VirtualRig::Impl final : rig::RigPort {
   Impl(const Scenario& s, std::unique_ptr<Transport> tr, RigOptions o, std::atomic<bool>& silent)
-      : sc(s), model(plant_model(s)), transport(std::move(tr)), opt(o), silent_(silent), timer(io) {
+      : sc(s),
+        model(plant_model(s)),
+        transport(std::move(tr)),
+        opt(resolved(o, s)),
+        silent_(silent),
+        timer(io),
+        core(*this, core_config(opt)) {
     x = s.initial;
-    if (opt.noise_rad < 0) opt.noise_rad = s.loop.noise_rad;
-    if (opt.noise_rad_s < 0) opt.noise_rad_s = s.loop.noise_rad_s;
-    if (opt.encoder_bits < 0) opt.encoder_bits = s.loop.encoder_bits;
     rng.seed(s.loop.seed + 17);
-    set_rate(opt.telemetry_rate_hz);
+    sync_rate();
   }
 
   // The transport's descriptor is registered with io: it must go first.
@@ -39,8 +68,9 @@ struct VirtualRig::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  void set_rate(unsigned hz) {
-    rate_hz = std::clamp(hz, 1u, 20000u);
+  // The pacing follows the rate the core negotiated.
+  void sync_rate() {
+    rate_hz = core.telemetry_rate_hz();
     period = std::chrono::nanoseconds(1'000'000'000LL / rate_hz);
     steps_per_tick = std::max<long>(1, std::lround(1.0 / rate_hz / opt.h));
   }
@@ -92,86 +122,67 @@ struct VirtualRig::Impl {
 
   void on_message(const proto::Message& m) {
     if (silent_) return;
-    switch (m.type) {
-      case proto::MsgType::kHello: {
-        set_rate(m.hello.telemetry_rate_hz);
-        connected = true;
-        send(proto::make_message(info()));
-        break;
-      }
-      case proto::MsgType::kCommand:
-        on_command(m.command);
-        break;
-      case proto::MsgType::kHeartbeat:
-        break;  // keeps nothing alive but the link
-      default:
-        break;  // rig → host messages are not for us
+    core.handle(m);
+    if (m.type == proto::MsgType::kHello) sync_rate();
+    if (m.type == proto::MsgType::kCommand) {
+      awaiting_command = false;
+      last_command_time = t;
     }
   }
 
-  proto::RigInfo info() const {
-    proto::RigInfo r;
-    r.telemetry_rate_hz = static_cast<std::uint16_t>(rate_hz);
-    r.encoder_bits = static_cast<std::uint8_t>(std::clamp(opt.encoder_bits, 0, 31));
-    r.torque_limit_cNm =
-        static_cast<std::uint16_t>(std::clamp(opt.torque_limit_Nm * 1e2, 0.0, 65535.0));
-    r.watchdog_ms =
-        static_cast<std::uint16_t>(std::clamp(std::lround(opt.watchdog_s * 1e3), 1L, 65535L));
-    r.angle_limit_mrad =
-        static_cast<std::uint16_t>(std::clamp(opt.angle_limit_rad * 1e3, 0.0, 65535.0));
-    r.velocity_limit_cradps =
-        static_cast<std::uint16_t>(std::clamp(opt.velocity_limit_rad_s * 1e2, 0.0, 65535.0));
-    return r;
+  // --- rig::RigPort ---------------------------------------------------------------------------
+  rig::EncoderSample read_encoders() override {
+    const double q = core.rad_per_count();
+    rig::EncoderSample s;
+    s.ok = !plant_failed;  // a broken plant is a broken encoder as far as the host can tell
+    plant_failed = false;
+    s.theta_counts = std::llround(noisy(x[kTheta], opt.noise_rad) / q);
+    const double omega = noisy(x[kOmega], opt.noise_rad_s);
+    s.theta_pm_counts = std::llround(noisy(x[kThetaPm], opt.noise_rad) / q);
+    const double omega_pm = noisy(x[kOmegaPm], opt.noise_rad_s);
+    if (opt.velocity == RigVelocity::kPlant) {
+      s.has_velocity = true;
+      s.omega_rad_s = omega;
+      s.omega_pm_rad_s = omega_pm;
+    }
+    return s;
   }
 
-  void on_command(const proto::Command& c) {
-    ++commands;
-    ticks_since_command = 0;
-    awaiting_command = false;
-    last_command_time = t;
-    last_cmd_seq = c.seq;
-    const bool want = (c.flags & proto::kCmdEnable) != 0;
-    if (!want) {
-      // A disable clears latched faults: the host has seen them and made the rig safe.
-      enabled = false;
-      faults = 0;
-      T_pm = 0.0;
-      T_sm = 0.0;
+  void apply_torque(double T_pm_Nm, double T_sm_Nm) override {
+    T_pm = T_pm_Nm;
+    T_sm = T_sm_Nm;
+  }
+
+  std::uint32_t now_us() override {
+    return static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(t * 1e6)));
+  }
+
+  void send(const proto::Message& m) override {
+    if (silent_) return;  // a hung rig says nothing
+    if (m.type != proto::MsgType::kTelemetry) {
+      write(m);
       return;
     }
-    if (faults != 0) return;  // latched until the host disables
-    enabled = true;
-    double T = c.torque_pm * proto::kTorqueScale;
-    limited = false;
-    if (opt.torque_limit_Nm > 0 && std::abs(T) > opt.torque_limit_Nm) {
-      T = std::copysign(opt.torque_limit_Nm, T);
-      limited = true;
+    const long delay_ticks = std::lround(std::ceil(opt.latency_s * rate_hz - 1e-9));
+    awaiting_command = true;
+    telemetry_sent_at = Clock::now();
+    if (delay_ticks <= 0) {
+      write(m);
+    } else {
+      delayed.push_back({tick_count + static_cast<std::uint64_t>(delay_ticks), m});
     }
-    T_pm = T;
-    stiffness_active = (c.flags & proto::kCmdStiffnessValid) != 0;
-    T_sm = stiffness_active ? c.torque_sm * proto::kTorqueScale : 0.0;
   }
+  // ---------------------------------------------------------------------------------------------
 
-  void trip(std::uint8_t bit, proto::FaultCode code, std::int16_t detail) {
-    const bool was = enabled;
-    enabled = false;
-    T_pm = 0.0;
-    T_sm = 0.0;
-    faults = static_cast<std::uint8_t>(faults | bit);
-    if (bit == proto::kFaultWatchdog && was) {
-      ++watchdog_trips;
-      last_trip_time = t;
+  void write(const proto::Message& m) {
+    try {
+      transport->write(m);
+      if (m.type == proto::MsgType::kTelemetry) ++telemetry_sent;
+    } catch (const TransportError& e) {  // caught here: it must not unwind through the core
+      std::lock_guard<std::mutex> lock(mu);
+      st.error = e.what();
+      io.stop();
     }
-    proto::Fault f;
-    f.code = static_cast<std::uint8_t>(code);
-    f.faults = faults;
-    f.rig_time_us = rig_time_us();
-    f.detail = detail;
-    if (connected && !silent_) send(proto::make_message(f));  // a hung rig says nothing
-  }
-
-  std::uint32_t rig_time_us() const {
-    return static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(t * 1e6)));
   }
 
   void integrate() {
@@ -192,9 +203,9 @@ struct VirtualRig::Impl {
     max_compute = std::max(max_compute, dt);
     bool finite = true;
     for (double v : x) finite = finite && std::isfinite(v);
-    if (!finite) {  // a broken plant is a broken encoder as far as the host can tell
+    if (!finite) {
       x = sc.initial;
-      trip(proto::kFaultEncoder, proto::FaultCode::kEncoder, 0);
+      plant_failed = true;
     }
   }
 
@@ -202,99 +213,42 @@ struct VirtualRig::Impl {
     if (sigma <= 0) return v;
     return v + sigma * std::normal_distribution<double>(0.0, 1.0)(rng);
   }
-  double quantized(double v) const {
-    if (opt.encoder_bits <= 0) return v;
-    const double q = 2.0 * kPi / std::ldexp(1.0, opt.encoder_bits);
-    return q * std::round(v / q);
-  }
 
-  // One period of the firmware: watchdog, plant, limits, and (if `report`) a telemetry frame.
+  // One period of the rig: the core's watchdog, the plant, then the core's limits and (if
+  // `report`) its telemetry frame.
   void tick(bool report) {
+    core.check_watchdog();
+    if (core.watchdog_trips() != trips_seen) {
+      trips_seen = core.watchdog_trips();
+      last_trip_time = t;
+    }
+    integrate();
     if (silent_) {
       // A hung rig: the drive stops too (it has its own watchdog), nothing is sent.
-      if (enabled && ++ticks_since_command > watchdog_ticks()) {
-        trip(proto::kFaultWatchdog, proto::FaultCode::kWatchdog,
-             static_cast<std::int16_t>(last_cmd_seq));
-      }
-      integrate();
+      core.finish_period(false);
       publish();
       return;
     }
-    if (enabled && ++ticks_since_command > watchdog_ticks()) {
-      trip(proto::kFaultWatchdog, proto::FaultCode::kWatchdog,
-           static_cast<std::int16_t>(last_cmd_seq));
-    }
-    integrate();
-    if (opt.angle_limit_rad > 0 && std::abs(x[kTheta]) > opt.angle_limit_rad && enabled) {
-      trip(proto::kFaultAngleLimit, proto::FaultCode::kAngleLimit,
-           static_cast<std::int16_t>(std::clamp(x[kTheta] * 1e3, -32768.0, 32767.0)));
-    }
-    if (opt.velocity_limit_rad_s > 0 && std::abs(x[kOmega]) > opt.velocity_limit_rad_s && enabled) {
-      trip(proto::kFaultVelocityLimit, proto::FaultCode::kVelocityLimit,
-           static_cast<std::int16_t>(std::clamp(x[kOmega] * 1e2, -32768.0, 32767.0)));
-    }
-    if (report && (connected || opt.stream_before_hello)) {
-      proto::Telemetry tm;
-      tm.seq = tlm_seq++;
-      tm.cmd_seq = last_cmd_seq;
-      tm.rig_time_us = rig_time_us();
-      tm.theta = proto::to_fixed32(quantized(noisy(x[kTheta], opt.noise_rad)), proto::kAngleScale);
-      tm.omega = proto::to_fixed32(noisy(x[kOmega], opt.noise_rad_s), proto::kVelocityScale);
-      tm.theta_pm =
-          proto::to_fixed32(quantized(noisy(x[kThetaPm], opt.noise_rad)), proto::kAngleScale);
-      tm.omega_pm = proto::to_fixed32(noisy(x[kOmegaPm], opt.noise_rad_s), proto::kVelocityScale);
-      tm.torque_pm = proto::to_fixed16(T_pm, proto::kTorqueScale);
-      tm.status = static_cast<std::uint8_t>(
-          (enabled ? proto::kStatusEnabled : 0) |
-          ((faults & proto::kFaultWatchdog) != 0 ? proto::kStatusWatchdog : 0) |
-          (limited && enabled ? proto::kStatusTorqueLimited : 0) |
-          (stiffness_active && enabled ? proto::kStatusStiffnessActive : 0));
-      tm.faults = faults;
-      const long delay_ticks = std::lround(std::ceil(opt.latency_s * rate_hz - 1e-9));
-      awaiting_command = true;
-      telemetry_sent_at = Clock::now();
-      if (delay_ticks <= 0) {
-        send(proto::make_message(tm));
-      } else {
-        delayed.push_back({tick_count + delay_ticks, tm});
-      }
-    }
+    core.finish_period(report);
     while (!delayed.empty() && delayed.front().due <= tick_count) {
-      send(proto::make_message(delayed.front().tm));
+      write(delayed.front().m);
       delayed.pop_front();
     }
     ++tick_count;
     publish();
   }
 
-  void send(const proto::Message& m) {
-    try {
-      transport->write(m);
-      if (m.type == proto::MsgType::kTelemetry) ++telemetry_sent;
-    } catch (const TransportError& e) {
-      std::lock_guard<std::mutex> lock(mu);
-      st.error = e.what();
-      io.stop();
-    }
-  }
-
-  // The watchdog counts the rig's own periods, as firmware does: a host that stalls the
-  // simulation (a loaded machine) stalls its clock too and does not trip it falsely.
-  std::uint64_t watchdog_ticks() const {
-    return static_cast<std::uint64_t>(std::max(1L, std::lround(opt.watchdog_s * rate_hz)));
-  }
-
   void publish() {
     std::lock_guard<std::mutex> lock(mu);
-    st.connected = connected;
-    st.enabled = enabled;
+    st.connected = core.connected();
+    st.enabled = core.enabled();
     st.rig_time = t;
-    st.T_pm = T_pm;
+    st.T_pm = core.torque_pm_Nm();
     st.theta = x[kTheta];
-    st.faults = faults;
-    st.commands = commands;
+    st.faults = core.faults();
+    st.commands = core.commands();
     st.telemetry_sent = telemetry_sent;
-    st.watchdog_trips = watchdog_trips;
+    st.watchdog_trips = core.watchdog_trips();
     st.last_command_time = last_command_time;
     st.last_trip_time = last_trip_time;
     st.overruns = overruns;
@@ -318,22 +272,20 @@ struct VirtualRig::Impl {
   StateVector x{};
   double t = 0.0;
   std::uint64_t steps = 0;
-  double T_pm = 0.0, T_sm = 0.0;
-  bool enabled = false, connected = false, limited = false, stiffness_active = false;
-  std::uint8_t faults = 0;
-  std::uint16_t tlm_seq = 0, last_cmd_seq = 0;
-  std::uint64_t commands = 0, telemetry_sent = 0, watchdog_trips = 0, overruns = 0;
-  std::uint64_t tick_count = 0, ticks_since_command = 0;
+  double T_pm = 0.0, T_sm = 0.0;  // N·m, what the core applies: the plant's input
+  bool plant_failed = false;
+  std::uint64_t telemetry_sent = 0, overruns = 0, trips_seen = 0, tick_count = 0;
   double max_compute = 0.0, last_command_time = 0.0, last_trip_time = 0.0;
   std::mt19937 rng{1};
   struct Delayed {
     std::uint64_t due;
-    proto::Telemetry tm;
+    proto::Message m;
   };
   std::deque<Delayed> delayed;
 
   mutable std::mutex mu;
   RigStatus st;
+  rig::RigCore core;  // last: its port is this object
 };
 
 VirtualRig::VirtualRig(const Scenario& scenario, std::unique_ptr<Transport> transport,
@@ -358,8 +310,8 @@ void VirtualRig::start() {
 void VirtualRig::stop() {
   if (!thread_.joinable()) return;
   boost::asio::post(impl_->io, [this] {
-    impl_->T_pm = 0.0;
-    impl_->enabled = false;
+    impl_->T_pm = 0.0;  // the drive loses power with the rig: the plant gets zero torque
+    impl_->T_sm = 0.0;
     impl_->timer.cancel();
     impl_->transport->close();
     impl_->io.stop();

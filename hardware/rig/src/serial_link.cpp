@@ -2,12 +2,6 @@
 
 namespace vsa::rig {
 
-void SerialRigPort::send(const proto::Message& m) {
-  std::uint8_t frame[proto::kMaxWireFrame];
-  const std::size_t n = proto::encode_frame(m, frame, sizeof frame);
-  if (n == 0 || !write_bytes(frame, n)) ++frames_dropped_;
-}
-
 void SerialLink::poll() {
   // A bounded drain: a flood of bytes must not starve the telemetry schedule below.
   constexpr int kMaxChunks = 8;

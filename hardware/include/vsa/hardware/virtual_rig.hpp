@@ -1,7 +1,9 @@
 #pragma once
-// The virtual rig: the core plant (Eq. 1, RK4 at h = 1 µs) behind the rig protocol, in real time,
-// with the firmware's own command watchdog, limits and optional injected latency, noise, dropped
-// and corrupted frames. vsa-rig-sim wraps it; the tests run it in-process.
+// The virtual rig: the rig core (hardware/rig: the firmware's handshake, telemetry, command
+// watchdog, limits and faults, the very code a rig runs) on the core plant (Eq. 1, RK4 at
+// h = 1 µs) in real time, with optional injected latency, noise, dropped and corrupted frames.
+// This wrapper adds only what is host-specific: the plant behind a virtual port, the transport,
+// real-time pacing and lockstep. vsa-rig-sim wraps it; the tests run it in-process.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -11,8 +13,15 @@
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/transport.hpp"
+#include "vsa/rig/velocity_estimator.hpp"
 
 namespace vsa::hw {
+
+// Where the telemetry's θ̇ and θ̇_pm come from.
+enum class RigVelocity {
+  kPlant,      // the plant's (plus noise_rad_s): a drive that measures velocity; today's tests
+  kEstimated,  // the rig core's estimate from the encoder counts: a rig with encoders only
+};
 
 struct RigOptions {
   unsigned telemetry_rate_hz = 1000;  // the host may ask for another rate in its Hello
@@ -25,9 +34,11 @@ struct RigOptions {
   double torque_limit_Nm = 100.0;     // the drive never applies more; 0 = none
   double angle_limit_rad = 0.0;       // |θ| beyond → fault, zero torque; 0 = none
   double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → fault, zero torque; 0 = none
-  Impairments impairments{};          // applied to telemetry
-  bool stream_before_hello = false;   // firmware that streams from power-up
-  int realtime_priority = 0;          // SCHED_FIFO priority of the rig thread; 0 = normal
+  RigVelocity velocity = RigVelocity::kPlant;
+  double velocity_cutoff_Hz = rig::kDefaultVelocityCutoff_Hz;  // of the estimator (kEstimated)
+  Impairments impairments{};                                   // applied to telemetry
+  bool stream_before_hello = false;  // firmware that streams from power-up
+  int realtime_priority = 0;         // SCHED_FIFO priority of the rig thread; 0 = normal
   // Hardware-in-the-loop lockstep: after each telemetry frame the plant waits (up to watchdog_s
   // of wall time) for the host's command before it integrates the next period. The loop is then
   // exactly the simulation's sampled loop however loaded the machine is; off for a real-time rig.

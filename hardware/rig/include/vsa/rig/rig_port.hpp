@@ -57,8 +57,14 @@ class SerialRigPort : public RigPort {
   // Copies up to cap received bytes into out without blocking; returns how many.
   virtual std::size_t read_bytes(std::uint8_t* out, std::size_t cap) = 0;
 
-  // Frames m and writes it; a frame write_bytes refused is counted, not retried.
-  void send(const proto::Message& m) final;
+  // Frames m and writes it; a frame write_bytes refused is counted, not retried. Inline, so
+  // that the class has no key function: its vtable and (for a port built with RTTI, as on the
+  // host) its typeinfo are emitted where a port is defined, not in the core built without RTTI.
+  void send(const proto::Message& m) final {
+    std::uint8_t frame[proto::kMaxWireFrame];
+    const std::size_t n = proto::encode_frame(m, frame, sizeof frame);
+    if (n == 0 || !write_bytes(frame, n)) ++frames_dropped_;
+  }
   std::uint32_t frames_dropped() const { return frames_dropped_; }
 
  protected:
