@@ -60,4 +60,22 @@ if(VSA_BUILD_BENCHMARKS)
   add_executable(vsa-hw-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/hw_bench.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/bench/machine.cpp)
   target_link_libraries(vsa-hw-bench PRIVATE vsa::hardware CLI11::CLI11 vsa_warnings)
+  # ns per 10 kHz period of the rig core's protocol work: vsa-rig-core-bench.
+  find_package(benchmark REQUIRED)
+  add_executable(vsa-rig-core-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/rig_core_bench.cpp)
+  target_link_libraries(vsa-rig-core-bench PRIVATE vsa::rig_core benchmark::benchmark vsa_warnings)
 endif()
+
+# The rig core is freestanding (issue 12): its object files need no heap, exceptions, RTTI,
+# iostreams or threads. The same check on vsa_hardware's objects must fail (it proves the check
+# can fail).
+set(VSA_FREESTANDING_CHECK ${PROJECT_SOURCE_DIR}/hardware/rig/check/freestanding_symbols.sh)
+add_test(NAME vsa_rig_core_freestanding_symbols
+         COMMAND bash ${VSA_FREESTANDING_CHECK} ${CMAKE_NM} $<TARGET_OBJECTS:vsa_rig_core>
+         COMMAND_EXPAND_LISTS)
+add_test(NAME vsa_rig_core_freestanding_check_catches_the_heap
+         COMMAND bash ${VSA_FREESTANDING_CHECK} ${CMAKE_NM} $<TARGET_OBJECTS:vsa_hardware>
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(vsa_rig_core_freestanding_check_catches_the_heap PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(vsa_rig_core_freestanding_symbols
+                     vsa_rig_core_freestanding_check_catches_the_heap PROPERTIES LABELS hardware)
