@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the widget tests: short scenarios and waiting on the event loop.
+// Helpers for the widget tests: finding what the user sees, and waiting on the event loop.
 #include <QAction>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -14,17 +14,6 @@
 #include "vsa/workbench/workbench.hpp"
 
 namespace vsa::test {
-
-// A closed-loop scenario that runs in a few milliseconds (0.1 s of it takes about 15 ms).
-inline Scenario short_closed_loop(double duration = 0.2) {
-  Scenario s;
-  s.name = "short";
-  s.controller.type = ControllerType::kDobSmc;
-  s.sim.dt = 1e-6;
-  s.sim.output_dt = 1e-3;
-  s.sim.duration = duration;
-  return s;
-}
 
 // The window's widget of type T (named `name`, when given), found as a user finds it.
 template <class T>
