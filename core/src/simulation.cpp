@@ -345,7 +345,6 @@ void Simulation::update_scenario(const ValidatedScenario& s) {
     return;
   }
   Impl& m = *impl_;
-  const ControllerType old_type = m.sc.controller.type;
   const int old_delay = m.sc.loop.delay_periods;
   m.sc = s.get();
   m.configure();
@@ -354,9 +353,10 @@ void Simulation::update_scenario(const ValidatedScenario& s) {
   if (!m.sc.closed_loop()) {
     m.controller.reset();
     m.command = m.applied = Command{};
-  } else if (!m.controller || old_type != m.sc.controller.type) {
+  } else if (!m.controller) {
     m.controller = make_controller(m.sc.controller, controller_model(m.sc));
   } else {
+    // Another law type switches the running controller (its observer restarts at zero).
     m.controller->set_gains(m.sc.controller);
     m.controller->set_model(controller_model(m.sc));
   }

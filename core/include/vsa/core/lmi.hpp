@@ -1,19 +1,17 @@
 #pragma once
 // The LMI condition of Eq. 18 for the disturbance observer gain (Eq. 10): X + Xᵀ − Xᵀ J̇ X ≥ Ω.
+// The scalar range the controller's gain validation uses is the portable control core's.
 #include <Eigen/Dense>
 #include <string>
 
+#include "vsa/control/lmi.hpp"
+
 namespace vsa {
 
-// Feasible interval of a scalar X for ‖J̇‖ ≤ ξ: 2X − ξX² ≥ Ω, i.e.
-// X ∈ [(1 − √(1 − ξΩ))/ξ, (1 + √(1 − ξΩ))/ξ]; for ξ = 0 the upper end is +∞.
-struct LmiRange {
-  bool feasible = false;
-  double lo = 0.0;
-  double hi = 0.0;
-};
-LmiRange lmi_feasible_range(double xi, double Omega);
-bool lmi_feasible(double X, double xi, double Omega);
+using control::lmi_feasible;
+using control::lmi_feasible_range;
+using control::LmiRange;
+
 // "lo <= X <= hi" (or "X >= lo" for ξ = 0) with the shortest text that reads back as exactly lo
 // and hi: a value typed as printed is feasible, by lmi_feasible, and one step beyond is not.
 std::string lmi_bounds_text(const LmiRange& r);

@@ -1,36 +1,17 @@
 #pragma once
 // Stiffness K of the variable stiffness mechanism and its elastic torque T_vs = ∫₀^θ K(θ', t) dθ'
 // (Eq. 1, last row; Eq. 2 for the mechanism). docs/model.md explains every interpretation.
+// The maths is the portable control core's (vsa/control/stiffness.hpp), which the controller uses
+// for T_vs; this class adds the table's storage and the settings a scenario reads and writes.
 #include <vector>
+
+#include "vsa/control/stiffness.hpp"
 
 namespace vsa {
 
-enum class StiffnessMode { kConstant, kSine, kMechanism, kTable };
-
-// Which angle drives an angle-dependent stiffness (mechanism or table in θ).
-enum class StiffnessDrive {
-  kLoadAngle,   // K(θ): the paper's experiment (Section 4.4)
-  kChainAngle,  // K(θ_1): the ball-screw / cam angle of the stiffness-motor chain
-};
-
-// Geometry of the cantilever-beam / eccentric-cam mechanism of Eq. 2 (SI units).
-// Defaults give K from 0 to ≈200 N·m/rad over the cam's stroke (docs/model.md).
-struct MechanismGeometry {
-  double E = 2.0e11;                       // Pa, Young's modulus of the (steel) beam
-  double width = 0.02;                     // m, beam width b   → I = b·t³/12
-  double thick = 0.005;                    // m, beam thickness t
-  double l = 0.031;                        // m, free length of the beam
-  double e = 0.01;                         // m, eccentric distance of the cam
-  double r_t = 0.005;                      // m, roller radius
-  double r = 0.02;                         // m, roller centre to cam axis
-  double h = 0.01;                         // m, maximum travel of the push rod
-  double theta0 = 3.14159265358979323846;  // rad, cam angle at the maximum extending stroke
-
-  double inertia_moment() const { return width * thick * thick * thick / 12.0; }  // m⁴
-  // K per radian of cam angle on the rising flank: (12EI/l³)(e − r_t·e/r)·h/θ0².
-  double slope() const;                                             // N·m/rad²
-  double peak_stiffness() const { return slope() * theta0 / 2.0; }  // N·m/rad
-};
+using control::MechanismGeometry;
+using control::StiffnessDrive;
+using control::StiffnessMode;
 
 // Piecewise-linear K over time or over an angle, held constant beyond its ends. A NaN time or
 // angle (a diverged state) gives a NaN K and T_vs, never a value read outside the table.
@@ -56,6 +37,14 @@ struct StiffnessSettings {
 
 class StiffnessProfile {
  public:
+  StiffnessProfile() = default;
+  // Copies and moves point the core's table at their own storage.
+  StiffnessProfile(const StiffnessProfile& other);
+  StiffnessProfile(StiffnessProfile&& other) noexcept;
+  StiffnessProfile& operator=(const StiffnessProfile& other);
+  StiffnessProfile& operator=(StiffnessProfile&& other) noexcept;
+  ~StiffnessProfile() = default;
+
   // Never throws: a table it cannot use (fewer than two points, x not increasing) is kept and
   // named by table_problem(), which validate() refuses, so a scenario can be set key by key.
   static StiffnessProfile from_settings(StiffnessSettings settings);
@@ -74,18 +63,21 @@ class StiffnessProfile {
   StiffnessDrive drive() const { return drive_; }
   // True when K varies with an angle of the plant (then T_vs is the integral of K over θ or uses
   // θ_1).
-  bool angle_dependent() const;
-  bool time_dependent() const;
+  bool angle_dependent() const { return core_.angle_dependent(); }
+  bool time_dependent() const { return core_.time_dependent(); }
   bool needs_chain() const { return angle_dependent() && drive_ == StiffnessDrive::kChainAngle; }
 
   // K in N·m/rad at time t (s); theta is the load angle θ, theta1 the chain angle θ_1 (rad).
   double stiffness(double t, double theta, double theta1) const {
-    return mode_ == StiffnessMode::kConstant ? K0_ : stiffness_slow(t, theta, theta1);
+    return core_.stiffness(t, theta, theta1);
   }
   // T_vs = ∫₀^θ K dθ' in N·m, with K evaluated at the same t and θ_1.
   double elastic_torque(double t, double theta, double theta1) const {
-    return mode_ == StiffnessMode::kConstant ? K0_ * theta : elastic_torque_slow(t, theta, theta1);
+    return core_.elastic_torque(t, theta, theta1);
   }
+  // The same profile for the portable control core; a table points into this profile's and is
+  // valid while this profile lives unchanged.
+  const control::StiffnessProfile& core() const { return core_; }
 
   // Parameters, for display and for scenarios.
   double K0() const { return K0_; }
@@ -96,12 +88,7 @@ class StiffnessProfile {
   const StiffnessTable& table_data() const { return table_; }
 
  private:
-  double stiffness_slow(double t, double theta, double theta1) const;
-  double elastic_torque_slow(double t, double theta, double theta1) const;
-  double mechanism_k(double angle) const;
-  double mechanism_integral(double angle) const;  // ∫₀^angle K
-  double table_k(double x) const;
-  double table_integral(double x) const;  // ∫_{x0}^{x} K (constant extension)
+  void build_core();  // core_ from the parameters, its table pointing into table_
 
   StiffnessMode mode_ = StiffnessMode::kConstant;
   StiffnessDrive drive_ = StiffnessDrive::kLoadAngle;
@@ -109,10 +96,9 @@ class StiffnessProfile {
   double amplitude_ = 0.0;
   double frequency_hz_ = 0.0;
   double phase_rad_ = 0.0;
-  double omega_ = 0.0;  // 2π·f, cached
   MechanismGeometry geometry_{};
-  double slope_ = 0.0;  // cached geometry_.slope()
   StiffnessTable table_{};
+  control::StiffnessProfile core_ = control::StiffnessProfile::constant(100.0);
 };
 
 }  // namespace vsa

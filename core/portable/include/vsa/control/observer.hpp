@@ -3,15 +3,15 @@
 //   ż1 = −L1·T̂d + L1·(T_a − C·θ̇ − G2 − T_vs),  T̂d = z1 − p1,  p1 = X⁻¹·θ̇,  L1 = X⁻¹·J⁻¹.
 // No acceleration is measured: p1 absorbs the J·θ̈ term (Eq. 7, 11).
 
-namespace vsa {
+namespace vsa::control {
 
 class DisturbanceObserver {
  public:
-  DisturbanceObserver(double X, double J) { set_gain(X, J); }
-  void set_gain(double X, double J);
+  DisturbanceObserver(double X, double J_kgm2) { set_gain(X, J_kgm2); }
+  void set_gain(double X, double J_kgm2);
   void reset() { initialised_ = false; }
 
-  // T̂d (N·m) for the current velocity θ̇ (rad/s), before this period's update.
+  // T̂d (N·m) for the current velocity θ̇ (rad/s), before this period's update (Eq. 9, 11).
   double estimate(double omega) const { return initialised_ ? z1_ - omega / X_ : 0.0; }
 
   // Advances z1 over dt (s) with the inputs held: the exact solution of the linear ODE for
@@ -20,11 +20,11 @@ class DisturbanceObserver {
 
  private:
   double X_ = 1.0;
-  double L1_ = 1.0;  // 1/(X·J), 1/s
+  double L1_ = 1.0;  // 1/(X·J), 1/s (Eq. 10)
   double z1_ = 0.0;
   bool initialised_ = false;
   double cached_dt_ = -1.0;
   double decay_ = 0.0;  // exp(−L1·dt)
 };
 
-}  // namespace vsa
+}  // namespace vsa::control

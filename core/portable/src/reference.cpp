@@ -1,9 +1,8 @@
-#include "vsa/core/reference.hpp"
+#include "vsa/control/reference.hpp"
 
 #include <cmath>
-#include <numbers>
 
-namespace vsa {
+namespace vsa::control {
 
 ReferenceSample Reference::sample(double t) const {
   switch (type) {
@@ -15,7 +14,7 @@ ReferenceSample Reference::sample(double t) const {
       // The derivatives of an ideal step are impulses; the laws see a jump in e1 instead.
       return {offset + (t >= t0 ? amplitude : 0.0), 0.0, 0.0};
     case Type::kSine: {
-      const double w = 2.0 * std::numbers::pi * frequency_hz;
+      const double w = 2.0 * 3.14159265358979323846 * frequency_hz;
       const double s = std::sin(w * t + phase_rad);
       const double c = std::cos(w * t + phase_rad);
       return {offset + amplitude * s, amplitude * w * c, -amplitude * w * w * s};
@@ -24,4 +23,4 @@ ReferenceSample Reference::sample(double t) const {
   return {};
 }
 
-}  // namespace vsa
+}  // namespace vsa::control

@@ -1,11 +1,12 @@
 #pragma once
-// Pieces shared by the control laws (private to core/src).
+// Pieces shared by the control laws (private to core/portable/src).
 #include <algorithm>
 #include <cmath>
 
-#include "vsa/core/controller.hpp"
+#include "vsa/control/gains.hpp"
+#include "vsa/control/signals.hpp"
 
-namespace vsa::detail {
+namespace vsa::control::detail {
 
 // η1·sgn(s1), or the boundary-layer versions sat(s1/φ) and tanh(s1/φ).
 inline double switching_term(const ControllerGains& g, double s1) {
@@ -28,4 +29,4 @@ inline void limit_torque(const ControllerGains& g, Command& c) {
   }
 }
 
-}  // namespace vsa::detail
+}  // namespace vsa::control::detail
