@@ -160,10 +160,14 @@ int rig_command(const RigCliOptions& o) {
     while (rc == 0) {
       if (g_signal != 0) {
         bench.estop();
-        bench.wait_for({hw::BenchState::kEStopped, hw::BenchState::kError}, 1.0);
+        const hw::BenchState stop_state =
+            bench.wait_for({hw::BenchState::kEStopped, hw::BenchState::kError}, 1.0);
         const bool term = g_signal == SIGTERM;
         outcome = std::string(term ? "terminated (SIGTERM)" : "interrupted (Ctrl+C)") +
-                  ": e-stop, rig disarmed";
+                  (stop_state == hw::BenchState::kEStopped
+                       ? ": e-stop, rig disarmed"
+                       : ": e-stop not confirmed within 1 s (" + hw::to_string(stop_state) +
+                             "), the rig is disabled at shutdown");
         rc = term ? kExitSigterm : kExitSigint;
         break;
       }
@@ -199,9 +203,10 @@ int rig_command(const RigCliOptions& o) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
-  // Zero torque and disable to the rig, the loop joined, the log closed with the link statistics.
-  const std::optional<hw::BenchLogResult> logged =
-      conn.shutdown(outcome, {{"max_abs_e1_after_0_5s", max_e1}});
+  // Zero torque and disable to the rig, the loop joined, the log closed with the link statistics
+  // and the state the run ended in (after Ctrl+C "e-stopped", which a plain stop is not).
+  const std::optional<hw::BenchLogResult> logged = conn.shutdown(
+      outcome, {{"max_abs_e1_after_0_5s", max_e1}, {"state_at_end", hw::to_string(bench.state())}});
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
   const hw::BenchStatus st = bench.status();

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
@@ -154,6 +156,13 @@ void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string
   bool was_armed = false;
   for (const auto& r : log.rows) was_armed = was_armed || r[col("armed")] == 1.0;
   EXPECT_TRUE(was_armed);
+  // An e-stop, not a plain stop (whose log would end the same way): the bench was e-stopped
+  // when the run ended.
+  std::ifstream sidecar(csv + ".json");
+  const nlohmann::json meta = nlohmann::json::parse(sidecar, nullptr, false);
+  ASSERT_TRUE(meta.is_object());
+  EXPECT_EQ(meta.value("state_at_end", std::string()), "e-stopped") << meta.dump();
+  EXPECT_EQ(meta.value("outcome", std::string()), words + ", rig disarmed");
   std::remove(csv.c_str());
   std::remove((csv + ".json").c_str());
 }
