@@ -2,6 +2,10 @@
 // Run: build/tests/bench/vsa_core_benchmarks  (not part of CTest: speed is not a unit test).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "vsa/control/controller.hpp"
+#include "vsa/control/reference.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
 
@@ -61,11 +65,51 @@ void BM_Fig7ClosedLoopFastSetting(benchmark::State& state) {
   run_scenario(state, study_variant("fig7_tracking_constant_k.json", 0, {"sim.dt=2e-5"}));
 }
 
+// One control period of the portable core at the rig's 10 kHz (issue 12: the rig core's whole
+// period under 5 µs on the host): a DOB-SMC update (Eqs. 9–29), optionally with the reference
+// sample and K from the mechanism of Eq. 2 instead of a constant.
+void control_period(benchmark::State& state, const vsa::control::StiffnessProfile& k,
+                    bool with_reference) {
+  vsa::control::ControllerModel model;
+  model.stiffness = k;
+  vsa::control::Controller c(model);
+  if (!c.set_gains(vsa::ControllerGains{}).ok()) state.SkipWithError("default gains refused");
+  const vsa::control::Reference reference;
+  const double dt = 1e-4;  // s
+  vsa::control::ReferenceSample r = reference.sample(0.25);
+  vsa::control::Measurement y;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += dt;
+    y.t = t;
+    y.theta = 0.5 + 1e-3 * std::sin(t);
+    y.omega = 0.2;
+    y.theta_pm = y.theta + 2e-3;
+    if (with_reference) r = reference.sample(t);
+    benchmark::DoNotOptimize(c.update(y, r, dt));
+  }
+}
+void BM_ControlCoreDobSmcUpdate(benchmark::State& state) {
+  control_period(state, vsa::control::StiffnessProfile::constant(100.0), false);
+}
+void BM_ControlCoreReferenceAndDobSmcUpdate(benchmark::State& state) {
+  control_period(state, vsa::control::StiffnessProfile::constant(100.0), true);
+}
+void BM_ControlCoreReferenceAndDobSmcUpdateMechanismK(benchmark::State& state) {
+  control_period(state,
+                 vsa::control::StiffnessProfile::mechanism(
+                     vsa::control::MechanismGeometry{}, vsa::control::StiffnessDrive::kLoadAngle),
+                 true);
+}
+
 BENCHMARK(BM_Fig2PaperSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig2FastSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig2FastSettingAfterAvxCode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig7ClosedLoopPaperSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig7ClosedLoopFastSetting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ControlCoreDobSmcUpdate);
+BENCHMARK(BM_ControlCoreReferenceAndDobSmcUpdate);
+BENCHMARK(BM_ControlCoreReferenceAndDobSmcUpdateMechanismK);
 
 }  // namespace
 
