@@ -310,15 +310,18 @@ TEST(BenchPanel, ARigThatStopsAnsweringIsReportedAndLeavesTheRigDisarmed) {
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
   p.connection()->virtual_rig()->stop();  // the rig dies
   ASSERT_TRUE(wait_state(p, {BenchState::kDisarmed, BenchState::kError}));
+  // Its telemetry stops and its port closes: whichever the host sees first disarms.
   EXPECT_TRUE(p.lastStatus().reason == hw::DisarmReason::kWatchdog ||
-              p.lastStatus().reason == hw::DisarmReason::kLinkError ||
-              p.lastStatus().reason == hw::DisarmReason::kRigFault)
+              p.lastStatus().reason == hw::DisarmReason::kLinkError)
       << hw::to_string(p.lastStatus().reason);
   EXPECT_FALSE(alarm.isEmpty());
   EXPECT_EQ(p.bannerText(), alarm);
   EXPECT_TRUE(p.bannerText().contains(bench_reason_text(p.lastStatus().reason)))
       << p.bannerText().toStdString();
-  EXPECT_FALSE(p.armButton()->isEnabled() && p.state() == BenchState::kArmed);
+  // And it stays disarmed: the user cannot arm a dead link, by the button or otherwise.
+  EXPECT_FALSE(p.armButton()->isEnabled());
+  EXPECT_FALSE(p.arm());
+  EXPECT_FALSE(wait_state(p, {BenchState::kArmed}, 1000));
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 

@@ -151,10 +151,11 @@ TEST(MainWindow, DivergenceShowsAMessageAndStopsTheRun) {
     return test::status_message(w).contains(QStringLiteral("diverged"));
   })) << test::status(w);
   EXPECT_TRUE(test::wait_until([&] { return !w.model().worker().running(); }));
-  const long long frames = test::find<PlotTabs>(w)->framesDrawn();
+  auto* live = test::find<PlotView>(w, "plot.live");
+  ASSERT_TRUE(test::wait_until([&] { return live->pointCount(0, 0, 0) > 0; }));  // drawn so far
   w.model().reset();
   EXPECT_TRUE(w.model().live_samples().empty());
-  EXPECT_GE(test::find<PlotTabs>(w)->framesDrawn(), frames);
+  EXPECT_EQ(live->pointCount(0, 0, 0), 0);  // and the reset cleared it
 }
 
 TEST(MainWindow, EveryShippedStudyOpensAndRuns) {
