@@ -45,12 +45,7 @@ void apply(control::GainStatus status, const ControllerGains& g) {
   if (!status.ok()) throw std::invalid_argument(message(g, status));
 }
 
-}  // namespace
-
-void validate_gains(const ControllerGains& g) {
-  apply(control::validate_gains(g), g);
-}
-
+// The core's model for `m`; its stiffness table (if any) points into m.stiffness.
 control::ControllerModel core_model(const ControllerModel& m) {
   control::ControllerModel c;
   c.J = m.J;
@@ -62,6 +57,12 @@ control::ControllerModel core_model(const ControllerModel& m) {
   c.C_pm = m.C_pm;
   c.stiffness = m.stiffness.core();
   return c;
+}
+
+}  // namespace
+
+void validate_gains(const ControllerGains& g) {
+  apply(control::validate_gains(g), g);
 }
 
 SwitchingController::SwitchingController(const ControllerGains& gains, const ControllerModel& model)

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsa/control/controller.hpp"
@@ -269,6 +271,45 @@ TEST(ControlCoreStiffness, ATableInTheRigsOwnArraysIntegratesToTvs) {
   static const double unordered[] = {1.0, 1.0};
   EXPECT_NE(control::table_problem(unordered, 2, 2), nullptr);
   EXPECT_NE(control::table_problem(x, 1, 1), nullptr);
+}
+
+// The host's profile owns the table; the core's view must follow it through copies and moves.
+TEST(ControlCoreStiffness, TheHostsTableProfileSurvivesItsOriginalAndAnAdaptersModel) {
+  StiffnessTable table;
+  table.over_time = false;
+  table.x = {0.0, 1.0};
+  table.K = {50.0, 150.0};
+  StiffnessProfile copy = StiffnessProfile::constant(1.0);
+  {
+    StiffnessProfile original = StiffnessProfile::table(table, StiffnessDrive::kLoadAngle);
+    copy = original;
+    StiffnessProfile moved = std::move(original);
+    original = StiffnessProfile::constant(2.0);  // the moved-from profile is reused
+    EXPECT_DOUBLE_EQ(moved.elastic_torque(0.0, 0.5, 0.0), 37.5);
+  }
+  std::vector<double> scribble(64, -1.0);  // likely to reuse the freed storage
+  EXPECT_DOUBLE_EQ(copy.elastic_torque(0.0, 0.5, 0.0), 37.5);
+  EXPECT_DOUBLE_EQ(copy.core().elastic_torque(0.0, 0.5, 0.0), 37.5);
+
+  ControllerGains g;
+  auto model = std::make_unique<ControllerModel>();
+  model->stiffness = copy;
+  SwitchingController host(g, *model);
+  model.reset();
+  scribble.assign(64, -1.0);
+  control::ControllerModel core_model;
+  static const double x[] = {0.0, 1.0};
+  static const double K[] = {50.0, 150.0};
+  static double area[2];
+  control::table_areas(x, K, 2, area);
+  control::StiffnessParams p;
+  p.mode = control::StiffnessMode::kTable;
+  p.table = {false, x, K, area, 2};
+  core_model.stiffness = control::StiffnessProfile::from_params(p);
+  control::Controller core(core_model);
+  ASSERT_TRUE(core.set_gains(g).ok());
+  expect_same_command(host.update(measurement(0.0), Reference{}.sample(0.0), kDt),
+                      core.update(measurement(0.0), Reference{}.sample(0.0), kDt));
 }
 
 }  // namespace

@@ -203,6 +203,27 @@ TEST(Controllers, LiveGainChangeTakesEffectWithoutRestart) {
   EXPECT_THROW(sim.update_scenario(bad), ScenarioError);
 }
 
+// A live edit of the law type switches the running controller (the core's switching controller,
+// no rebuild): PD's centiradian error becomes DOB-SMC's micro-radians.
+TEST(Controllers, LiveEditOfTheLawTypeSwitchesTheRunningLaw) {
+  const Scenario s = pd_scenario();
+  Simulation sim(s);
+  while (sim.time() < 0.999) sim.advance();
+  Scenario dob = s;
+  dob.controller.type = ControllerType::kDobSmc;
+  sim.update_scenario(dob);
+  EXPECT_EQ(sim.scenario().controller.type, ControllerType::kDobSmc);
+  double after = 0;
+  bool estimated = false;
+  while (!sim.finished()) {
+    const Sample x = sim.advance();
+    if (x.t > 1.5) after = std::max(after, std::abs(x.e1));
+    estimated |= x.T_d_hat != 0.0;  // PD has no observer: T̂d is the new law's
+  }
+  EXPECT_LT(after, 1e-4);
+  EXPECT_TRUE(estimated);
+}
+
 TEST(Controllers, SampledLoopAtOneKilohertzCannotHoldThePapersGains) {
   Scenario s;
   s.input = Signal{};

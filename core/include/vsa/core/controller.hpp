@@ -65,9 +65,6 @@ class SwitchingController final : public Controller {
   control::Controller core_;
 };
 
-// The core's model for `m`; its stiffness table (if any) points into m.stiffness.
-control::ControllerModel core_model(const ControllerModel& m);
-
 // Factory for the three laws: a SwitchingController, or nullptr for ControllerType::kNone;
 // throws std::invalid_argument for bad gains (names the gain).
 std::unique_ptr<Controller> make_controller(const ControllerGains& gains,
