@@ -7,16 +7,16 @@
 #include <random>
 #include <vector>
 
+#include "vsa/control/velocity_estimator.hpp"
 #include "vsa/hardware/protocol.hpp"
 #include "vsa/rig/rig_core.hpp"
 #include "vsa/rig/serial_link.hpp"
-#include "vsa/rig/velocity_estimator.hpp"
 
 namespace proto = vsa::proto;
+using vsa::control::VelocityEstimator;
 using vsa::rig::RigConfig;
 using vsa::rig::RigCore;
 using vsa::rig::SerialLink;
-using vsa::rig::VelocityEstimator;
 
 namespace {
 

@@ -1,9 +1,9 @@
 // Compiles the rig core's headers the way firmware would: no exceptions, no RTTI, no library
 // beyond the freestanding codec. A port that only counts what it is asked is enough to
 // instantiate a core and a serial link.
+#include "vsa/control/velocity_estimator.hpp"
 #include "vsa/rig/rig_core.hpp"
 #include "vsa/rig/serial_link.hpp"
-#include "vsa/rig/velocity_estimator.hpp"
 
 namespace {
 class NullPort final : public vsa::rig::SerialRigPort {

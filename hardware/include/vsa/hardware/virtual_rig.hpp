@@ -10,10 +10,10 @@
 #include <mutex>
 #include <thread>
 
+#include "vsa/control/velocity_estimator.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/transport.hpp"
-#include "vsa/rig/velocity_estimator.hpp"
 
 namespace vsa::hw {
 
@@ -35,8 +35,8 @@ struct RigOptions {
   double angle_limit_rad = 0.0;       // |θ| beyond → fault, zero torque; 0 = none
   double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → fault, zero torque; 0 = none
   RigVelocity velocity = RigVelocity::kPlant;
-  double velocity_cutoff_Hz = rig::kDefaultVelocityCutoff_Hz;  // of the estimator (kEstimated)
-  Impairments impairments{};                                   // applied to telemetry
+  double velocity_cutoff_Hz = control::kDefaultVelocityCutoff_Hz;  // of the estimator (kEstimated)
+  Impairments impairments{};                                       // applied to telemetry
   bool stream_before_hello = false;  // firmware that streams from power-up
   int realtime_priority = 0;         // SCHED_FIFO priority of the rig thread; 0 = normal
   // Hardware-in-the-loop lockstep: after each telemetry frame the plant waits (up to watchdog_s

@@ -11,9 +11,9 @@
 // virtual rig calls check_watchdog() and finish_period() itself around its plant integration.
 #include <cstdint>
 
+#include "vsa/control/velocity_estimator.hpp"
 #include "vsa/hardware/protocol.hpp"
 #include "vsa/rig/rig_port.hpp"
-#include "vsa/rig/velocity_estimator.hpp"
 
 namespace vsa::rig {
 
@@ -24,7 +24,7 @@ struct RigConfig {
   double angle_limit_rad = 0.0;       // |θ| beyond → angle fault, zero torque; 0 = none
   double velocity_limit_rad_s = 0.0;  // |θ̇| beyond → velocity fault, zero torque; 0 = none
   int encoder_bits = 0;               // counts per revolution 2^bits; 0 = 1 µrad per count
-  double velocity_cutoff_Hz = kDefaultVelocityCutoff_Hz;  // of the θ̇ estimator
+  double velocity_cutoff_Hz = control::kDefaultVelocityCutoff_Hz;  // of the θ̇ estimator
   bool stream_before_hello = false;  // firmware that streams telemetry from power-up
 };
 
@@ -75,7 +75,7 @@ class RigCore {
   RigConfig cfg_;
   double q_;  // rad per count
   unsigned rate_hz_ = 1000;
-  VelocityEstimator omega_est_, omega_pm_est_;
+  control::VelocityEstimator omega_est_, omega_pm_est_;
 
   bool connected_ = false, enabled_ = false, limited_ = false, stiffness_active_ = false;
   std::uint8_t faults_ = 0;

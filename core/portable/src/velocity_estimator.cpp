@@ -1,6 +1,6 @@
-#include "vsa/rig/velocity_estimator.hpp"
+#include "vsa/control/velocity_estimator.hpp"
 
-namespace vsa::rig {
+namespace vsa::control {
 
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
@@ -26,4 +26,4 @@ double VelocityEstimator::update(std::int64_t counts, std::uint32_t t_us) {
   return omega_;
 }
 
-}  // namespace vsa::rig
+}  // namespace vsa::control

@@ -1,7 +1,8 @@
 #pragma once
-// θ̇ from encoder counts (issue 12): a real encoder gives angles only. Backward difference of the
-// counts over the measured sample interval, then a first-order low-pass with time constant
-// τ = 1/(2π f_c), discretised by backward Euler (α = Δt/(τ + Δt), no exp() on the rig):
+// θ̇ from encoder counts (issue 12): a real encoder gives angles only, so the rig core estimates
+// θ̇ with this; it lives in the control core so that a simulated loop can use the same one. Backward
+// difference of the counts over the measured sample interval, then a first-order low-pass with time
+// constant τ = 1/(2π f_c), discretised by backward Euler (α = Δt/(τ + Δt), no exp() on the rig):
 //
 //   ω_raw[k] = q·(n[k] − n[k−1]) / Δt[k]        q = rad per count, Δt from the µs clock
 //   ω̂[k]    = ω̂[k−1] + α[k]·(ω_raw[k] − ω̂[k−1])
@@ -12,7 +13,7 @@
 // docs/porting.md. Freestanding: no heap, no exceptions, nothing but arithmetic.
 #include <cstdint>
 
-namespace vsa::rig {
+namespace vsa::control {
 
 inline constexpr double kDefaultVelocityCutoff_Hz = 100.0;
 
@@ -36,4 +37,4 @@ class VelocityEstimator {
   double omega_ = 0.0;
 };
 
-}  // namespace vsa::rig
+}  // namespace vsa::control
