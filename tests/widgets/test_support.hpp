@@ -5,7 +5,6 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QTest>
-#include <QTimer>
 #include <algorithm>
 #include <functional>
 #include <string>
@@ -49,22 +48,6 @@ inline bool wait_until(const std::function<bool()>& pred, int timeout_ms = 5000)
     ok = pred();
   }
   return ok;
-}
-
-// Runs the event loop for duration_ms with a timer every tick_ms; returns the longest time
-// between two of its ticks (ms): how long the GUI thread was unavailable.
-inline qint64 worst_event_loop_gap_ms(int duration_ms, int tick_ms) {
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = 0, worst = 0;
-  QTimer tick;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    worst = std::max(worst, clock.elapsed() - last);
-    last = clock.elapsed();
-  });
-  tick.start(tick_ms);
-  QTest::qWait(duration_ms);
-  return worst;
 }
 
 }  // namespace vsa::test

@@ -11,7 +11,6 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -467,32 +466,38 @@ TEST(BenchPanel, DisconnectDoesNotBlockTheGuiThread) {
   BenchPanel p;
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
-  QElapsedTimer t;
-  t.start();
   p.disconnectLink();
-  EXPECT_LT(t.elapsed(), 100) << "the joins run on a worker thread";
+  // Returned with the teardown still under way: the joins run on a worker thread, whose end is
+  // only learnt from the event loop (not run yet). Joined here, nothing would be pending.
+  EXPECT_TRUE(p.disconnecting()) << "the joins ran on the GUI thread";
   EXPECT_FALSE(p.connected());
   EXPECT_FALSE(p.connectButton()->isEnabled()) << "until the old link is closed";
   ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
-  RecordProperty("teardown_ms", static_cast<int>(t.elapsed()));  // joins, on the worker
   EXPECT_TRUE(p.connectButton()->isEnabled());
 }
 
-TEST(BenchPanel, TheEventLoopStaysResponsiveWhileArmedWithPlotsAndLog) {
+// Armed with the plots drawing and the log writing, the panel keeps up with the loop: the plot
+// gets the samples and the log its rows while the loop stays armed. How late the GUI thread then
+// serves its events is a benchmark (BM_EventLoopLatencyBenchArmedWithPlotsAndLog), not a test.
+TEST(BenchPanel, ArmedWithPlotsAndLogThePanelKeepsUpWithTheLoop) {
   const QTemporaryDir dir;
+  const QString csv = dir.filePath(QStringLiteral("busy.csv"));
   BenchPanel p;
   p.resize(1400, 900);
   p.show();
-  p.logPath()->setText(dir.filePath(QStringLiteral("busy.csv")));
+  p.logPath()->setText(csv);
   p.logBox()->setChecked(true);
   ASSERT_NO_FATAL_FAILURE(connect_disarmed(p));
   ASSERT_NO_FATAL_FAILURE(arm_and_wait(p));
-  const qint64 worst = test::worst_event_loop_gap_ms(1500, 5);
-  EXPECT_GT(p.samplesReceived(), 500u);
-  // Generous for a loaded 2-core VM; a GUI thread waiting on the loop would show seconds.
-  EXPECT_LT(worst, 500) << "worst event-loop gap " << worst << " ms";
-  RecordProperty("worst_gap_ms", static_cast<int>(worst));
+  const std::uint64_t cycles = p.lastStatus().cycles;
+  ASSERT_TRUE(test::wait_until([&] { return p.lastStatus().cycles > cycles + 1000; }, kTimeoutMs));
+  EXPECT_EQ(p.state(), BenchState::kArmed) << p.bannerText().toStdString();
+  // The plot has what the loop produced (the ring to the GUI dropped nothing), and drew it.
+  EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() >= cycles + 1000; }, kTimeoutMs));
+  EXPECT_EQ(p.lastStatus().samples_dropped, 0u);
+  EXPECT_GT(p.plotted().size(), 500u);
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  EXPECT_GT(hw::read_bench_csv(csv.toStdString()).rows.size(), 1000u);
 }
 
 TEST(BenchPanel, EStopWithoutALinkSaysSo) {

@@ -1,5 +1,6 @@
 // Benchmarks of the workbench (issue 4, "Performance"): live redraw of 8 traces × 20 000 points,
-// slider to a redrawn whole study in the fast setting, start-up to the first frame.
+// slider to a redrawn whole study in the fast setting, the event loop's lateness with the
+// simulation at full speed and with bench mode armed, start-up to the first frame.
 // Run: QT_QPA_PLATFORM=offscreen build/tests/widgets/vsa_widgets_bench
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,8 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/panels/sim_panel.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/window/main_window.hpp"
@@ -127,6 +131,59 @@ BENCHMARK(BM_EventLoopLatencySimulationAtFullSpeed)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(10);
+
+// Bench mode armed against the virtual rig at 1 kHz with the plots drawing and the log writing,
+// while a 5 ms timer measures how late the GUI thread serves it (the loop and the logger run on
+// their own threads; a GUI thread that waited on either would show here).
+void BM_EventLoopLatencyBenchArmedWithPlotsAndLog(benchmark::State& state) {
+  const QTemporaryDir dir;
+  BenchPanel panel;
+  panel.resize(1400, 900);
+  panel.show();
+  panel.watchdogPeriods()->setValue(1000);  // a stall of this VM must not end the measurement
+  panel.logPath()->setText(dir.filePath(QStringLiteral("bench.csv")));
+  panel.logBox()->setChecked(true);
+  if (!panel.connectLink()) {
+    state.SkipWithError("the virtual rig did not connect");
+    return;
+  }
+  const auto reach = [&](hw::BenchState wanted) {
+    QElapsedTimer waited;
+    waited.start();
+    while (panel.state() != wanted && waited.elapsed() < 10000) QTest::qWait(10);
+    return panel.state() == wanted;
+  };
+  if (!reach(hw::BenchState::kDisarmed) || !panel.arm() || !reach(hw::BenchState::kArmed)) {
+    state.SkipWithError("the virtual rig did not arm");
+    return;
+  }
+  std::vector<double> late_ms;
+  for (auto _ : state) {
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = 0;
+    QTimer tick;
+    tick.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.nsecsElapsed();
+      if (last != 0) late_ms.push_back(1e-6 * static_cast<double>(now - last) - 5.0);
+      last = now;
+    });
+    tick.start(5);
+    QTest::qWait(1000);
+    tick.stop();
+  }
+  if (panel.state() != hw::BenchState::kArmed) state.SkipWithError("disarmed during the run");
+  panel.disconnectLink();
+  while (panel.disconnecting()) QTest::qWait(10);
+  if (late_ms.empty()) return;
+  state.counters["p99_late_ms"] = percentile(late_ms, 99);
+  state.counters["max_late_ms"] = *std::max_element(late_ms.begin(), late_ms.end());
+}
+BENCHMARK(BM_EventLoopLatencyBenchArmedWithPlotsAndLog)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 void BM_StartupToFirstFrame(benchmark::State& state) {
   for (auto _ : state) {
