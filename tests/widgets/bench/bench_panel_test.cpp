@@ -81,9 +81,11 @@ TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {
   EXPECT_GT(p.plot()->pointCount(0, 2, 1), 200);  // T_meas
   EXPECT_TRUE(p.lastStatus().handshake);
   EXPECT_EQ(p.lastStatus().rig.telemetry_rate_hz, 1000);
-  // Published by the loop's statistics timer, not every cycle.
+  // Published by the loop's statistics timer, not every cycle: the rig's 1000 Hz (measured
+  // 1006–1014 Hz over the first snapshots), at least half of it on a loaded machine.
   EXPECT_TRUE(
-      test::wait_until([&] { return p.lastStatus().link.loop_rate_hz > 10.0; }, kTimeoutMs));
+      test::wait_until([&] { return p.lastStatus().link.loop_rate_hz > 500.0; }, kTimeoutMs))
+      << p.lastStatus().link.loop_rate_hz;
   EXPECT_FALSE(p.connectButton()->isEnabled());
   // The status labels say it in words: handshake, rate, jitter, error counters.
   QStringList labels;
@@ -438,9 +440,10 @@ TEST(BenchPanel, ALogOpensAgainWithTheSimulationOverIt) {
   ASSERT_TRUE(p.openLog(csv)) << p.bannerText().toStdString();
   EXPECT_EQ(p.plot()->seriesCount(), 2);  // the rig and the simulation
   EXPECT_GT(p.plot()->pointCount(1, 0, 0), 500);
-  // Lockstep virtual rig: the simulation lies on the rig's trace (Figure 12).
+  // Lockstep virtual rig: the simulation lies on the rig's trace (Figure 12). Measured max
+  // residual 8.5e-6 rad (rms 1.8e-6); the bound is 3× of it.
   EXPECT_GT(p.replayOverlay().t.size(), 500u);
-  EXPECT_LT(p.replayOverlay().max_abs, 1e-3) << "rms " << p.replayOverlay().rms;
+  EXPECT_LT(p.replayOverlay().max_abs, 2.5e-5) << "rms " << p.replayOverlay().rms;
 }
 
 TEST(BenchPanel, LogOffWhileConnectedClosesTheFile) {

@@ -240,12 +240,19 @@ TEST(MainWindow, Table2ViewMeasuresTheTable2StudyBesideThePaper) {
   open->click();  // opens the Table 2 study, which runs
   EXPECT_EQ(w.model().document().study().name, kTable2StudyName);
   ASSERT_TRUE(test::wait_until([&] { return test::find<Table2View>(w)->measured(); }, 30000));
+  // Measured 2026-12-16: t_r 3.15 ms in all four conditions; e_ss 5.3e-5, 1.2e-3, 5.2e-5,
+  // 1.2e-3; σ 6.5e-5, 0, 6.9e-5, 0. The bounds are about 3× of that (a regression, not only a
+  // divergence, fails). The paper's claim holds as a statement: the model settles faster and
+  // closer than its Table 2 (docs/model.md §7 reports the disagreement in its numbers).
+  const double e_ss_bound[] = {1.6e-4, 3.6e-3, 1.6e-4, 3.6e-3};
   for (int c = 0; c < 4; ++c) {
-    // As docs/model.md §7 reports: the 0.2 rad step settles in ≈ 3 ms, well inside 1 %.
-    EXPECT_GT(table2_cell(w, 1, c), 1.0) << "condition " << c;
-    EXPECT_LT(table2_cell(w, 1, c), 10.0) << "condition " << c;
-    EXPECT_LT(std::abs(table2_cell(w, 3, c)), 1.0) << "condition " << c;
-    EXPECT_LT(table2_cell(w, 5, c), 1.6) << "condition " << c;
+    EXPECT_GT(table2_cell(w, 1, c), 1.05) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 1, c), 9.5) << "condition " << c;
+    EXPECT_LT(std::abs(table2_cell(w, 3, c)), e_ss_bound[c]) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 5, c), 2e-4) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 1, c), table2_cell(w, 0, c)) << "condition " << c;
+    EXPECT_LT(std::abs(table2_cell(w, 3, c)), table2_cell(w, 2, c)) << "condition " << c;
+    EXPECT_LT(table2_cell(w, 5, c), table2_cell(w, 4, c)) << "condition " << c;
   }
   // Another study empties the model's columns again.
   w.model().open_default();
