@@ -74,6 +74,9 @@ bool layer_used(const Scenario& s) {
   return smc_used(s) && s.controller.switching != SwitchingFunction::kSign;
 }
 bool observer_used(const Scenario& s) { return s.controller.type == ControllerType::kDobSmc; }
+bool estimator_used(const Scenario& s) {
+  return closed_loop(s) && s.loop.velocity_source == VelocitySource::kEncoder;
+}
 bool dopri5_used(const Scenario& s) { return s.sim.integrator == IntegratorType::kDopri5; }
 template <Signal Scenario::*kSignal>
 bool chirp_used(const Scenario& s) { return (s.*kSignal).type == Signal::Type::kChirp; }
@@ -86,6 +89,7 @@ constexpr std::string_view kControllerTypes[] = {"none", "pd", "smc", "dob_smc"}
 constexpr std::string_view kSwitching[] = {"sign", "sat", "tanh"};
 constexpr std::string_view kReferenceTypes[] = {"none", "constant", "step", "sine"};
 constexpr std::string_view kIntegrators[] = {"rk4", "dopri5"};
+constexpr std::string_view kVelocitySources[] = {"ideal", "encoder"};  // VelocitySource
 
 // The keys of one time signal: the open-loop input T_pm, T_sm or the disturbance T_dd.
 #define VSA_SIGNAL_KEYS(object, member, what)                                                       \
@@ -329,13 +333,22 @@ const ScenarioKey kKeys[] = {
      .doc = "standard deviation of the angle noise", .range = {0, 1}, .in_use = always,
      VSA_FIELD(loop.noise_rad)},
     {.path = "loop.noise_rad_s", .type = KeyType::kNumber, .unit = "rad/s",
-     .doc = "standard deviation of the velocity noise", .range = {0, 100}, .in_use = always,
-     VSA_FIELD(loop.noise_rad_s)},
+     .doc = "standard deviation of the velocity noise (velocity_source ideal)", .range = {0, 100},
+     .in_use = always, VSA_FIELD(loop.noise_rad_s)},
     {.path = "loop.seed", .type = KeyType::kInteger, .doc = "noise seed: runs are reproducible",
      .range = {0, 2147483647}, .in_use = always, VSA_FIELD(loop.seed)},
     {.path = "loop.delay_periods", .type = KeyType::kInteger,
      .doc = "control periods from sampling to the command at the motor (a host loop's delay)",
      .range = {0, kMaxDelayPeriods}, .in_use = closed_loop, VSA_FIELD(loop.delay_periods),
+     .restarts_run = true},
+    {.path = "loop.velocity_source", .type = KeyType::kChoice,
+     .doc = "the controller's θ̇, θ̇_pm: the plant's, or the rig's estimator over the encoder counts "
+            "(needs loop.sample_period > 0)",
+     .choices = kVelocitySources, .in_use = closed_loop, VSA_FIELD(loop.velocity_source),
+     .restarts_run = true},
+    {.path = "loop.velocity_cutoff_Hz", .type = KeyType::kNumber, .unit = "Hz", .symbol = "f_c",
+     .doc = "low-pass cutoff of the encoder velocity estimator; the default is the rig's",
+     .range = {0, 1e6, true}, .in_use = estimator_used, VSA_FIELD(loop.velocity_cutoff_Hz),
      .restarts_run = true},
 
     // sim: the integrator

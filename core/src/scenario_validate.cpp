@@ -210,6 +210,13 @@ void validate(const Scenario& s, const std::string& origin) {
   }
 
   if (!s.closed_loop()) return;
+  if (l.velocity_source == VelocitySource::kEncoder) {
+    // The estimator differences the counts between control instants on the rig's µs clock.
+    c.require(l.sample_period >= 1e-6, "loop.sample_period", l.sample_period,
+              "must be >= 1e-06 s with loop.velocity_source = encoder (the estimator "
+              "differences the encoder counts between control instants on a µs clock, as the "
+              "rig does; a continuous loop has no such instants)");
+  }
   if (s.controller.type == ControllerType::kDobSmc) validate_lmi(c, s.controller);
   try {
     validate_gains(s.controller);

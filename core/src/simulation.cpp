@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <random>
@@ -21,6 +22,22 @@ namespace {
 // Beyond these the run is not physics any more (a runaway), even if still finite.
 constexpr double kMaxAngle = 1e4;     // rad
 constexpr double kMaxVelocity = 1e7;  // rad/s
+
+// rad per count of the encoder the controller's velocity estimator sees: 2π/2^bits, or for an ideal
+// encoder (bits = 0) the rig's own 1 µrad per count (the telemetry's angle unit, rig_core.cpp).
+double rad_per_count(const LoopSettings& l) {
+  return l.encoder_bits > 0 ? 2.0 * 3.14159265358979323846 / std::ldexp(1.0, l.encoder_bits) : 1e-6;
+}
+
+control::VelocityEstimator velocity_estimator(const LoopSettings& l) {
+  return control::VelocityEstimator(rad_per_count(l), l.velocity_cutoff_Hz);
+}
+
+// Whether a live edit changes what the estimators' state means (then they start again).
+bool same_estimator(const LoopSettings& a, const LoopSettings& b) {
+  return a.velocity_source == b.velocity_source && a.encoder_bits == b.encoder_bits &&
+         a.velocity_cutoff_Hz == b.velocity_cutoff_Hz;
+}
 
 std::size_t ratio(double a, double b) {
   return static_cast<std::size_t>(std::llround(a / b));
@@ -78,6 +95,8 @@ struct Simulation::Impl {
   double control_period = 0.0;  // s
   std::size_t controls = 0;     // control updates so far
   std::mt19937 rng;
+  // θ̇ and θ̇_pm from the counts (loop.velocity_source = encoder), as on the rig.
+  control::VelocityEstimator omega_est, omega_pm_est;
   // Per-step evaluation of the time signals (RK4).
   SignalStepper input_stepper, stiffness_input_stepper, disturbance_stepper;
   SineAnchor anchor;             // sin/cos of θ at the current step, advanced by angle addition
@@ -89,7 +108,10 @@ struct Simulation::Impl {
   double t_prev = 0.0;  // start of the last accepted step, for output interpolation
   StateVector x_prev{}, f_prev{};
 
-  explicit Impl(const ValidatedScenario& s) : sc(s.get()) {
+  explicit Impl(const ValidatedScenario& s)
+      : sc(s.get()),
+        omega_est(velocity_estimator(sc.loop)),
+        omega_pm_est(velocity_estimator(sc.loop)) {
     configure();
     reset();
   }
@@ -111,6 +133,7 @@ struct Simulation::Impl {
     t = 0.0;
     steps = outputs = controls = 0;
     rng.seed(sc.loop.seed);
+    omega_est = omega_pm_est = velocity_estimator(sc.loop);
     command = applied = Command{};
     in_flight.fill(Command{});
     reference = sc.reference.sample(0.0);
@@ -148,6 +171,14 @@ struct Simulation::Impl {
       const double q = 2.0 * 3.14159265358979323846 / std::ldexp(1.0, l.encoder_bits);
       y.theta = q * std::round(y.theta / q);
       y.theta_pm = q * std::round(y.theta_pm / q);
+    }
+    if (l.velocity_source == VelocitySource::kEncoder) {
+      // The counts of the (noisy, quantised) angles at this control instant, stamped with a µs
+      // clock that wraps at 2^32 like the rig's; the estimator's θ̇ replaces the sensor's.
+      const double q = rad_per_count(l);
+      const auto t_us = static_cast<std::uint32_t>(std::llround(t * 1e6));
+      y.omega = omega_est.update(std::llround(y.theta / q), t_us);
+      y.omega_pm = omega_pm_est.update(std::llround(y.theta_pm / q), t_us);
     }
     return y;
   }
@@ -346,10 +377,13 @@ void Simulation::update_scenario(const ValidatedScenario& s) {
   }
   Impl& m = *impl_;
   const int old_delay = m.sc.loop.delay_periods;
+  const bool estimator_kept = same_estimator(m.sc.loop, s.get().loop);
   m.sc = s.get();
   m.configure();
   // The ring's slots depend on the delay: a new delay starts from an empty pipe.
   if (m.sc.loop.delay_periods != old_delay) m.in_flight.fill(Command{});
+  // Counts of another resolution (or another filter) make the last sample meaningless.
+  if (!estimator_kept) m.omega_est = m.omega_pm_est = velocity_estimator(m.sc.loop);
   if (!m.sc.closed_loop()) {
     m.controller.reset();
     m.command = m.applied = Command{};

@@ -47,7 +47,8 @@ json all_keys_scenario() {
     "reference": {"type": "step", "amplitude": 0.3, "offset": 0.1, "frequency_hz": 2,
                   "phase_rad": 0.5, "t0": 0.05},
     "loop": {"sample_period": 1e-4, "encoder_bits": 16, "noise_rad": 1e-4, "noise_rad_s": 1e-3,
-             "seed": 7, "delay_periods": 2},
+             "seed": 7, "delay_periods": 2, "velocity_source": "encoder",
+             "velocity_cutoff_Hz": 250},
     "sim": {"integrator": "dopri5", "dt": 2e-6, "duration": 0.5, "output_dt": 2e-3,
             "rtol": 1e-8, "atol": 1e-9, "max_dt": 5e-4},
     "initial": {"theta": 0.01, "omega": 0.02, "theta_pm": 0.03, "omega_pm": 0.04, "z": 1e-5,
@@ -152,6 +153,7 @@ std::vector<Scenario> activations() {
   a.loop.sample_period = 1e-4;
   Scenario pd = a;
   pd.controller.type = ControllerType::kPd;
+  pd.loop.velocity_source = VelocitySource::kEncoder;
   Scenario mechanism = a;
   mechanism.stiffness =
       StiffnessProfile::mechanism(MechanismGeometry{}, StiffnessDrive::kLoadAngle);

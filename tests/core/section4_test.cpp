@@ -174,10 +174,13 @@ TEST(Section4, Table2StepResponses) {
 }
 
 // The paper's claim is an error below 5 %; the model's error is 7000× smaller, so the test bounds
-// it by three times what the model measures (0.0007 % in theory, 0.0057 % on the rig-like loop).
+// it by three times what the model measures (0.0007 % in theory, 0.0057 % on the rig-like loop,
+// 0.0085 % with the velocity estimated from the encoder).
 TEST(Section4, ExperimentErrorStaysWithinThriceTheMeasured) {
   const std::map<std::string, double> measured_pct = {
-      {"theory", 0.0007}, {"rig-like (10 kHz, 17-bit encoder, noise)", 0.0057}};
+      {"theory", 0.0007},
+      {"rig-like (10 kHz, 17-bit encoder, noise)", 0.0057},
+      {"rig-like, estimated velocity (10 kHz, 17-bit encoder, f_c = 500 Hz)", 0.0085}};
   for (const auto& [label, run] : runs_of("fig12_experiment.json")) {
     EXPECT_LT(tracking(run).max_rel_e1_pct, 3.0 * measured_pct.at(label)) << label;
   }

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vsa/control/velocity_estimator.hpp"
 #include "vsa/core/controller.hpp"
 #include "vsa/core/params.hpp"
 #include "vsa/core/plant.hpp"
@@ -39,6 +40,12 @@ struct SimSettings {
 // The longest command delay a scenario may ask for, in control periods (loop.delay_periods).
 inline constexpr int kMaxDelayPeriods = 10;
 
+// Where the controller's θ̇ and θ̇_pm come from (loop.velocity_source).
+enum class VelocitySource {
+  kIdeal,    // the plant's velocities (plus loop.noise_rad_s)
+  kEncoder,  // the rig's control::VelocityEstimator over the quantised counts (sampled loop only)
+};
+
 // Realism of the sampled control loop (all off for the paper's presets).
 struct LoopSettings {
   double sample_period = 0.0;  // s, controller period with zero-order hold; 0 = every step
@@ -47,6 +54,8 @@ struct LoopSettings {
   double noise_rad_s = 0.0;    // rad/s, standard deviation of velocity noise
   unsigned seed = 1;           // noise seed (runs are reproducible)
   int delay_periods = 0;       // control periods from sampling to the command at the motor
+  VelocitySource velocity_source = VelocitySource::kIdeal;
+  double velocity_cutoff_Hz = control::kDefaultVelocityCutoff_Hz;  // f_c of the estimator (encoder)
 };
 
 struct Scenario {
