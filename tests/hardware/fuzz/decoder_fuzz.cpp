@@ -1,5 +1,6 @@
 // libFuzzer target for everything that parses bytes from the wire: the COBS/CRC stream decoder
-// (fed in random-sized chunks), the raw-frame validator and the CAN reassembler.
+// (fed in random-sized chunks), the raw-frame validator and the CAN reassembler, for the messages
+// of protocol versions 1 and 2.
 // Built and run by scripts/fuzz.sh (clang, -fsanitize=fuzzer,address,undefined).
 #include <cstddef>
 #include <cstdint>
@@ -26,16 +27,53 @@ void check(const proto::Message& m) {
       if (m.fault.code == 0 || m.fault.code > proto::kMaxFaultCode) __builtin_trap();
       break;
     case proto::MsgType::kHello:
-      if (m.hello.version != proto::kProtocolVersion || m.hello.telemetry_rate_hz == 0) {
+      if (m.hello.version == 0 || m.hello.version > proto::kMaxProtocolVersion ||
+          m.hello.telemetry_rate_hz == 0) {
         __builtin_trap();
       }
       break;
     case proto::MsgType::kRigInfo:
-      if (m.rig_info.version != proto::kProtocolVersion || m.rig_info.watchdog_ms == 0) {
+      if (m.rig_info.version == 0 || m.rig_info.version > proto::kMaxProtocolVersion ||
+          m.rig_info.watchdog_ms == 0) {
         __builtin_trap();
       }
       break;
     case proto::MsgType::kHeartbeat:
+      break;
+    case proto::MsgType::kMode:
+      if (m.mode.mode > 1 || m.mode.decimation == 0 || m.mode.control_rate_hz == 0 ||
+          m.mode.control_rate_hz > 20000 || m.mode.heartbeat_ms == 0) {
+        __builtin_trap();
+      }
+      break;
+    case proto::MsgType::kGains:
+      if (m.gains.type < proto::kWirePd || m.gains.type > proto::kWireDobSmc) __builtin_trap();
+      if (m.gains.switching > proto::kWireTanh) __builtin_trap();
+      break;
+    case proto::MsgType::kReference:
+      if (m.reference.kind < proto::kRefConstant || m.reference.kind > proto::kRefSine ||
+          m.reference.reserved != 0 || m.reference.frequency < 0) {
+        __builtin_trap();
+      }
+      break;
+    case proto::MsgType::kStiffness:
+      if (m.stiffness.K0 < 0 || m.stiffness.frequency < 0 || m.stiffness.reserved != 0) {
+        __builtin_trap();
+      }
+      if (m.stiffness.mode == proto::kStiffSine &&
+          (m.stiffness.amplitude < 0 || m.stiffness.amplitude > m.stiffness.K0)) {
+        __builtin_trap();
+      }
+      break;
+    case proto::MsgType::kAck:
+      if (m.ack.what < 7 || m.ack.what > 10 || m.ack.result > proto::kMaxAckResult) {
+        __builtin_trap();
+      }
+      if (m.ack.result != 1 && (m.ack.code != 0 || m.ack.field != 0)) __builtin_trap();
+      break;
+    case proto::MsgType::kSamples:
+      if ((m.samples.status & ~proto::kSamplesStatusMask) != 0) __builtin_trap();
+      if ((m.samples.faults & ~proto::kFaultMask) != 0) __builtin_trap();
       break;
     default:
       __builtin_trap();

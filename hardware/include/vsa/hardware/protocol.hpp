@@ -1,5 +1,5 @@
 #pragma once
-// VSA rig wire protocol, version 1 (docs/protocol.md is the byte-level reference).
+// VSA rig wire protocol, versions 1 and 2 (docs/protocol.md is the byte-level reference).
 //
 // This header is self-contained so that rig firmware can include it: it needs only <cstddef> and
 // <cstdint>, allocates nothing, throws nothing and has no static state. Everything received is
@@ -8,14 +8,21 @@
 //
 // Layers:
 //   message bodies (fixed size, little endian, fixed-point SI units)
-//   serial: [version][type][body][CRC-16 LE] → COBS → 0x00 delimiter
+//   serial: [version][type][body][CRC-16 LE] → COBS → 0x00 delimiter; the version byte is the
+//           version that introduced the type (1 for types 1–6, 2 for types 7–12), so a version-1
+//           peer still decodes every version-1 message a version-2 peer sends
 //   CAN:    11-bit id = base + 8·type + segment, data = [tag][≤7 body bytes]
 #include <cstddef>
 #include <cstdint>
 
 namespace vsa::proto {
 
+// Version 1: the host runs the control loop (types 1–6). Version 2 adds the on-rig loop (types
+// 7–12). Negotiation: the host offers the newest version it speaks in Hello.version, the rig
+// answers in RigInfo.version with the newest it speaks that is not newer (negotiate_version()).
 inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion2 = 2;
+inline constexpr std::uint8_t kMaxProtocolVersion = kProtocolVersion2;
 
 enum class MsgType : std::uint8_t {
   kCommand = 1,    // host → rig, every control period
@@ -23,9 +30,27 @@ enum class MsgType : std::uint8_t {
   kFault = 3,      // rig → host, when a fault bit rises
   kHello = 4,      // host → rig, start-up handshake request
   kRigInfo = 5,    // rig → host, handshake answer: version, rate, encoder, limits
-  kHeartbeat = 6,  // host → rig, link keep-alive while no commands flow
+  kHeartbeat = 6,  // host → rig, link keep-alive; on-rig mode: feeds the heartbeat watchdog
+  // Version 2.
+  kMode = 7,        // host → rig, host loop or on-rig loop, control rate, decimation, heartbeat
+  kGains = 8,       // host → rig, gain upload for the on-rig controller
+  kReference = 9,   // host → rig, θd parameters
+  kStiffness = 10,  // host → rig, stiffness profile parameters (K for T_vs)
+  kAck = 11,        // rig → host, answer to 7–10: accepted (and when), or why not
+  kSamples = 12,    // rig → host, on-rig telemetry: two decimated samples per frame
 };
-inline constexpr std::uint8_t kMaxMsgType = 6;
+inline constexpr std::uint8_t kMaxMsgTypeV1 = 6;
+inline constexpr std::uint8_t kMaxMsgType = 12;
+
+// The version whose frames carry this type (the serial frame's version byte); 0: no such type.
+inline std::uint8_t frame_version(std::uint8_t type) {
+  if (type == 0 || type > kMaxMsgType) return 0;
+  return type <= kMaxMsgTypeV1 ? kProtocolVersion : kProtocolVersion2;
+}
+// The rig's answer to a Hello offering `offered` (≥ 1): the newest version both speak.
+inline std::uint8_t negotiate_version(std::uint8_t offered) {
+  return offered < kMaxProtocolVersion ? offered : kMaxProtocolVersion;
+}
 
 // Command flags.
 inline constexpr std::uint8_t kCmdEnable = 0x01;          // drive enabled; clear → zero torque
@@ -60,6 +85,14 @@ inline constexpr double kAngleScale = 1e-6;     // rad per count (int32: ±2147 
 inline constexpr double kVelocityScale = 1e-6;  // rad/s per count (int32: ±2147 rad/s)
 inline constexpr double kTorqueScale = 4e-3;    // N·m per count (int16: ±131 N·m, 4 mN·m steps)
 inline constexpr double kTimeScale = 1e-6;      // s per count (uint32 µs, wraps after 71 min)
+// Version 2.
+inline constexpr double kErrorScale = 1e-9;       // e1: rad per count (int32 nrad: ±2.1 rad)
+inline constexpr double kSlidingScale = 1e-6;     // s1: rad/s per count (int32: ±2147 rad/s)
+inline constexpr double kFineTorqueScale = 1e-3;  // T̂d: N·m per count (int16: ±32.7 N·m)
+inline constexpr double kGainMilli = 1e-3;        // kp1, Kp, torque limit (int32)
+inline constexpr double kGainMicro = 1e-6;        // kp2, η1, X, ξ, Ω, φ, Kd (int32)
+inline constexpr double kFrequencyScale = 1e-6;   // Hz per count (int32 µHz)
+inline constexpr double kStiffnessScale = 1e-3;   // N·m/rad per count (int32: ±2.1e6 N·m/rad)
 
 struct Command {               // 7 bytes
   std::uint16_t seq = 0;       // increments by one per command
@@ -103,13 +136,109 @@ struct Heartbeat {  // 2 bytes
   std::uint16_t seq = 0;
 };
 
+// ---- Version 2 ------------------------------------------------------------------------------
+enum class ControlMode : std::uint8_t { kHostLoop = 0, kOnRig = 1 };
+struct Mode {                             // 8 bytes
+  std::uint16_t seq = 0;                  // echoed in the Ack
+  std::uint8_t mode = 0;                  // ControlMode
+  std::uint8_t decimation = 1;            // on-rig: one sample every N control periods, 1…255
+  std::uint16_t control_rate_hz = 10000;  // on-rig control rate, 1…20000
+  std::uint16_t heartbeat_ms = 50;  // on-rig: host silent this long → zero torque, 1…65535
+};
+// Controller types and switching functions on the wire (vsa::ControllerType / SwitchingFunction).
+inline constexpr std::uint8_t kWirePd = 1, kWireSmc = 2, kWireDobSmc = 3;
+inline constexpr std::uint8_t kWireSign = 0, kWireSat = 1, kWireTanh = 2;
+struct Gains {                      // 44 bytes; values not range-checked here: the rig validates
+  std::uint16_t seq = 0;            // echoed in the Ack
+  std::uint8_t type = kWireDobSmc;  // kWirePd, kWireSmc, kWireDobSmc
+  std::uint8_t switching = 0;       // kWireSign, kWireSat, kWireTanh
+  std::int32_t kp1 = 0;             // 1/s, kGainMilli
+  std::int32_t kp2 = 0;             // N·m·s/rad, kGainMicro
+  std::int32_t eta1 = 0;            // N·m, kGainMicro
+  std::int32_t X = 0;               // kGainMicro
+  std::int32_t xi = 0;              // kGainMicro
+  std::int32_t Omega = 0;           // kGainMicro
+  std::int32_t boundary_layer = 0;  // rad/s, kGainMicro
+  std::int32_t Kp = 0;              // N·m/rad, kGainMilli
+  std::int32_t Kd = 0;              // N·m·s/rad, kGainMicro
+  std::int32_t torque_limit = 0;    // N·m, kGainMilli; 0 = none
+};
+inline constexpr std::uint8_t kRefConstant = 1, kRefStep = 2, kRefSine = 3;
+struct Reference {  // 24 bytes; θd as vsa::control::Reference
+  std::uint16_t seq = 0;
+  std::uint8_t kind = kRefSine;  // kRefConstant, kRefStep, kRefSine
+  std::uint8_t reserved = 0;     // 0
+  std::int32_t amplitude = 0;    // µrad
+  std::int32_t offset = 0;       // µrad
+  std::int32_t frequency = 0;    // µHz
+  std::int32_t phase = 0;        // µrad
+  std::uint32_t t0_us = 0;       // step time, µs of loop time
+};
+inline constexpr std::uint8_t kStiffConstant = 1, kStiffSine = 2;
+struct Stiffness {  // 20 bytes; K0 + A·sin(2πft + φ) for T_vs (Eq. 24)
+  std::uint16_t seq = 0;
+  std::uint8_t mode = kStiffConstant;  // kStiffConstant, kStiffSine
+  std::uint8_t reserved = 0;           // 0
+  std::int32_t K0 = 0;                 // mN·m/rad
+  std::int32_t amplitude = 0;          // mN·m/rad
+  std::int32_t frequency = 0;          // µHz
+  std::int32_t phase = 0;              // µrad
+};
+enum class AckResult : std::uint8_t {
+  kAccepted = 0,
+  kGainsRejected = 1,  // code = vsa::control::GainError, field = vsa::control::GainField
+  kNotNow = 2,         // a mode change while the drive is enabled
+  kUnsupported = 3,    // a control rate the rig cannot run; on-rig messages in host-loop mode
+};
+inline constexpr std::uint8_t kMaxAckResult = 3;
+inline constexpr std::uint8_t kMaxGainErrorCode = 5;   // control::GainError::kNoLaw
+inline constexpr std::uint8_t kMaxGainFieldCode = 11;  // control::GainField::kTorqueLimit
+struct Ack {                                           // 10 bytes
+  std::uint16_t seq = 0;                               // the request's seq
+  std::uint8_t what = 0;                               // the request's type, 7…10
+  std::uint8_t result = 0;                             // AckResult
+  std::uint8_t code = 0;                               // kGainsRejected: the error code, else 0
+  std::uint8_t field = 0;                              // kGainsRejected: the field, else 0
+  std::uint32_t rig_time_us = 0;  // accepted: the control-period boundary it took effect at
+};
+// Samples status bits: the Telemetry's kStatus* plus these.
+inline constexpr std::uint8_t kStatusLoopArmed = 0x10;   // the on-rig controller drives
+inline constexpr std::uint8_t kStatusSaturated0 = 0x20;  // sample 0: command at the torque limit
+inline constexpr std::uint8_t kStatusSaturated1 = 0x40;  // sample 1: command at the torque limit
+inline constexpr std::uint8_t kSamplesStatusMask = 0x7F;
+struct Sample {                // 22 bytes
+  std::int32_t theta = 0;      // θ, µrad
+  std::int16_t twist = 0;      // θ_pm − θ, µrad (saturates at ±32.7 mrad)
+  std::int32_t omega = 0;      // θ̇ as the controller used it, µrad/s
+  std::int16_t torque_pm = 0;  // applied T_pm, 4 mN·m
+  std::int32_t e1 = 0;         // e1 = θ − θd, nrad (Eq. 20)
+  std::int32_t s1 = 0;         // s1, µrad/s (Eq. 21)
+  std::int16_t T_d_hat = 0;    // T̂d, mN·m (Eq. 9)
+};
+inline constexpr std::size_t kSamplesPerFrame = 2;
+struct Samples {                   // 12 + 2·22 = 56 bytes
+  std::uint16_t seq = 0;           // +1 per frame
+  std::uint8_t status = 0;         // kStatus*, kStatusLoopArmed, kStatusSaturated0/1
+  std::uint8_t faults = 0;         // kFault*
+  std::uint32_t rig_time_us = 0;   // sample 0; sample 1 is one decimated period later
+  std::uint32_t loop_time_us = 0;  // sample 0's time since the loop armed (θd's t); 0 disarmed
+  Sample s[kSamplesPerFrame] = {};
+};
+
 inline constexpr std::size_t kCommandSize = 7;
 inline constexpr std::size_t kTelemetrySize = 28;
 inline constexpr std::size_t kFaultSize = 8;
 inline constexpr std::size_t kHelloSize = 4;
 inline constexpr std::size_t kRigInfoSize = 12;
 inline constexpr std::size_t kHeartbeatSize = 2;
-inline constexpr std::size_t kMaxBodySize = 28;
+inline constexpr std::size_t kModeSize = 8;
+inline constexpr std::size_t kGainsSize = 44;
+inline constexpr std::size_t kReferenceSize = 24;
+inline constexpr std::size_t kStiffnessSize = 20;
+inline constexpr std::size_t kAckSize = 10;
+inline constexpr std::size_t kSampleSize = 22;
+inline constexpr std::size_t kSamplesSize = 12 + kSamplesPerFrame * kSampleSize;
+inline constexpr std::size_t kMaxBodySize = 56;  // = 8 CAN segments of 7 bytes
 
 // One decoded message. A tagged struct instead of a union or std::variant keeps it trivially
 // copyable and usable without exceptions; only the member named by `type` is meaningful.
@@ -121,6 +250,12 @@ struct Message {
   Hello hello{};
   RigInfo rig_info{};
   Heartbeat heartbeat{};
+  Mode mode{};
+  Gains gains{};
+  Reference reference{};
+  Stiffness stiffness{};
+  Ack ack{};
+  Samples samples{};
 };
 
 inline Message make_message(const Command& c) {
@@ -159,6 +294,42 @@ inline Message make_message(const Heartbeat& h) {
   m.heartbeat = h;
   return m;
 }
+inline Message make_message(const Mode& x) {
+  Message m;
+  m.type = MsgType::kMode;
+  m.mode = x;
+  return m;
+}
+inline Message make_message(const Gains& x) {
+  Message m;
+  m.type = MsgType::kGains;
+  m.gains = x;
+  return m;
+}
+inline Message make_message(const Reference& x) {
+  Message m;
+  m.type = MsgType::kReference;
+  m.reference = x;
+  return m;
+}
+inline Message make_message(const Stiffness& x) {
+  Message m;
+  m.type = MsgType::kStiffness;
+  m.stiffness = x;
+  return m;
+}
+inline Message make_message(const Ack& x) {
+  Message m;
+  m.type = MsgType::kAck;
+  m.ack = x;
+  return m;
+}
+inline Message make_message(const Samples& x) {
+  Message m;
+  m.type = MsgType::kSamples;
+  m.samples = x;
+  return m;
+}
 
 // Why a frame was rejected.
 enum class DecodeError : std::uint8_t {
@@ -167,7 +338,7 @@ enum class DecodeError : std::uint8_t {
   kTooShort,     // fewer bytes than version + type + CRC
   kOversize,     // more bytes than the largest frame before a delimiter
   kCrc,          // CRC mismatch
-  kVersion,      // protocol version is not kProtocolVersion
+  kVersion,      // frame byte is not the type's version, or Hello/RigInfo version not 1…2
   kUnknownType,  // type byte names no message
   kLength,       // body size does not match the type (or CAN DLC wrong)
   kValue,        // reserved bits set or a value out of range
@@ -344,6 +515,18 @@ inline std::size_t body_size(std::uint8_t type) {
       return kRigInfoSize;
     case 6:
       return kHeartbeatSize;
+    case 7:
+      return kModeSize;
+    case 8:
+      return kGainsSize;
+    case 9:
+      return kReferenceSize;
+    case 10:
+      return kStiffnessSize;
+    case 11:
+      return kAckSize;
+    case 12:
+      return kSamplesSize;
     default:
       return 0;
   }
@@ -395,6 +578,66 @@ inline std::size_t encode_body(const Message& m, std::uint8_t* out) {
     case MsgType::kHeartbeat:
       put_u16(p, m.heartbeat.seq);
       break;
+    case MsgType::kMode:
+      put_u16(p, m.mode.seq);
+      put_u8(p, m.mode.mode);
+      put_u8(p, m.mode.decimation);
+      put_u16(p, m.mode.control_rate_hz);
+      put_u16(p, m.mode.heartbeat_ms);
+      break;
+    case MsgType::kGains: {
+      const Gains& g = m.gains;
+      put_u16(p, g.seq);
+      put_u8(p, g.type);
+      put_u8(p, g.switching);
+      const std::int32_t v[] = {g.kp1, g.kp2, g.eta1,        g.X, g.xi, g.Omega, g.boundary_layer,
+                                g.Kp,  g.Kd,  g.torque_limit};
+      for (std::int32_t x : v) put_i32(p, x);
+      break;
+    }
+    case MsgType::kReference:
+      put_u16(p, m.reference.seq);
+      put_u8(p, m.reference.kind);
+      put_u8(p, m.reference.reserved);
+      put_i32(p, m.reference.amplitude);
+      put_i32(p, m.reference.offset);
+      put_i32(p, m.reference.frequency);
+      put_i32(p, m.reference.phase);
+      put_u32(p, m.reference.t0_us);
+      break;
+    case MsgType::kStiffness:
+      put_u16(p, m.stiffness.seq);
+      put_u8(p, m.stiffness.mode);
+      put_u8(p, m.stiffness.reserved);
+      put_i32(p, m.stiffness.K0);
+      put_i32(p, m.stiffness.amplitude);
+      put_i32(p, m.stiffness.frequency);
+      put_i32(p, m.stiffness.phase);
+      break;
+    case MsgType::kAck:
+      put_u16(p, m.ack.seq);
+      put_u8(p, m.ack.what);
+      put_u8(p, m.ack.result);
+      put_u8(p, m.ack.code);
+      put_u8(p, m.ack.field);
+      put_u32(p, m.ack.rig_time_us);
+      break;
+    case MsgType::kSamples:
+      put_u16(p, m.samples.seq);
+      put_u8(p, m.samples.status);
+      put_u8(p, m.samples.faults);
+      put_u32(p, m.samples.rig_time_us);
+      put_u32(p, m.samples.loop_time_us);
+      for (const Sample& x : m.samples.s) {
+        put_i32(p, x.theta);
+        put_i16(p, x.twist);
+        put_i32(p, x.omega);
+        put_i16(p, x.torque_pm);
+        put_i32(p, x.e1);
+        put_i32(p, x.s1);
+        put_i16(p, x.T_d_hat);
+      }
+      break;
   }
   return static_cast<std::size_t>(p - out);
 }
@@ -442,7 +685,9 @@ inline DecodeError decode_body(std::uint8_t type, const std::uint8_t* body, std:
       m.hello.version = get_u8(p);
       m.hello.telemetry_rate_hz = get_u16(p);
       m.hello.flags = get_u8(p);
-      if (m.hello.version != kProtocolVersion) return DecodeError::kVersion;
+      if (m.hello.version == 0 || m.hello.version > kMaxProtocolVersion) {
+        return DecodeError::kVersion;
+      }
       if (m.hello.telemetry_rate_hz == 0 || m.hello.telemetry_rate_hz > 20000) {
         return DecodeError::kValue;
       }
@@ -456,7 +701,9 @@ inline DecodeError decode_body(std::uint8_t type, const std::uint8_t* body, std:
       m.rig_info.watchdog_ms = get_u16(p);
       m.rig_info.angle_limit_mrad = get_u16(p);
       m.rig_info.velocity_limit_cradps = get_u16(p);
-      if (m.rig_info.version != kProtocolVersion) return DecodeError::kVersion;
+      if (m.rig_info.version == 0 || m.rig_info.version > kMaxProtocolVersion) {
+        return DecodeError::kVersion;
+      }
       if (m.rig_info.telemetry_rate_hz == 0 || m.rig_info.telemetry_rate_hz > 20000) {
         return DecodeError::kValue;
       }
@@ -468,6 +715,103 @@ inline DecodeError decode_body(std::uint8_t type, const std::uint8_t* body, std:
       break;
     case MsgType::kHeartbeat:
       m.heartbeat.seq = get_u16(p);
+      break;
+    case MsgType::kMode:
+      m.mode.seq = get_u16(p);
+      m.mode.mode = get_u8(p);
+      m.mode.decimation = get_u8(p);
+      m.mode.control_rate_hz = get_u16(p);
+      m.mode.heartbeat_ms = get_u16(p);
+      if (m.mode.mode > static_cast<std::uint8_t>(ControlMode::kOnRig)) return DecodeError::kValue;
+      if (m.mode.decimation == 0) return DecodeError::kValue;
+      if (m.mode.control_rate_hz == 0 || m.mode.control_rate_hz > 20000) {
+        return DecodeError::kValue;
+      }
+      if (m.mode.heartbeat_ms == 0) return DecodeError::kValue;
+      break;
+    case MsgType::kGains: {
+      Gains& g = m.gains;
+      g.seq = get_u16(p);
+      g.type = get_u8(p);
+      g.switching = get_u8(p);
+      std::int32_t* v[] = {&g.kp1, &g.kp2, &g.eta1,        &g.X, &g.xi, &g.Omega, &g.boundary_layer,
+                           &g.Kp,  &g.Kd,  &g.torque_limit};
+      for (std::int32_t* x : v) *x = get_i32(p);
+      if (g.type < kWirePd || g.type > kWireDobSmc) return DecodeError::kValue;
+      if (g.switching > kWireTanh) return DecodeError::kValue;
+      break;
+    }
+    case MsgType::kReference:
+      m.reference.seq = get_u16(p);
+      m.reference.kind = get_u8(p);
+      m.reference.reserved = get_u8(p);
+      m.reference.amplitude = get_i32(p);
+      m.reference.offset = get_i32(p);
+      m.reference.frequency = get_i32(p);
+      m.reference.phase = get_i32(p);
+      m.reference.t0_us = get_u32(p);
+      if (m.reference.kind < kRefConstant || m.reference.kind > kRefSine) {
+        return DecodeError::kValue;
+      }
+      if (m.reference.reserved != 0 || m.reference.frequency < 0) return DecodeError::kValue;
+      break;
+    case MsgType::kStiffness:
+      m.stiffness.seq = get_u16(p);
+      m.stiffness.mode = get_u8(p);
+      m.stiffness.reserved = get_u8(p);
+      m.stiffness.K0 = get_i32(p);
+      m.stiffness.amplitude = get_i32(p);
+      m.stiffness.frequency = get_i32(p);
+      m.stiffness.phase = get_i32(p);
+      if (m.stiffness.mode < kStiffConstant || m.stiffness.mode > kStiffSine) {
+        return DecodeError::kValue;
+      }
+      // A negative K is no spring; a sine whose trough goes below zero is refused the same way.
+      if (m.stiffness.reserved != 0 || m.stiffness.K0 < 0 || m.stiffness.frequency < 0) {
+        return DecodeError::kValue;
+      }
+      if (m.stiffness.mode == kStiffSine &&
+          (m.stiffness.amplitude < 0 || m.stiffness.amplitude > m.stiffness.K0)) {
+        return DecodeError::kValue;
+      }
+      break;
+    case MsgType::kAck:
+      m.ack.seq = get_u16(p);
+      m.ack.what = get_u8(p);
+      m.ack.result = get_u8(p);
+      m.ack.code = get_u8(p);
+      m.ack.field = get_u8(p);
+      m.ack.rig_time_us = get_u32(p);
+      if (m.ack.what < static_cast<std::uint8_t>(MsgType::kMode) ||
+          m.ack.what > static_cast<std::uint8_t>(MsgType::kStiffness)) {
+        return DecodeError::kValue;
+      }
+      if (m.ack.result > kMaxAckResult) return DecodeError::kValue;
+      if (m.ack.result == static_cast<std::uint8_t>(AckResult::kGainsRejected)) {
+        if (m.ack.what != static_cast<std::uint8_t>(MsgType::kGains)) return DecodeError::kValue;
+        if (m.ack.code == 0 || m.ack.code > kMaxGainErrorCode) return DecodeError::kValue;
+        if (m.ack.field > kMaxGainFieldCode) return DecodeError::kValue;
+      } else if (m.ack.code != 0 || m.ack.field != 0) {
+        return DecodeError::kValue;
+      }
+      break;
+    case MsgType::kSamples:
+      m.samples.seq = get_u16(p);
+      m.samples.status = get_u8(p);
+      m.samples.faults = get_u8(p);
+      m.samples.rig_time_us = get_u32(p);
+      m.samples.loop_time_us = get_u32(p);
+      for (Sample& x : m.samples.s) {
+        x.theta = get_i32(p);
+        x.twist = get_i16(p);
+        x.omega = get_i32(p);
+        x.torque_pm = get_i16(p);
+        x.e1 = get_i32(p);
+        x.s1 = get_i32(p);
+        x.T_d_hat = get_i16(p);
+      }
+      if ((m.samples.status & ~kSamplesStatusMask) != 0) return DecodeError::kValue;
+      if ((m.samples.faults & ~kFaultMask) != 0) return DecodeError::kValue;
       break;
   }
   out = m;
@@ -528,9 +872,10 @@ inline constexpr std::size_t kMaxEncodedFrame = kMaxRawFrame + kMaxRawFrame / 25
 inline constexpr std::size_t kMaxWireFrame = kMaxEncodedFrame + 1;  // + delimiter
 
 // Encodes m as one delimited frame into out (at least kMaxWireFrame bytes); returns its size.
+// The version byte is the type's (frame_version()); tests pass another to check the rejection.
 template <class Crc = Crc16Bitwise>
 inline std::size_t encode_frame(const Message& m, std::uint8_t* out, std::size_t cap,
-                                std::uint8_t version = kProtocolVersion) {
+                                std::uint8_t version) {
   std::uint8_t raw[kMaxRawFrame];
   raw[0] = version;
   raw[1] = static_cast<std::uint8_t>(m.type);
@@ -544,6 +889,10 @@ inline std::size_t encode_frame(const Message& m, std::uint8_t* out, std::size_t
   out[n] = 0;
   return n + 1;
 }
+template <class Crc = Crc16Bitwise>
+inline std::size_t encode_frame(const Message& m, std::uint8_t* out, std::size_t cap) {
+  return encode_frame<Crc>(m, out, cap, frame_version(static_cast<std::uint8_t>(m.type)));
+}
 
 // Validates one COBS-decoded frame: [version][type][body][CRC LE].
 template <class Crc = Crc16Bitwise>
@@ -551,7 +900,9 @@ inline DecodeError decode_raw_frame(const std::uint8_t* raw, std::size_t n, Mess
   if (n < 4) return DecodeError::kTooShort;
   const std::uint16_t got = static_cast<std::uint16_t>(raw[n - 2] | (raw[n - 1] << 8));
   if (Crc::compute(raw, n - 2) != got) return DecodeError::kCrc;
-  if (raw[0] != kProtocolVersion) return DecodeError::kVersion;
+  if (raw[0] == 0 || raw[0] > kMaxProtocolVersion) return DecodeError::kVersion;
+  // A known type in another version's frame is a peer that mixes up the versions.
+  if (frame_version(raw[1]) != 0 && raw[0] != frame_version(raw[1])) return DecodeError::kVersion;
   return decode_body(raw[1], raw + 2, n - 4, out);
 }
 
