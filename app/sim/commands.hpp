@@ -22,6 +22,7 @@ void register_lmi(CLI::App& app);     // vsa-sim lmi --xi --omega
 void register_table2(CLI::App& app);  // vsa-sim table2
 void register_rig(CLI::App& app);     // vsa-sim rig --port … --study … (bench mode)
 void register_keys(CLI::App& app);    // vsa-sim keys [--json | --markdown]
+void register_sweep(CLI::App& app);   // vsa-sim sweep FILE --grid … and sweep-merge PART.csv…
 #ifdef VSA_SIM_PLOT
 void register_plot(CLI::App& app);  // vsa-sim plot STUDY.json --out fig.png|svg|pdf (GUI builds)
 #endif

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   register_table2(app);
   register_rig(app);
   register_keys(app);
+  register_sweep(app);
 #ifdef VSA_SIM_PLOT
   register_plot(app);
 #endif
