@@ -11,3 +11,20 @@ add_test(NAME vsa_control_freestanding_symbols
                  $<TARGET_OBJECTS:vsa_control>
          COMMAND_EXPAND_LISTS)
 set_tests_properties(vsa_control_freestanding_symbols PROPERTIES LABELS core)
+
+# The control core on a real target (issue 12): the test vectors built for the host here and for
+# a Cortex-M7 (core/portable/target/, the cross toolchain), run under qemu-system-arm and compared
+# within 1e-12 relative. Without the toolchain or QEMU the test fails naming the Debian packages.
+add_executable(vsa_control_vectors ${PROJECT_SOURCE_DIR}/core/portable/target/test_vectors.cpp)
+target_link_libraries(vsa_control_vectors PRIVATE vsa::control vsa_warnings)
+target_compile_options(vsa_control_vectors PRIVATE -ffp-contract=off)
+set(VSA_TARGET_RUN ${PROJECT_SOURCE_DIR}/core/portable/target/run_target.sh)
+set(VSA_TARGET_BUILD ${CMAKE_CURRENT_BINARY_DIR}/cortex-m7)
+add_test(NAME vsa_control_target_vectors
+         COMMAND bash ${VSA_TARGET_RUN} vectors ${VSA_TARGET_BUILD}
+                 $<TARGET_FILE:vsa_control_vectors>)
+# The rig core's size on the target (hardware/rig/src cross-compiled as it is).
+add_test(NAME vsa_rig_core_target_size COMMAND bash ${VSA_TARGET_RUN} rig ${VSA_TARGET_BUILD})
+# One cross build directory: the two never build at once.
+set_tests_properties(vsa_control_target_vectors vsa_rig_core_target_size
+                     PROPERTIES LABELS core TIMEOUT 300 RESOURCE_LOCK vsa_cortex_m7_build)
