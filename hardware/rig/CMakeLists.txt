@@ -1,8 +1,10 @@
 # vsa::rig_core — the rig side of the protocol as firmware runs it (issue 12). Freestanding like
 # the codec: compiled without exceptions or RTTI; no heap, iostreams, Boost, threads or chrono
 # (CTest vsa_rig_core_freestanding_symbols checks the object files).
-add_library(vsa_rig_core STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/rig_core.cpp
-                                ${CMAKE_CURRENT_SOURCE_DIR}/src/serial_link.cpp)
+add_library(
+  vsa_rig_core STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/rig_core.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/on_rig.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/wire_control.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/serial_link.cpp)
 add_library(vsa::rig_core ALIAS vsa_rig_core)
 target_include_directories(vsa_rig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                ${CMAKE_CURRENT_SOURCE_DIR}/../include)

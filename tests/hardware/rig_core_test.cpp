@@ -11,6 +11,7 @@
 #include "vsa/hardware/protocol.hpp"
 #include "vsa/rig/rig_core.hpp"
 #include "vsa/rig/serial_link.hpp"
+#include "vsa/rig/wire_control.hpp"
 
 namespace proto = vsa::proto;
 using vsa::control::VelocityEstimator;
@@ -437,4 +438,248 @@ TEST(VelocityEstimator, SettlesOnAQuantisedStepAndItsNoiseIsAsDocumented) {
   // successive differences are correlated, so it is less (6.4 mrad/s in docs/porting.md).
   EXPECT_LT(sd, 0.02);
   EXPECT_GT(sd, 0.002);
+}
+
+// ---- The on-rig loop (protocol version 2) ----------------------------------------------------
+
+namespace {
+
+// A rig after a version-2 handshake, switched to the on-rig loop.
+struct OnRig : Rig {
+  explicit OnRig(RigConfig c = limits_config(), std::uint16_t rate_hz = 10000,
+                 std::uint8_t decimation = 1, std::uint16_t heartbeat_ms = 50)
+      : Rig(c) {
+    proto::Hello h;
+    h.version = proto::kProtocolVersion2;
+    host_sends(proto::make_message(h));
+    link.poll();
+    proto::Mode m;
+    m.seq = 1;
+    m.mode = static_cast<std::uint8_t>(proto::ControlMode::kOnRig);
+    m.control_rate_hz = rate_hz;
+    m.decimation = decimation;
+    m.heartbeat_ms = heartbeat_ms;
+    host_sends(proto::make_message(m));
+    link.poll();
+  }
+  void gains(const vsa::ControllerGains& g, std::uint16_t seq) {
+    host_sends(proto::make_message(vsa::rig::gains_to_wire(g, seq)));
+    link.poll();
+  }
+  void heartbeat(std::uint16_t seq) {
+    proto::Heartbeat hb;
+    hb.seq = seq;
+    host_sends(proto::make_message(hb));
+    link.poll();
+  }
+  std::vector<proto::Ack> acks() const {
+    std::vector<proto::Ack> v;
+    for (const auto& m : port.out)
+      if (m.type == proto::MsgType::kAck) v.push_back(m.ack);
+    return v;
+  }
+  std::vector<proto::Samples> samples() const {
+    std::vector<proto::Samples> v;
+    for (const auto& m : port.out)
+      if (m.type == proto::MsgType::kSamples) v.push_back(m.samples);
+    return v;
+  }
+};
+
+vsa::ControllerGains paper_gains() {
+  return {};  // the defaults are the paper's DOB-SMC gains (kp1 1500, kp2 50, η1 0.1, X 3.9)
+}
+
+}  // namespace
+
+TEST(RigCoreOnRig, AVersionTwoHelloGetsVersionTwoAndAVersionOneHelloStaysInTheHostLoop) {
+  OnRig r;
+  ASSERT_GE(r.port.out.size(), 2u);
+  EXPECT_EQ(r.port.out[0].rig_info.version, 2);
+  EXPECT_EQ(r.acks().at(0).result, static_cast<std::uint8_t>(proto::AckResult::kAccepted));
+  EXPECT_TRUE(r.core.on_rig());
+  // A version-1 Hello restarts in the host loop, and version-2 requests are refused.
+  r.hello();
+  EXPECT_EQ(r.port.out.back().rig_info.version, 1);
+  EXPECT_FALSE(r.core.on_rig());
+  proto::Mode m;
+  m.seq = 5;
+  m.mode = static_cast<std::uint8_t>(proto::ControlMode::kOnRig);
+  r.host_sends(proto::make_message(m));
+  r.link.poll();
+  EXPECT_EQ(r.acks().back().seq, 5);
+  EXPECT_EQ(r.acks().back().result, static_cast<std::uint8_t>(proto::AckResult::kUnsupported));
+  EXPECT_FALSE(r.core.on_rig());
+}
+
+TEST(RigCoreOnRig, ControlRatesTheGridCannotHoldAreRefused) {
+  RigConfig c = limits_config();
+  c.max_control_rate_hz = 10000;
+  OnRig too_fast(c, 20000);
+  EXPECT_EQ(too_fast.acks().back().result,
+            static_cast<std::uint8_t>(proto::AckResult::kUnsupported));
+  EXPECT_FALSE(too_fast.core.on_rig());
+  OnRig not_whole_us(c, 3000);  // 333.3 µs
+  EXPECT_EQ(not_whole_us.acks().back().result,
+            static_cast<std::uint8_t>(proto::AckResult::kUnsupported));
+  OnRig ok(c, 10000);
+  EXPECT_TRUE(ok.core.on_rig());
+  EXPECT_EQ(ok.core.control_period_us(), 100u);
+}
+
+TEST(RigCoreOnRig, GainsOutsideTheLmiBandAreRejectedWithTheReasonAndThePreviousGainsStay) {
+  OnRig r;
+  r.gains(paper_gains(), 10);
+  r.run(200);  // two control periods: the upload takes effect at the first boundary
+  ASSERT_EQ(r.acks().size(), 2u);
+  EXPECT_EQ(r.acks()[1].seq, 10);
+  EXPECT_EQ(r.acks()[1].result, static_cast<std::uint8_t>(proto::AckResult::kAccepted));
+  EXPECT_DOUBLE_EQ(r.core.controller().gains().X, 3.9);
+  // X = 3.96 is above the band's upper end (1 + √(1 − ξΩ))/ξ = 3.949 for ξ = 0.5, Ω = 0.1.
+  vsa::ControllerGains bad = paper_gains();
+  bad.X = 3.96;
+  r.gains(bad, 11);
+  const proto::Ack a = r.acks().back();
+  EXPECT_EQ(a.seq, 11);
+  EXPECT_EQ(a.result, static_cast<std::uint8_t>(proto::AckResult::kGainsRejected));
+  EXPECT_EQ(a.code, static_cast<std::uint8_t>(vsa::control::GainError::kLmiInfeasible));
+  EXPECT_EQ(a.field, static_cast<std::uint8_t>(vsa::control::GainField::kX));
+  r.run(1000);
+  EXPECT_DOUBLE_EQ(r.core.controller().gains().X, 3.9) << "the previous gains stay";
+  EXPECT_EQ(r.acks().size(), 3u) << "a refused upload is answered once, and never applied";
+  // A negative gain the host did not check: refused by the rig the same way.
+  bad = paper_gains();
+  bad.kp2 = -1.0;
+  r.gains(bad, 12);
+  EXPECT_EQ(r.acks().back().code, static_cast<std::uint8_t>(vsa::control::GainError::kNotPositive));
+  EXPECT_EQ(r.acks().back().field, static_cast<std::uint8_t>(vsa::control::GainField::kKp2));
+}
+
+TEST(RigCoreOnRig, ArmingIsRefusedUntilGainsAreAcceptedAndTheLoopThenDrives) {
+  OnRig r;
+  r.run(1000);
+  r.command(0.0);
+  EXPECT_FALSE(r.core.enabled()) << "no law on the rig yet";
+  r.gains(paper_gains(), 2);
+  r.run(100);
+  r.command(0.0);
+  EXPECT_TRUE(r.core.enabled());
+  // θ = 0 against the sine's θd = 0 at t = 0 and its θ̇d = 0: the controller commands a torque
+  // as the reference rises; the drive clamp (2 N·m) is applied.
+  r.heartbeat(1);
+  r.run(5000);
+  EXPECT_NE(r.port.T_pm, 0.0);
+  EXPECT_LE(std::abs(r.port.T_pm), 2.0);
+  EXPECT_GT(r.core.control_steps(), 50u);
+}
+
+TEST(RigCoreOnRig, TheHeartbeatWatchdogTripsExactlyWhenTheNewestHeartbeatIsTimeoutOld) {
+  OnRig r(limits_config(), 10000, 1, 50);
+  r.gains(paper_gains(), 2);
+  r.run(100);
+  r.command(0.0);
+  ASSERT_TRUE(r.core.enabled());
+  r.run(777, 1);
+  r.heartbeat(99);  // fed at this instant
+  const std::uint32_t fed = r.port.now;
+  r.run(50000 - 1, 1);
+  EXPECT_TRUE(r.core.enabled()) << "still within 50 ms of the heartbeat";
+  r.run(1, 1);
+  EXPECT_FALSE(r.core.enabled());
+  EXPECT_EQ(r.port.T_pm, 0.0);
+  const auto f = r.faults();
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].code, static_cast<std::uint8_t>(proto::FaultCode::kWatchdog));
+  EXPECT_EQ(f[0].rig_time_us, fed + 50000u);
+  EXPECT_EQ(f[0].detail, 99);  // the last heartbeat's seq
+  // Latched: an enable is refused until the host disables.
+  r.command(0.0);
+  EXPECT_FALSE(r.core.enabled());
+  r.run(10000);
+  EXPECT_EQ(r.port.T_pm, 0.0) << "zero torque while the fault is latched";
+  EXPECT_EQ(r.samples().back().faults, proto::kFaultWatchdog);
+  r.command(0.0, false);
+  r.command(0.0);
+  EXPECT_TRUE(r.core.enabled());
+}
+
+TEST(RigCoreOnRig, AReferenceUploadSwitchesAtTheNextControlPeriodBoundary) {
+  OnRig r;
+  vsa::ControllerGains pd;
+  pd.type = vsa::ControllerType::kPd;
+  r.gains(pd, 2);
+  proto::Reference zero;
+  zero.seq = 3;
+  zero.kind = proto::kRefConstant;
+  r.host_sends(proto::make_message(zero));
+  r.run(1000);
+  r.command(0.0);
+  r.heartbeat(1);
+  r.run(1000);
+  // θd = 0.1 rad arrives 37 µs into a control period: the samples before the next boundary still
+  // see θd = 0, the one at that boundary sees it, and the Ack names that boundary.
+  r.run(37, 1);
+  proto::Reference step;
+  step.seq = 4;
+  step.kind = proto::kRefConstant;
+  step.amplitude = 100000;
+  r.host_sends(proto::make_message(step));
+  r.link.poll();
+  EXPECT_EQ(r.acks().back().seq, 3) << "no Ack before the boundary";
+  r.run(1000, 1);
+  const proto::Ack a = r.acks().back();
+  ASSERT_EQ(a.seq, 4);
+  EXPECT_EQ(a.result, static_cast<std::uint8_t>(proto::AckResult::kAccepted));
+  const auto s = r.samples();
+  bool seen = false;
+  for (const proto::Samples& b : s) {
+    for (std::size_t k = 0; k < proto::kSamplesPerFrame; ++k) {
+      const std::uint32_t t = b.rig_time_us + static_cast<std::uint32_t>(k) * 100u;
+      if (b.loop_time_us == 0) continue;  // before arming
+      const bool after = static_cast<std::int32_t>(t - a.rig_time_us) >= 0;
+      EXPECT_EQ(b.s[k].e1, after ? -100000000 : 0) << t;  // e1 = θ − θd in nrad, θ = 0
+      seen = seen || t == a.rig_time_us;
+    }
+  }
+  EXPECT_TRUE(seen) << "the switch instant is a control instant";
+}
+
+TEST(RigCoreOnRig, SamplesComeDecimatedCompleteAndInOrder) {
+  OnRig r(limits_config(), 10000, 5);
+  r.gains(paper_gains(), 2);
+  r.run(100);
+  r.command(0.0);
+  for (int i = 0; i < 10; ++i) {  // 100 ms, a heartbeat every 10 ms
+    r.heartbeat(static_cast<std::uint16_t>(i));
+    r.run(10000);
+  }
+  const auto s = r.samples();
+  ASSERT_GE(s.size(), 99u);  // 1000 control periods / 5 / 2 samples per frame
+  EXPECT_LE(s.size(), 101u);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    EXPECT_EQ(static_cast<std::uint16_t>(s[i].seq - s[i - 1].seq), 1u);
+    EXPECT_EQ(s[i].rig_time_us - s[i - 1].rig_time_us, 2u * 5u * 100u);  // two samples of 500 µs
+    if (s[i - 1].loop_time_us != 0) {
+      EXPECT_EQ(s[i].loop_time_us - s[i - 1].loop_time_us, 1000u);
+    }
+  }
+  EXPECT_NE(s.back().status & proto::kStatusLoopArmed, 0);
+  EXPECT_EQ(r.telemetry().size(), 0u) << "on-rig mode sends Samples instead of Telemetry";
+  EXPECT_EQ(r.core.missed_deadlines(), 0u);
+}
+
+TEST(RigCoreOnRig, AMissedControlDeadlineDropsTheHalfFilledFrameAndItsSequenceNumber) {
+  OnRig r;
+  r.run(1150, 1);  // eleven control periods: the sixth frame holds one sample
+  const auto before = r.samples();
+  r.port.now += 1000;  // the main loop stalled for ten periods
+  r.link.poll();
+  r.run(400, 1);
+  const auto after = r.samples();
+  ASSERT_GT(after.size(), before.size());
+  EXPECT_EQ(static_cast<std::uint16_t>(after[before.size()].seq - before.back().seq), 2u);
+  EXPECT_GT(r.core.missed_deadlines(), 0u);
+  for (std::size_t i = before.size(); i < after.size(); ++i) {
+    EXPECT_EQ(after[i].rig_time_us % 100u, before.back().rig_time_us % 100u) << "on the grid";
+  }
 }

@@ -20,7 +20,8 @@ RigCore::RigCore(RigPort& port, const RigConfig& config)
       cfg_(config),
       q_(resolution(config.encoder_bits)),
       omega_est_(q_, config.velocity_cutoff_Hz),
-      omega_pm_est_(q_, config.velocity_cutoff_Hz) {
+      omega_pm_est_(q_, config.velocity_cutoff_Hz),
+      controller_(config.model) {
   set_rate(config.telemetry_rate_hz);
 }
 
@@ -30,6 +31,7 @@ void RigCore::set_rate(unsigned hz) {
 
 proto::RigInfo RigCore::info() const {
   proto::RigInfo r;
+  r.version = version_;
   r.telemetry_rate_hz = static_cast<std::uint16_t>(rate_hz_);
   r.encoder_bits = static_cast<std::uint8_t>(std::clamp(cfg_.encoder_bits, 0, 31));
   r.torque_limit_cNm =
@@ -46,6 +48,13 @@ proto::RigInfo RigCore::info() const {
 void RigCore::handle(const proto::Message& m) {
   switch (m.type) {
     case proto::MsgType::kHello:  // (again: a new Hello restarts the handshake)
+      // A new session starts in host-loop mode: an on-rig loop left running is stopped.
+      if (on_rig_) {
+        zero_torque();
+        on_rig_ = false;
+        scheduled_ = false;
+      }
+      version_ = proto::negotiate_version(m.hello.version);
       set_rate(m.hello.telemetry_rate_hz);
       connected_ = true;
       port_.send(proto::make_message(info()));
@@ -53,8 +62,27 @@ void RigCore::handle(const proto::Message& m) {
     case proto::MsgType::kCommand:
       on_command(m.command);
       break;
+    case proto::MsgType::kHeartbeat:
+      // Host loop: keeps nothing alive but the link. On-rig: feeds the heartbeat watchdog.
+      if (on_rig_) {
+        last_command_us_ = port_.now_us();
+        last_heartbeat_seq_ = m.heartbeat.seq;
+      }
+      break;
+    case proto::MsgType::kMode:
+      on_mode(m.mode);
+      break;
+    case proto::MsgType::kGains:
+      on_gains(m.gains);
+      break;
+    case proto::MsgType::kReference:
+      on_reference(m.reference);
+      break;
+    case proto::MsgType::kStiffness:
+      on_stiffness(m.stiffness);
+      break;
     default:
-      break;  // a Heartbeat keeps nothing alive but the link; rig → host messages are not ours
+      break;  // rig → host messages are not ours
   }
 }
 
@@ -69,6 +97,15 @@ void RigCore::on_command(const proto::Command& c) {
     return;
   }
   if (faults_ != 0) return;  // latched until the host disables
+  if (on_rig_) {
+    // Arms the loop (the torque fields are not used); refused while no gains were accepted.
+    if (!enabled_ && controller_.type() != ControllerType::kNone) {
+      enabled_ = true;
+      arm_us_ = port_.now_us();
+      controller_.reset();
+    }
+    return;
+  }
   enabled_ = true;
   double T = c.torque_pm * proto::kTorqueScale;
   limited_ = false;
@@ -103,10 +140,12 @@ void RigCore::trip(std::uint8_t bit, proto::FaultCode code, std::int16_t detail)
 }
 
 void RigCore::check_watchdog() {
+  // On-rig the host's heartbeat is watched (a Heartbeat or a Command feeds it), else its commands.
   const std::uint32_t age_us = port_.now_us() - last_command_us_;  // unsigned: wraps harmlessly
-  if (enabled_ && age_us >= std::max<std::uint32_t>(cfg_.watchdog_us, 1u)) {
+  const std::uint32_t timeout_us = on_rig_ ? heartbeat_us_ : cfg_.watchdog_us;
+  if (enabled_ && age_us >= std::max<std::uint32_t>(timeout_us, 1u)) {
     trip(proto::kFaultWatchdog, proto::FaultCode::kWatchdog,
-         static_cast<std::int16_t>(last_cmd_seq_));
+         static_cast<std::int16_t>(on_rig_ ? last_heartbeat_seq_ : last_cmd_seq_));
   }
 }
 
@@ -154,7 +193,7 @@ void RigCore::finish_period(bool report) {
 void RigCore::service() {
   check_watchdog();
   const std::uint32_t now = port_.now_us();
-  const std::uint32_t period = period_us();
+  const std::uint32_t period = on_rig_ ? control_period_us() : period_us();
   if (!scheduled_) {  // the first call starts the grid
     scheduled_ = true;
     deadline_us_ = now + period;
@@ -170,9 +209,14 @@ void RigCore::service() {
     const std::uint32_t missed = (static_cast<std::uint32_t>(late) - period / 2) / period + 1;
     missed_deadlines_ += missed;
     deadline_us_ += missed * period;
+    if (on_rig_) drop_partial_samples();
     return;
   }
-  finish_period(true);
+  if (on_rig_) {
+    control_step();
+  } else {
+    finish_period(true);
+  }
   deadline_us_ += period;
 }
 

@@ -1,6 +1,9 @@
-// The rig core's protocol work per telemetry period on the host (issue 12): one command frame
-// decoded and applied, the watchdog, the encoders read, θ̇ estimated, the limits checked and one
-// telemetry frame encoded, at 10 kHz of the fake port's clock. Google Benchmark.
+// The rig core's work per 10 kHz period on the host (issue 12), Google Benchmark:
+//   host loop (v1): one command frame decoded and applied, the watchdog, the encoders read, θ̇
+//                   estimated, the limits checked and one telemetry frame encoded;
+//   on-rig (v2):    one heartbeat frame decoded, the watchdog, the encoders, θ̇, the limits, one
+//                   DOB-SMC update (the paper's gains) and the torque, and every second period a
+//                   Samples frame encoded (decimation 1: the most the rig ever sends).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -9,6 +12,7 @@
 #include "vsa/hardware/protocol.hpp"
 #include "vsa/rig/rig_core.hpp"
 #include "vsa/rig/serial_link.hpp"
+#include "vsa/rig/wire_control.hpp"
 
 namespace {
 
@@ -70,6 +74,54 @@ void BM_RigCorePeriodAt10kHz(benchmark::State& state) {
       static_cast<double>(port.tx_bytes) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_RigCorePeriodAt10kHz);
+
+void send(MemoryPort& port, vsa::rig::SerialLink& link, const vsa::proto::Message& m) {
+  port.rx_len = vsa::proto::encode_frame(m, port.rx, sizeof port.rx);
+  port.pos = 0;
+  link.poll();
+}
+
+void BM_RigCoreOnRigControlPeriodAt10kHz(benchmark::State& state) {
+  MemoryPort port;
+  vsa::rig::RigConfig cfg;
+  cfg.encoder_bits = 17;
+  cfg.angle_limit_rad = 10.0;
+  cfg.velocity_limit_rad_s = 100.0;
+  vsa::rig::RigCore core(port, cfg);
+  vsa::rig::SerialLink link(core, port);
+  link.poll();
+  vsa::proto::Hello h;
+  h.version = vsa::proto::kProtocolVersion2;
+  send(port, link, vsa::proto::make_message(h));
+  vsa::proto::Mode mode;
+  mode.mode = static_cast<std::uint8_t>(vsa::proto::ControlMode::kOnRig);
+  mode.control_rate_hz = 10000;
+  mode.decimation = 1;
+  send(port, link, vsa::proto::make_message(mode));
+  send(port, link, vsa::proto::make_message(vsa::rig::gains_to_wire(vsa::ControllerGains{}, 1)));
+  port.now += 100;
+  link.poll();  // the gains take effect at this boundary
+  vsa::proto::Command arm;
+  arm.flags = vsa::proto::kCmdEnable;
+  send(port, link, vsa::proto::make_message(arm));
+  vsa::proto::Heartbeat hb;
+  const std::uint64_t steps_before = core.control_steps();
+  for (auto _ : state) {
+    ++hb.seq;
+    port.rx_len = vsa::proto::encode_frame(vsa::proto::make_message(hb), port.rx, sizeof port.rx);
+    port.pos = 0;
+    port.now += 100;
+    link.poll();
+    benchmark::DoNotOptimize(port.T_pm);
+  }
+  if (!core.enabled() ||
+      core.control_steps() - steps_before != static_cast<std::uint64_t>(state.iterations())) {
+    state.SkipWithError("the on-rig loop did not run once per period");
+  }
+  state.counters["samples_bytes_per_period"] =
+      static_cast<double>(port.tx_bytes) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RigCoreOnRigControlPeriodAt10kHz);
 
 }  // namespace
 
