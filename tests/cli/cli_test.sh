@@ -224,6 +224,114 @@ print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$@
     left=$(ls -A "$tmp" | grep -v -x -e fig.svg -e div.json -e div.svg -e ok.svg)
     [ -z "$left" ] || fail "left behind: $left"
     ;;
+  sweep-bad-input)
+    # Hostile sweep options: a message naming the option and exit 1 (CLI11's own codes for its
+    # checks), never a crash or a hang; no output file appears.
+    fig7=("$res/studies/fig7_tracking_constant_k.json" --variant 0 --set sim.duration=0.01)
+    refused() {  # expected message, then the sweep's options
+      local want=$1; shift
+      out=$(timeout 60 "$sim" sweep "${fig7[@]}" --out "$tmp/sweep.csv" "$@" 2>&1); rc=$?
+      [ "$rc" -eq 1 ] || fail "sweep $*: exit $rc: $out"
+      grep -q -F -- "$want" <<<"$out" || fail "sweep $*: message: $out"
+      [ ! -e "$tmp/sweep.csv" ] || fail "sweep $*: an output was written"
+    }
+    refused "expected KEY=FROM:TO:N" --grid controller.kp1=1000:2000
+    refused "expected KEY=FROM:TO:N" --grid controller.kp1
+    refused "N '0' must be an integer from 1" --grid controller.kp1=1000:2000:0
+    refused "N '1e9' must be an integer" --grid controller.kp1=1000:2000:1e9
+    refused "points, more than the maximum of 100000 (--max-points raises it)" \
+      --grid plant.J=0.01:0.02:1000 --grid plant.C=0:0.1:1000
+    refused "3 points, more than the maximum of 2" --grid plant.J=0.01:0.02:3 --max-points 2
+    "$sim" sweep "${fig7[@]}" --out "$tmp/ok.csv" --grid plant.J=0.01:0.02:3 --max-points 3 \
+      2>/dev/null || fail "--max-points 3 did not allow 3 points"
+    refused "unknown key 'controller.nope'" --grid controller.nope=1:2:2
+    refused "key 'friction.enabled' is bool; a sweep varies number and integer keys" \
+      --grid friction.enabled=0:1:2
+    refused "FROM 'nan' is not finite" --grid controller.kp1=nan:2000:3
+    refused "TO 'inf' is not finite" --grid controller.kp1=1000:inf:3
+    refused "MEAN 'NaN' is not finite" --random controller.X=normal:NaN:1 --samples 3
+    refused "--random needs --samples" --random controller.X=normal:3.9:0.1
+    refused "--shard '0/3': need 1 <= K <= N" --grid plant.J=0.01:0.02:3 --shard 0/3
+    refused "--shard '4/3': need 1 <= K <= N" --grid plant.J=0.01:0.02:3 --shard 4/3
+    refused "expected K/N" --grid plant.J=0.01:0.02:3 --shard 2
+    refused "unknown metric 'rms_e2' (known: rms_e1, max_abs_e1" --grid plant.J=0.01:0.02:3 \
+      --metrics rms_e1,rms_e2
+    out=$("$sim" sweep "$res/studies/fig7_tracking_constant_k.json" --grid plant.J=0.01:0.02:3 \
+      --out "$tmp/sweep.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "a study without --variant: exit $rc: $out"
+    grep -q "is a study of 3 variants: choose one with --variant N" <<<"$out" || fail "message: $out"
+    out=$("$sim" sweep "$res/studies/fig7_tracking_constant_k.json" --variant 7 \
+      --grid plant.J=0.01:0.02:3 --out "$tmp/sweep.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "--variant 7: exit $rc: $out"
+    grep -q -F -- "--variant 7: " <<<"$out" || fail "message: $out"
+    out=$("$sim" sweep "${fig7[@]}" --grid plant.J=0.01:0.02:3 --threads 0 --out "$tmp/s.csv" 2>&1)
+    rc=$?
+    [ "$rc" -eq 105 ] || fail "--threads 0: exit $rc: $out"
+    ;;
+  sweep-io-errors)
+    # The sweep's and the merge's output: exit 4 naming the path and the reason, before any run;
+    # the input is never overwritten.
+    fig7=("$res/studies/fig7_tracking_constant_k.json" --variant 0 --set sim.duration=0.01
+          --grid controller.kp1=1000:2000:2)
+    out=$("$sim" sweep "${fig7[@]}" --out /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "sweep --out /dev/full: exit $rc: $out"
+    grep -q "cannot write /dev/full: No space left on device" <<<"$out" || fail "message: $out"
+    out=$("$sim" sweep "${fig7[@]}" --out "$tmp/no/such/dir/s.csv" 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "sweep to a missing directory: exit $rc: $out"
+    grep -q "cannot write $tmp/no/such/dir/s.csv: No such file or directory" <<<"$out" \
+      || fail "message: $out"
+    cp "$res/studies/fig7_tracking_constant_k.json" "$tmp/in.json"
+    cp "$tmp/in.json" "$tmp/orig.json"
+    out=$("$sim" sweep "$tmp/in.json" --variant 0 --grid plant.J=0.01:0.02:2 --out "$tmp/in.json" \
+      2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "sweep --out = input: exit $rc: $out"
+    cmp -s "$tmp/in.json" "$tmp/orig.json" || fail "the input was changed"
+    "$sim" sweep "${fig7[@]}" --shard 1/2 --out "$tmp/p1.csv" 2>/dev/null || fail "part 1"
+    "$sim" sweep "${fig7[@]}" --shard 2/2 --out "$tmp/p2.csv" 2>/dev/null || fail "part 2"
+    out=$("$sim" sweep-merge "$tmp/p1.csv" "$tmp/p2.csv" --out /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "sweep-merge --out /dev/full: exit $rc: $out"
+    cp "$tmp/p1.csv" "$tmp/p1_before.csv"
+    out=$("$sim" sweep-merge "$tmp/p1.csv" "$tmp/p2.csv" --out "$tmp/p1.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "sweep-merge --out = a part: exit $rc: $out"
+    cmp -s "$tmp/p1.csv" "$tmp/p1_before.csv" || fail "a part was changed"
+    ;;
+  sweep-shard-merge)
+    # Three shards merged are the unsharded run byte for byte (a grid with refused and diverged
+    # points, and Monte Carlo); parts that do not make one sweep are refused.
+    write_diverging_study "$tmp/div.json"
+    grid=("$tmp/div.json" --variant 0 --grid sim.dt=1e-6:1e-3:2 --grid input.amplitude_Nm=-2000:1:4
+          --metrics theta.max,T_pm.min)
+    mc=("$res/studies/fig7_tracking_constant_k.json" --variant 0 --set sim.dt=2e-5
+        --set sim.duration=0.02 --random controller.X=uniform:3:3.9
+        --random plant.J=normal:0.018:0.002 --samples 7)
+    mc_seed11=("${mc[@]}" --seed 11)
+    for name in grid mc_seed11; do
+      declare -n args=$name
+      timeout 120 "$sim" sweep "${args[@]}" --threads 2 --out "$tmp/$name.csv" 2>/dev/null \
+        || fail "$name: unsharded run"
+      for k in 1 2 3; do
+        timeout 120 "$sim" sweep "${args[@]}" --threads 1 --shard "$k/3" \
+          --out "$tmp/$name.$k.csv" 2>/dev/null || fail "$name: shard $k/3"
+      done
+      "$sim" sweep-merge "$tmp/$name.3.csv" "$tmp/$name.1.csv" "$tmp/$name.2.csv" \
+        --out "$tmp/$name.merged.csv" || fail "$name: merge"
+      cmp "$tmp/$name.csv" "$tmp/$name.merged.csv" || fail "$name: merged != unsharded"
+    done
+    grep -q ',diverged$' "$tmp/grid.csv" || fail "no diverged row: $(cat "$tmp/grid.csv")"
+    grep -q ",\"invalid: key 'input.amplitude_Nm'" "$tmp/grid.csv" || fail "no invalid row"
+    [ "$(grep -c ',ok$' "$tmp/mc_seed11.csv")" -eq 7 ] || fail "mc: $(cat "$tmp/mc_seed11.csv")"
+    "$sim" sweep "${mc[@]}" --seed 12 --shard 2/3 --out "$tmp/other.2.csv" 2>/dev/null \
+      || fail "seed 12, shard 2/3"
+    out=$("$sim" sweep-merge "$tmp/mc_seed11.1.csv" "$tmp/other.2.csv" "$tmp/mc_seed11.3.csv" \
+      --out "$tmp/bad.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "merge of two sweeps: exit $rc: $out"
+    grep -q "other.2.csv: from another sweep" <<<"$out" || fail "message: $out"
+    out=$("$sim" sweep-merge "$tmp/mc_seed11.1.csv" "$tmp/mc_seed11.3.csv" --out "$tmp/bad.csv" \
+      2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "merge with a part missing: exit $rc: $out"
+    grep -q "shard 2/3 is missing" <<<"$out" || fail "message: $out"
+    [ ! -e "$tmp/bad.csv" ] || fail "a refused merge wrote its output"
+    ;;
   *)
     fail "unknown case $case"
     ;;
