@@ -8,6 +8,7 @@
 #include "vsa/control/reference.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
+#include "vsa/core/sweep.hpp"
 
 namespace {
 
@@ -110,6 +111,29 @@ BENCHMARK(BM_Fig7ClosedLoopFastSetting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ControlCoreDobSmcUpdate);
 BENCHMARK(BM_ControlCoreReferenceAndDobSmcUpdate);
 BENCHMARK(BM_ControlCoreReferenceAndDobSmcUpdateMechanismK);
+
+// Issue 13: 100 fast-setting closed-loop runs of Figure 7 (RK4 at 20 µs, as
+// BM_Fig7ClosedLoopFastSetting; a grid of 100 kp1 values) through the sweep engine on 1 and on 2
+// threads. The speed-up is the ratio of the two wall times (docs/sweeps.md has the measured ones).
+void BM_Sweep100Fig7FastSetting(benchmark::State& state) {
+  const vsa::Scenario base = study_variant("fig7_tracking_constant_k.json", 0, {"sim.dt=2e-5"});
+  const vsa::sweep::Sweep sweep = vsa::sweep::make_sweep(
+      base, vsa::sweep::make_spec({"controller.kp1=1000:2000:100"}, {}, 0, 1, 100),
+      {"rms_e1", "max_abs_e1", "chattering_Nm_per_s"}, {});
+  const auto threads = static_cast<unsigned>(state.range(0));
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    vsa::sweep::run_sweep(sweep, std::nullopt, threads, [&](std::string_view) { ++rows; });
+  }
+  state.counters["runs/s"] =
+      benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Sweep100Fig7FastSetting)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 
