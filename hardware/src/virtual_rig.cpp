@@ -28,7 +28,7 @@ RigOptions resolved(RigOptions o, const Scenario& s) {
   return o;
 }
 
-rig::RigConfig core_config(const RigOptions& o) {
+rig::RigConfig core_config(const RigOptions& o, const Scenario& s) {
   rig::RigConfig c;
   c.telemetry_rate_hz = o.telemetry_rate_hz;
   c.watchdog_us = static_cast<std::uint32_t>(std::clamp(o.watchdog_s * 1e6, 0.0, 4.0e9));
@@ -38,6 +38,16 @@ rig::RigConfig core_config(const RigOptions& o) {
   c.encoder_bits = o.encoder_bits;
   c.velocity_cutoff_Hz = o.velocity_cutoff_Hz;
   c.stream_before_hello = o.stream_before_hello;
+  // The on-rig controller's nominal model is the scenario's, as in the simulation; its stiffness
+  // for T_vs comes with the host's upload.
+  const ControllerModel m = controller_model(s);
+  c.model.J = m.J;
+  c.model.C = m.C;
+  c.model.mgL = m.mgL;
+  c.model.K_a = m.K_a;
+  c.model.C_a = m.C_a;
+  c.model.J_pm = m.J_pm;
+  c.model.C_pm = m.C_pm;
   return c;
 }
 }  // namespace
@@ -54,7 +64,7 @@ struct VirtualRig::Impl final : rig::RigPort {
         opt(resolved(o, s)),
         silent_(silent),
         timer(io),
-        core(*this, core_config(opt)) {
+        core(*this, core_config(opt, s)) {
     x = s.initial;
     rng.seed(s.loop.seed + 17);
     sync_rate();
@@ -68,11 +78,21 @@ struct VirtualRig::Impl final : rig::RigPort {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  // The pacing follows the rate the core negotiated.
+  // The pacing follows the rate the core negotiated. On-rig, the plant integrates one control
+  // period between two control steps of the core, and a timer tick of 1 ms of wall time (or one
+  // control period, if longer) runs the control periods it holds: the rig paces itself.
   void sync_rate() {
-    rate_hz = core.telemetry_rate_hz();
+    if (core.on_rig()) {
+      const unsigned control_hz = core.control_rate_hz();
+      periods_per_tick = std::max(1u, control_hz / 1000u);
+      rate_hz = control_hz / periods_per_tick;
+      steps_per_tick = std::max<long>(1, std::lround(1.0 / control_hz / opt.h));
+    } else {
+      periods_per_tick = 1;
+      rate_hz = core.telemetry_rate_hz();
+      steps_per_tick = std::max<long>(1, std::lround(1.0 / rate_hz / opt.h));
+    }
     period = std::chrono::nanoseconds(1'000'000'000LL / rate_hz);
-    steps_per_tick = std::max<long>(1, std::lround(1.0 / rate_hz / opt.h));
   }
 
   void begin() {
@@ -96,7 +116,7 @@ struct VirtualRig::Impl final : rig::RigPort {
     timer.expires_at(when);
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
-      if (opt.lockstep && awaiting_command && !silent_ &&
+      if (opt.lockstep && !core.on_rig() && awaiting_command && !silent_ &&
           Clock::now() - telemetry_sent_at < std::chrono::duration<double>(opt.watchdog_s)) {
         // Wait for the command; the grid of deadlines stays, so that a late tick is caught up
         // and the rig's clock keeps pace with the host's (it only lags while commands are late).
@@ -123,7 +143,7 @@ struct VirtualRig::Impl final : rig::RigPort {
   void on_message(const proto::Message& m) {
     if (silent_) return;
     core.handle(m);
-    if (m.type == proto::MsgType::kHello) sync_rate();
+    if (m.type == proto::MsgType::kHello || m.type == proto::MsgType::kMode) sync_rate();
     if (m.type == proto::MsgType::kCommand) {
       awaiting_command = false;
       last_command_time = t;
@@ -215,8 +235,20 @@ struct VirtualRig::Impl final : rig::RigPort {
   }
 
   // One period of the rig: the core's watchdog, the plant, then the core's limits and (if
-  // `report`) its telemetry frame.
+  // `report`) its telemetry frame. On-rig: the control periods of one tick, each the watchdog,
+  // one control period of the plant and the core's control step at its end; a late tick runs
+  // them all the same (the control is the rig's, not the host's or the timer's).
   void tick(bool report) {
+    if (core.on_rig()) {
+      for (unsigned i = 0; i < periods_per_tick; ++i) {
+        core.check_watchdog();
+        integrate();
+        core.control_step();
+      }
+      ++tick_count;
+      publish();
+      return;
+    }
     core.check_watchdog();
     if (core.watchdog_trips() != trips_seen) {
       trips_seen = core.watchdog_trips();
@@ -253,6 +285,8 @@ struct VirtualRig::Impl final : rig::RigPort {
     st.last_trip_time = last_trip_time;
     st.overruns = overruns;
     st.max_step_compute_s = max_compute;
+    st.on_rig = core.on_rig();
+    st.control_steps = core.control_steps();
     st.link = transport->counters();
   }
 
@@ -266,8 +300,9 @@ struct VirtualRig::Impl final : rig::RigPort {
   Clock::time_point next_tick{}, telemetry_sent_at{};
   bool awaiting_command = false;
   std::chrono::nanoseconds period{1'000'000};
-  unsigned rate_hz = 1000;
-  long steps_per_tick = 1000;
+  unsigned rate_hz = 1000;        // timer ticks per second
+  unsigned periods_per_tick = 1;  // on-rig: control periods per timer tick
+  long steps_per_tick = 1000;     // RK4 steps per (control) period
 
   StateVector x{};
   double t = 0.0;

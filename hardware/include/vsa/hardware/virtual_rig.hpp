@@ -1,9 +1,10 @@
 #pragma once
 // The virtual rig: the rig core (hardware/rig: the firmware's handshake, telemetry, command
-// watchdog, limits and faults, the very code a rig runs) on the core plant (Eq. 1, RK4 at
-// h = 1 µs) in real time, with optional injected latency, noise, dropped and corrupted frames.
-// This wrapper adds only what is host-specific: the plant behind a virtual port, the transport,
-// real-time pacing and lockstep. vsa-rig-sim wraps it; the tests run it in-process.
+// watchdog, limits and faults, the on-rig control loop of protocol v2, the very code a rig runs)
+// on the core plant (Eq. 1, RK4 at h = 1 µs) in real time, with optional injected latency, noise,
+// dropped and corrupted frames. This wrapper adds only what is host-specific: the plant behind a
+// virtual port, the transport, real-time pacing and lockstep. vsa-rig-sim wraps it; the tests run
+// it in-process.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -60,6 +61,8 @@ struct RigStatus {
   double last_trip_time = 0.0;      // rig time of the last watchdog trip
   std::uint64_t overruns = 0;       // periods skipped: their tick would have been > ½ period late
   double max_step_compute_s = 0.0;  // slowest tick's integration time
+  bool on_rig = false;              // the host switched the rig to its own control loop (v2)
+  std::uint64_t control_steps = 0;  // on-rig control periods run
   std::string error;                // set when the port failed
   LinkCounters link{};
 };
