@@ -8,11 +8,11 @@ bash scripts/build.sh default
 QT_QPA_PLATFORM=offscreen ctest --preset default -j "$(nproc)"
 bash scripts/build.sh sanitize
 ctest --preset sanitize -j "$(nproc)"
-# ThreadSanitizer over the threaded code (simulation thread, study threads, bench loop, logger,
-# virtual rig). Its preset leaves out the single-threaded Section 3/4 physics runs (minutes under
-# TSan, nothing to race) and the eight tests that hold a 1 kHz deadline, which a 5–15× slower
-# host misses by design of the safety checks (they disarm it): docs/architecture.md, "Tests".
-# The bench tests run one at a time there: each runs a real-time loop that two at once slow further.
+# ThreadSanitizer over the threaded code (simulation thread, study threads, logger, transports,
+# rig core). Its preset leaves out the single-threaded Section 3/4 physics runs (minutes under
+# TSan, nothing to race) and, for now, the real-time tests against the virtual rig, which falls
+# behind real time under TSan since it runs the rig core (docs/architecture.md, "Sanitizers").
+# The hardware tests run one at a time there.
 bash scripts/build.sh tsan
 ctest --preset tsan -LE hardware -j "$(nproc)"
 ctest --preset tsan -L hardware -j 1
