@@ -26,7 +26,7 @@ compile_objects() {  # compile_objects <include flags…> -- <sources…>
   for src in "$@"; do
     o="$out/obj/$(echo "$src" | tr / _).o"
     OBJS+=("$o")
-    if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ -n "$(find core/include hardware/include core/src \
+    if [ ! -f "$o" ] || [ "$src" -nt "$o" ] || [ -n "$(find core/include core/portable hardware/include core/src \
       hardware/src -name '*.hpp' -newer "$o" -print -quit)" ]; then
       todo+=("$src" "$o")
     fi
@@ -37,7 +37,8 @@ compile_objects() {  # compile_objects <include flags…> -- <sources…>
     "${flags[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" "${inc[@]}"
 }
 
-core_inc=(-I core/include -isystem /usr/include/eigen3 "-DVSA_RESOURCE_DIR=\"$PWD/resources\"")
+core_inc=(-I core/include -I core/portable/include -isystem /usr/include/eigen3
+  "-DVSA_RESOURCE_DIR=\"$PWD/resources\"")
 hw_inc=(-I hardware/include -I core/include)
 
 for target in "${targets[@]}"; do
@@ -52,9 +53,11 @@ for target in "${targets[@]}"; do
       ;;
     scenario)
       # The core sources the reader and validation use (not the simulation, metrics or reports).
+      # The control core (core/portable) holds the gain validation, the LMI and the stiffness
+      # maths the reader checks against.
       compile_objects "${core_inc[@]}" -- core/src/{json_reader,keys,scenario_json,scenario_validate}.cpp \
-        core/src/{study,stiffness,controller,lmi,reference,signal,plant,friction,sample}.cpp \
-        core/src/{pd_controller,smc_controller,observer}.cpp
+        core/src/{study,stiffness,controller,lmi,signal,plant,friction,sample}.cpp \
+        core/portable/src/*.cpp
       clang++ "${flags[@]}" "${core_inc[@]}" tests/hardware/fuzz/scenario_fuzz.cpp "${OBJS[@]}" \
         -o "$out/scenario_fuzz"
       cp -n resources/studies/*.json "$corpus/" 2>/dev/null || true
