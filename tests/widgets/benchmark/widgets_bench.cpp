@@ -15,6 +15,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "vsa/core/resources.hpp"
@@ -91,6 +92,30 @@ double percentile(std::vector<double> v, int p) {
   return v.empty() ? 0.0 : v[v.size() * static_cast<std::size_t>(p) / 100];
 }
 
+// Runs the event loop while `going` with a 5 ms timer, appending to late_ms how late (ms) each
+// tick came: how long the GUI thread was busy elsewhere.
+void record_lateness(std::vector<double>& late_ms, const std::function<bool()>& going) {
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = 0;
+  QTimer tick;
+  tick.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    if (last != 0) late_ms.push_back(1e-6 * static_cast<double>(now - last) - 5.0);
+    last = now;
+  });
+  tick.start(5);
+  while (going()) QTest::qWait(20);
+  tick.stop();
+}
+
+void report_lateness(benchmark::State& state, const std::vector<double>& late_ms) {
+  if (late_ms.empty()) return;
+  state.counters["p99_late_ms"] = percentile(late_ms, 99);
+  state.counters["max_late_ms"] = *std::max_element(late_ms.begin(), late_ms.end());
+}
+
 // The live Figure 7 run (10 000 samples/s of chattering traces) at full speed, start to end,
 // while a 5 ms timer measures how late the GUI thread serves it. On the development VM the max
 // includes vCPU stalls of up to 100 ms that a bare loop sees too (docs/protocol.md, "Bench
@@ -109,23 +134,9 @@ void BM_EventLoopLatencySimulationAtFullSpeed(benchmark::State& state) {
     // part of the press, not of the run being measured).
     w.findChild<QAction*>(QStringLiteral("action.reset"))->trigger();
     w.findChild<QAction*>(QStringLiteral("action.run"))->trigger();
-    QElapsedTimer clock;
-    clock.start();
-    qint64 last = 0;
-    QTimer tick;
-    tick.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&tick, &QTimer::timeout, [&] {
-      const qint64 now = clock.nsecsElapsed();
-      if (last != 0) late_ms.push_back(1e-6 * static_cast<double>(now - last) - 5.0);
-      last = now;
-    });
-    tick.start(5);
-    while (w.model().worker().running()) QTest::qWait(20);
-    tick.stop();
+    record_lateness(late_ms, [&] { return w.model().worker().running(); });
   }
-  if (late_ms.empty()) return;
-  state.counters["p99_late_ms"] = percentile(late_ms, 99);
-  state.counters["max_late_ms"] = *std::max_element(late_ms.begin(), late_ms.end());
+  report_lateness(state, late_ms);
 }
 BENCHMARK(BM_EventLoopLatencySimulationAtFullSpeed)
     ->Unit(benchmark::kMillisecond)
@@ -159,26 +170,14 @@ void BM_EventLoopLatencyBenchArmedWithPlotsAndLog(benchmark::State& state) {
   }
   std::vector<double> late_ms;
   for (auto _ : state) {
-    QElapsedTimer clock;
-    clock.start();
-    qint64 last = 0;
-    QTimer tick;
-    tick.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&tick, &QTimer::timeout, [&] {
-      const qint64 now = clock.nsecsElapsed();
-      if (last != 0) late_ms.push_back(1e-6 * static_cast<double>(now - last) - 5.0);
-      last = now;
-    });
-    tick.start(5);
-    QTest::qWait(1000);
-    tick.stop();
+    QElapsedTimer second;
+    second.start();
+    record_lateness(late_ms, [&] { return second.elapsed() < 1000; });
   }
   if (panel.state() != hw::BenchState::kArmed) state.SkipWithError("disarmed during the run");
   panel.disconnectLink();
   while (panel.disconnecting()) QTest::qWait(10);
-  if (late_ms.empty()) return;
-  state.counters["p99_late_ms"] = percentile(late_ms, 99);
-  state.counters["max_late_ms"] = *std::max_element(late_ms.begin(), late_ms.end());
+  report_lateness(state, late_ms);
 }
 BENCHMARK(BM_EventLoopLatencyBenchArmedWithPlotsAndLog)
     ->Unit(benchmark::kMillisecond)
