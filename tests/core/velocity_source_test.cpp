@@ -129,14 +129,17 @@ TEST(VelocitySource, TheEstimatorInTheLoopTracksFigure7At500Hz) {
   EXPECT_LT(max_abs_e1_after(vsa::run(s), 0.5), 2.5 * 6.12e-6);
 }
 
-// At the rig's default f_c = 100 Hz the filter's lag (τ = 1.6 ms) is too much for the paper's
-// gains: a limit cycle of 0.15 rad and ±18 kN·m (docs/model.md), not tracking.
-TEST(VelocitySource, TheRigsDefaultCutoffIsTooLowForThePapersGains) {
+// At f_c = 100 Hz (the default until issue 12 measured this) the filter's lag (τ = 1.6 ms) is too
+// much for the paper's gains: a limit cycle of 0.15 rad and ±18 kN·m (docs/model.md), not
+// tracking. The default, 500 Hz, tracks.
+TEST(VelocitySource, ACutoffOf100HzIsTooLowForThePapersGainsAndTheDefaultTracks) {
   Scenario s = load_study(test::study_path("fig7_tracking_constant_k.json")).variants[0].scenario;
   s.loop.sample_period = 1e-4;
   s.sim.duration = 1.0;
   s.loop.velocity_source = VelocitySource::kEncoder;
   ASSERT_EQ(s.loop.velocity_cutoff_Hz, control::kDefaultVelocityCutoff_Hz);
+  EXPECT_LT(max_abs_e1_after(vsa::run(s), 0.5), 2.5 * 6.12e-6);
+  s.loop.velocity_cutoff_Hz = 100.0;
   EXPECT_GT(max_abs_e1_after(vsa::run(s), 0.5), 0.01);
 }
 

@@ -15,7 +15,7 @@
 
 namespace vsa::control {
 
-inline constexpr double kDefaultVelocityCutoff_Hz = 100.0;
+inline constexpr double kDefaultVelocityCutoff_Hz = 500.0;
 
 class VelocityEstimator {
  public:
