@@ -80,8 +80,17 @@ bool estimator_used(const Scenario& s) {
 bool dopri5_used(const Scenario& s) { return s.sim.integrator == IntegratorType::kDopri5; }
 template <Signal Scenario::*kSignal>
 bool chirp_used(const Scenario& s) { return (s.*kSignal).type == Signal::Type::kChirp; }
+template <Signal Scenario::*kSignal>
+bool band_used(const Scenario& s) {  // f1_hz: the chirp's end, the multisine's highest line
+  return (s.*kSignal).type == Signal::Type::kChirp || (s.*kSignal).type == Signal::Type::kMultisine;
+}
+template <Signal Scenario::*kSignal>
+bool multisine_used(const Scenario& s) { return (s.*kSignal).type == Signal::Type::kMultisine; }
+template <Signal Scenario::*kSignal>
+bool prbs_used(const Scenario& s) { return (s.*kSignal).type == Signal::Type::kPrbs; }
 
-constexpr std::string_view kSignalTypes[] = {"none", "constant", "step", "sine", "chirp"};
+constexpr std::string_view kSignalTypes[] = {"none", "constant", "step", "sine", "chirp",
+                                             "multisine", "prbs"};
 constexpr std::string_view kStiffnessModes[] = {"constant", "sine", "mechanism", "table"};
 constexpr std::string_view kDrives[] = {"load", "chain"};
 constexpr std::string_view kTableOver[] = {"angle", "time"};  // StiffnessTable::over_time
@@ -102,20 +111,33 @@ constexpr std::string_view kVelocitySources[] = {"ideal", "encoder"};  // Veloci
    .doc = what ": offset added to every shape", .range = {-1e3, 1e3}, .in_use = always,             \
    VSA_FIELD(member.offset)},                                                                       \
   {.path = object ".frequency_hz", .type = KeyType::kNumber, .unit = "Hz",                          \
-   .doc = what ": sine frequency, chirp start frequency", .range = {0, 1e4}, .in_use = always,      \
-   VSA_FIELD(member.frequency_hz)},                                                                 \
+   .doc = what ": sine frequency, chirp start frequency, multisine lowest line", .range = {0, 1e4}, \
+   .in_use = always, VSA_FIELD(member.frequency_hz)},                                               \
   {.path = object ".phase_rad", .type = KeyType::kNumber, .unit = "rad",                            \
    .doc = what ": sine phase", .range = {-1e3, 1e3}, .in_use = always,                              \
    VSA_FIELD(member.phase_rad)},                                                                    \
   {.path = object ".t0", .type = KeyType::kNumber, .unit = "s",                                     \
-   .doc = what ": step time, chirp start", .range = {-1e5, 1e5}, .in_use = always,                  \
+   .doc = what ": step time, chirp, multisine and PRBS start", .range = {-1e5, 1e5},                \
+   .in_use = always,                                                                                \
    VSA_FIELD(member.t0)},                                                                           \
   {.path = object ".f1_hz", .type = KeyType::kNumber, .unit = "Hz",                                 \
-   .doc = what ": chirp end frequency", .range = {0, 1e4},                                          \
-   .in_use = chirp_used<&Scenario::member>, VSA_FIELD(member.f1_hz)},                               \
+   .doc = what ": chirp end frequency, multisine highest line", .range = {0, 1e4},                  \
+   .in_use = band_used<&Scenario::member>, VSA_FIELD(member.f1_hz)},                                \
   {.path = object ".sweep_s", .type = KeyType::kNumber, .unit = "s",                                \
    .doc = what ": chirp duration (linear sweep, then f1_hz)", .range = {0, 1e5, true},              \
-   .in_use = chirp_used<&Scenario::member>, VSA_FIELD(member.sweep_s)}
+   .in_use = chirp_used<&Scenario::member>, VSA_FIELD(member.sweep_s)},                             \
+  {.path = object ".period_s", .type = KeyType::kNumber, .unit = "s",                               \
+   .doc = what ": multisine period; its lines are the harmonics k/period_s in "                     \
+          "[frequency_hz, f1_hz], Schroeder phases, the RMS of a sine of amplitude_Nm",             \
+   .range = {0, 1e5, true}, .in_use = multisine_used<&Scenario::member>,                            \
+   VSA_FIELD(member.period_s)},                                                                     \
+  {.path = object ".prbs_order", .type = KeyType::kInteger,                                         \
+   .doc = what ": PRBS register length n: a maximal-length sequence of 2^n − 1 bits, ±amplitude_Nm",\
+   .range = {kMinPrbsOrder, kMaxPrbsOrder}, .in_use = prbs_used<&Scenario::member>,                 \
+   VSA_FIELD(member.prbs_order)},                                                                   \
+  {.path = object ".bit_s", .type = KeyType::kNumber, .unit = "s",                                  \
+   .doc = what ": PRBS bit duration (flat spectrum to about 0.44/bit_s)", .range = {0, 1e5, true},  \
+   .in_use = prbs_used<&Scenario::member>, VSA_FIELD(member.bit_s)}
 
 #define VSA_INITIAL_KEY(name, index, si_unit, what)                                             \
   {.path = "initial." name, .type = KeyType::kNumber, .unit = si_unit, .doc = "initial " what, \

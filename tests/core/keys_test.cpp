@@ -35,12 +35,14 @@ json all_keys_scenario() {
                   "table": {"over": "angle", "points": [[0, 50], [1, 150]]}},
     "stiffness_chain": {"enabled": true, "T_r": 0.1},
     "input": {"type": "chirp", "amplitude_Nm": 20, "offset_Nm": 1, "frequency_hz": 2,
-              "phase_rad": 0.1, "t0": 0.01, "f1_hz": 5, "sweep_s": 2},
+              "phase_rad": 0.1, "t0": 0.01, "f1_hz": 5, "sweep_s": 2,
+              "period_s": 0.5, "prbs_order": 9, "bit_s": 2e-3},
     "stiffness_input": {"type": "constant", "amplitude_Nm": 0.5, "offset_Nm": 0.1,
                         "frequency_hz": 2, "phase_rad": 0.1, "t0": 0.01, "f1_hz": 5,
-                        "sweep_s": 2},
+                        "sweep_s": 2, "period_s": 0.25, "prbs_order": 8, "bit_s": 3e-3},
     "disturbance": {"type": "step", "amplitude_Nm": 0.1, "offset_Nm": 0.01, "frequency_hz": 3,
-                    "phase_rad": 0.2, "t0": 0.02, "f1_hz": 6, "sweep_s": 3},
+                    "phase_rad": 0.2, "t0": 0.02, "f1_hz": 6, "sweep_s": 3, "period_s": 2,
+                    "prbs_order": 12, "bit_s": 4e-3},
     "controller": {"type": "dob_smc", "kp1": 1400, "kp2": 45, "eta1": 0.2, "X": 3.0, "xi": 0.4,
                    "Omega": 0.2, "switching": "tanh", "boundary_layer": 0.02, "Kp": 300,
                    "Kd": 3, "torque_limit_Nm": 1000, "gravity_compensation": false},
@@ -160,7 +162,13 @@ std::vector<Scenario> activations() {
   Scenario table = a;
   table.stiffness =
       StiffnessProfile::table({true, {0.0, 1.0}, {50.0, 150.0}, {}}, StiffnessDrive::kLoadAngle);
-  return {a, pd, mechanism, table};
+  Scenario multisine = a, prbs = a;  // the excitations' own keys (issue 14)
+  for (Signal Scenario::*sig :
+       {&Scenario::input, &Scenario::stiffness_input, &Scenario::disturbance}) {
+    (multisine.*sig).type = Signal::Type::kMultisine;
+    (prbs.*sig).type = Signal::Type::kPrbs;
+  }
+  return {a, pd, mechanism, table, multisine, prbs};
 }
 
 TEST(Keys, EveryRangeIsCheckedWhileItsKeyIsInUse) {
