@@ -323,10 +323,11 @@ class SocketCanTransport : public CanTransportBase {
       ::close(s);
       throw TransportError(name_ + ": bind: " + errno_text(e));
     }
-    // Only the protocol's id range reaches us (0x100 + 8…55 for the default base).
+    // Only the protocol's id range reaches us: base + 8·type + segment for types 1…12 is
+    // base + 0x08…0x67, inside the 128 ids base…base + 0x7F (base a multiple of 0x80).
     can_filter filter{};
     filter.can_id = base_;
-    filter.can_mask = 0x7C0;
+    filter.can_mask = 0x780;
     ::setsockopt(s, SOL_CAN_RAW, CAN_RAW_FILTER, &filter, sizeof filter);
     return s;
   }

@@ -124,10 +124,18 @@ void run_until(Host& host, double t_end, std::uint32_t period_us, std::uint16_t&
     proto::Heartbeat hb;
     hb.seq = hb_seq++;
     host.send(proto::make_message(hb));
+    // Only the newest Samples frame is unpacked: the predicate runs at every message received
+    // (2 500 frames a second), under the lock the reader needs; unpacking them all each time was
+    // quadratic and, under a sanitizer, slower than the rig (the test never ended).
     const bool done = host.wait(
         [&](const auto& v) {
-          const auto s = samples_of(v, period_us);
-          return !s.empty() && s.back().t >= t_end;
+          const auto last = std::find_if(v.rbegin(), v.rend(), [](const proto::Message& m) {
+            return m.type == proto::MsgType::kSamples;
+          });
+          if (last == v.rend()) return false;
+          vsa::hw::OnRigSample s[proto::kSamplesPerFrame];
+          vsa::hw::unpack(last->samples, period_us, s);
+          return s[proto::kSamplesPerFrame - 1].t >= t_end;
         },
         10ms);
     if (done) return;
@@ -191,7 +199,9 @@ TEST(OnRig, TheHostFallingSilentDisarmsTheRigWithinItsHeartbeatTimeoutAtZeroTorq
   o.torque_limit_Nm = 0.0;
   vsa::hw::VirtualRigOnPty rig(sc, o);
   Host host(rig.port());
-  const auto u = vsa::hw::on_rig_uploads(sc, {});
+  vsa::hw::OnRigSettings settings;
+  settings.heartbeat_ms = 50;
+  const auto u = vsa::hw::on_rig_uploads(sc, settings);
   connect_upload_arm(host, u);
   std::uint16_t hb = 0;
   run_until(host, 0.2, 200, hb);

@@ -13,7 +13,10 @@ namespace vsa::hw {
 struct OnRigSettings {
   unsigned control_rate_hz = 10000;  // 1…20000, whole µs per period
   unsigned decimation = 2;           // one sample every N control periods (protocol.md budget)
-  unsigned heartbeat_ms = 50;        // the rig's heartbeat watchdog
+  // The rig's heartbeat watchdog: a host silent this long leaves the rig at zero torque. 1 s
+  // rides out a host stalled for half a second (a loaded desktop) without disturbing the loop on
+  // the rig; a dead host is noticed by the rig within this time (protocol.md, the host's session).
+  unsigned heartbeat_ms = 1000;
 };
 
 // What the host sends before it arms, in this order (the seq numbers 1…4).
