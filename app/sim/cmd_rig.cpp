@@ -17,6 +17,7 @@
 #include "vsa/hardware/bench_connection.hpp"
 #include "vsa/hardware/bench_json.hpp"
 #include "vsa/hardware/log.hpp"
+#include "vsa/hardware/on_rig_session.hpp"
 
 namespace vsa::cli {
 
@@ -49,6 +50,11 @@ struct RigCliOptions {
   bool no_arm = false;
   bool lockstep = false;
   bool allow_unverified_gains = false;
+  // --on-rig: the controller runs on the rig (protocol v2).
+  bool on_rig = false;
+  unsigned control_rate = hw::OnRigSettings{}.control_rate_hz;
+  unsigned decimation = hw::OnRigSettings{}.decimation;
+  unsigned heartbeat_ms = hw::OnRigSettings{}.heartbeat_ms;
 };
 
 // Waits (bounded) for the pre-arm gain check that the loop starts at the handshake.
@@ -63,6 +69,183 @@ hw::BenchStatus wait_for_gain_check(const hw::BenchLoop& bench) {
   return st;
 }
 
+// --torque-limit, else the scenario's, else the host's default; the rig's can only tighten it.
+double host_torque_limit(const RigCliOptions& o, const Scenario& sc) {
+  if (o.torque_limit > 0) return o.torque_limit;
+  if (sc.controller.torque_limit_Nm > 0) return sc.controller.torque_limit_Nm;
+  return hw::BenchLimits{}.torque_Nm;
+}
+
+// The on-rig loop (--on-rig): the session uploads the scenario, arms the rig's own loop, keeps it
+// alive with heartbeats and logs its Samples; the host believes none of them (on_rig_session.hpp).
+int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& sc) {
+  hw::OnRigConfig cfg;
+  cfg.settings.control_rate_hz = o.control_rate;
+  cfg.settings.decimation = o.decimation;
+  cfg.settings.heartbeat_ms = o.heartbeat_ms;
+  cfg.limits.torque_Nm = host_torque_limit(o, sc);
+  cfg.limits.angle_rad = o.angle_limit;
+  cfg.limits.velocity_rad_s = o.velocity_limit;
+  std::unique_ptr<hw::VirtualRigOnPty> vrig;
+  std::string port = o.port;
+  if (o.virtual_rig) {
+    hw::RigOptions ro;
+    ro.velocity = hw::RigVelocity::kEstimated;  // a rig with encoders only
+    ro.velocity_cutoff_Hz = sc.loop.velocity_cutoff_Hz;
+    ro.realtime_priority = o.rt_priority;
+    vrig = std::make_unique<hw::VirtualRigOnPty>(sc, ro, o.slcan);
+    port = vrig->port();
+    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", port.c_str());
+  }
+  std::unique_ptr<hw::Transport> transport;
+  if (!o.can.empty()) {
+    transport = hw::make_socketcan_transport(o.can);
+  } else if (o.slcan) {
+    transport = hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+  } else {
+    transport = hw::make_serial_transport(port, o.baud);
+  }
+  const std::string where = transport->describe();
+  hw::OnRigSession session(std::move(transport), sc, cfg);  // throws for what cannot travel
+  const nlohmann::json settings = {{"control_rate_hz", o.control_rate},
+                                   {"decimation", o.decimation},
+                                   {"heartbeat_ms", o.heartbeat_ms}};
+  std::unique_ptr<hw::CsvLogger> log;
+  if (!o.log.empty()) {
+    log = std::make_unique<hw::CsvLogger>(
+        o.log, nlohmann::json{{"scenario", to_json(sc)},
+                              {"mode", "on-rig"},
+                              {"on_rig", settings},
+                              {"port", where},
+                              {"limits",
+                               {{"torque_Nm", cfg.limits.torque_Nm},
+                                {"angle_rad", cfg.limits.angle_rad},
+                                {"velocity_rad_s", cfg.limits.velocity_rad_s}}},
+                              {"study", o.study},
+                              {"variant", study.variants[o.variant].label},
+                              {"duration_s", o.duration}});
+    session.set_sink(log.get());
+  }
+
+  g_signal = 0;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  session.start();
+  int rc = 0;
+  std::string outcome = "completed";
+  double max_e1 = 0.0, t_run = 0.0;
+  const double setup_s = cfg.handshake_timeout_s + 4 * cfg.ack_timeout_s + 1.0;
+  if (session.wait_for({hw::OnRigState::kReady, hw::OnRigState::kFailed}, setup_s) !=
+      hw::OnRigState::kReady) {
+    const auto st = session.status();
+    outcome =
+        "on-rig loop refused: " +
+        (st.reason.empty() ? "no answer within " + std::to_string(setup_s) + " s" : st.reason);
+    rc = kExitBenchFault;
+  } else {
+    const auto info = session.status().rig;
+    std::fprintf(stderr,
+                 "vsa-sim rig: connected to %s — protocol %u, on-rig loop at %u Hz, a sample "
+                 "every %u periods, heartbeat timeout %u ms; uploads accepted\n",
+                 where.c_str(), info.version, o.control_rate, o.decimation, o.heartbeat_ms);
+    if (!o.no_arm &&
+        (!session.arm() || session.wait_for({hw::OnRigState::kArmed, hw::OnRigState::kFailed},
+                                            2 * cfg.ack_timeout_s) != hw::OnRigState::kArmed)) {
+      outcome = "could not arm: " + session.status().reason;
+      rc = kExitBenchFault;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  hw::BenchSample s;
+  while (rc == 0) {
+    if (g_signal != 0) {
+      session.disarm();
+      const bool term = g_signal == SIGTERM;
+      outcome = std::string(term ? "terminated (SIGTERM)" : "interrupted (Ctrl+C)") +
+                ": the rig's loop disarmed";
+      rc = term ? kExitSigterm : kExitSigint;
+      break;
+    }
+    while (session.pop_sample(s)) {
+      if (!s.armed) continue;
+      t_run = s.t;
+      if (s.t > 0.5) max_e1 = std::max(max_e1, std::abs(s.e1));
+    }
+    if (session.state() == hw::OnRigState::kFailed) {
+      outcome = "disarmed: " + session.status().reason;
+      rc = kExitBenchFault;
+      break;
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (o.no_arm ? wall > o.duration : t_run >= o.duration) break;
+    // A rig whose loop time never reaches --duration still ends in bounded wall time.
+    if (wall > o.duration * 3 + 5) {
+      outcome = "timed out waiting for the rig's loop time to reach --duration";
+      rc = kExitBenchFault;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  // The rig's loop to zero torque, then the port closed (stop() disarms again).
+  session.disarm();
+  session.wait_for({hw::OnRigState::kReady, hw::OnRigState::kFailed}, 1.0);
+  const std::string state_at_end = hw::to_string(session.state());
+  session.stop();
+  if (vrig) vrig->stop();
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  const hw::OnRigStatus st = session.status();
+  const nlohmann::json stats = {{"frames", st.stats.frames},
+                                {"samples", st.stats.samples},
+                                {"gaps", st.stats.gaps},
+                                {"out_of_order", st.stats.out_of_order},
+                                {"heartbeats", st.stats.heartbeats},
+                                {"host_stalls", st.stats.host_stalls},
+                                {"sink_dropped", st.stats.sink_dropped}};
+  std::string log_error;
+  std::uint64_t rows = 0;
+  if (log) {
+    try {
+      log->close({{"outcome", outcome},
+                  {"state_at_end", state_at_end},
+                  {"max_abs_e1_after_0_5s", max_e1},
+                  {"last_ack", st.last_ack},
+                  {"on_rig_stats", stats}});
+    } catch (const std::exception& e) {
+      log_error = e.what();
+    }
+    if (log_error.empty() && log->failed()) log_error = log->error();
+    rows = log->rows_written();
+    if (log_error.empty() && !o.mat.empty()) {
+      try {
+        hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+      } catch (const IoError& e) {
+        log_error = e.what();
+      }
+    }
+    if (!log_error.empty()) {
+      std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
+      if (rc == 0) rc = kExitIoError;
+    }
+  }
+  if (rc == kExitBenchFault) std::fprintf(stderr, "vsa-sim rig: %s\n", outcome.c_str());
+  std::printf("%s\n", nlohmann::json{{"outcome", outcome},
+                                     {"mode", "on-rig"},
+                                     {"port", where},
+                                     {"rig_time_s", t_run},
+                                     {"max_abs_e1_after_0_5s", max_e1},
+                                     {"state_at_end", state_at_end},
+                                     {"last_ack", st.last_ack},
+                                     {"on_rig", stats},
+                                     {"log", o.log},
+                                     {"log_rows", rows},
+                                     {"log_error", log_error}}
+                          .dump(2)
+                          .c_str());
+  return rc;
+}
+
 int rig_command(const RigCliOptions& o) {
   const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
   if (kinds != 1) throw std::runtime_error("give exactly one of --port, --can, --virtual");
@@ -72,6 +255,7 @@ int rig_command(const RigCliOptions& o) {
   if (!sc.closed_loop()) {
     throw std::runtime_error(o.study + ": the scenario has no controller (controller.type)");
   }
+  if (o.on_rig) return on_rig_command(o, study, sc);
 
   hw::BenchLinkOptions link;
   if (o.virtual_rig) {
@@ -94,12 +278,7 @@ int rig_command(const RigCliOptions& o) {
   cfg.watchdog_periods = o.watchdog_periods;
   cfg.reference = sc.reference;
   cfg.model = controller_model(sc);
-  // --torque-limit, else the scenario's, else the host's default; the rig's can only tighten it.
-  if (o.torque_limit > 0) {
-    cfg.limits.torque_Nm = o.torque_limit;
-  } else if (sc.controller.torque_limit_Nm > 0) {
-    cfg.limits.torque_Nm = sc.controller.torque_limit_Nm;
-  }
+  cfg.limits.torque_Nm = host_torque_limit(o, sc);
   cfg.allow_unverified_gains = o.allow_unverified_gains;
   cfg.limits.angle_rad = o.angle_limit;
   cfg.limits.velocity_rad_s = o.velocity_limit;
@@ -276,6 +455,15 @@ void register_rig(CLI::App& app) {
                 "(logged; the sustained-saturation disarm still applies)");
   cmd->add_flag("--lockstep", opts->lockstep,
                 "with --virtual: the rig waits for each command (a deterministic sampled loop)");
+  cmd->add_flag("--on-rig", opts->on_rig,
+                "run the controller on the rig (protocol v2): upload, arm, heartbeats, log its "
+                "samples");
+  cmd->add_option("--control-rate", opts->control_rate,
+                  "with --on-rig: the rig's control rate in Hz (1…20000, whole µs per period)");
+  cmd->add_option("--decimation", opts->decimation,
+                  "with --on-rig: one logged sample every N control periods (1…255)");
+  cmd->add_option("--heartbeat-ms", opts->heartbeat_ms,
+                  "with --on-rig: the rig disarms after this long without the host (1…65535)");
   cmd->callback([opts] {
     const int rc = rig_command(*opts);
     if (rc != 0) throw CLI::RuntimeError(rc);

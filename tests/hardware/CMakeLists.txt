@@ -49,6 +49,21 @@ add_test(NAME vsa_sim_rig_unwritable_log_is_an_io_error
          COMMAND bash ${VSA_RIG_CLI} 4 "/dev/full" $<TARGET_FILE:vsa-sim> rig --virtual --lockstep
                  --study ${VSA_STUDIES}/fig12_experiment.json --variant 1 --rate 2000
                  --watchdog-periods 400 --duration 1 --torque-limit 60 --log /dev/full)
+# The on-rig loop (protocol v2) from the command line: Figure 7's controller at 10 kHz on the
+# virtual rig, logged and exported; a control rate the wire cannot carry is refused (exit 1).
+add_test(NAME vsa_sim_rig_on_rig_virtual
+         COMMAND bash ${VSA_RIG_CLI} 0 "\"outcome\": \"completed\"" $<TARGET_FILE:vsa-sim> rig
+                 --virtual --on-rig --study ${VSA_STUDIES}/fig7_tracking_constant_k.json
+                 --duration 1 --torque-limit 100
+                 --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli_on_rig.csv
+                 --mat ${CMAKE_CURRENT_BINARY_DIR}/rig_cli_on_rig.mat)
+add_test(NAME vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
+         COMMAND bash ${VSA_RIG_CLI} 1 "control rate 30000 Hz: must be 1…20000 Hz"
+                 $<TARGET_FILE:vsa-sim> rig --virtual --on-rig
+                 --study ${VSA_STUDIES}/fig7_tracking_constant_k.json --control-rate 30000)
+set_tests_properties(vsa_sim_rig_on_rig_virtual
+                     vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
+                     PROPERTIES LABELS hardware TIMEOUT 60)
 set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_unwritable_log_is_an_io_error
                      vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
                      vsa_sim_rig_override_still_disarms_on_sustained_saturation
