@@ -23,6 +23,8 @@ void register_table2(CLI::App& app);  // vsa-sim table2
 void register_rig(CLI::App& app);     // vsa-sim rig --port … --study … (bench mode)
 void register_keys(CLI::App& app);    // vsa-sim keys [--json | --markdown]
 void register_sweep(CLI::App& app);   // vsa-sim sweep FILE --grid … and sweep-merge PART.csv…
+void register_bode(CLI::App& app);    // vsa-sim bode FILE [--loop] --out bode.csv (issue 14)
+void register_frf(CLI::App& app);     // vsa-sim frf LOG.csv --input … --output … --out frf.csv
 #ifdef VSA_SIM_PLOT
 void register_plot(CLI::App& app);  // vsa-sim plot STUDY.json --out fig.png|svg|pdf (GUI builds)
 #endif

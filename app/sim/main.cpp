@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/core/simulation.hpp"
+#include "vsa/core/version.hpp"
 
 namespace {
 
@@ -30,6 +31,7 @@ int check_stdout() {
 int main(int argc, char** argv) {
   using namespace vsa::cli;
   CLI::App app{"vsa-sim — simulate the two-inertia variable stiffness actuator"};
+  app.set_version_flag("--version", vsa::version_text("vsa-sim"));
   app.require_subcommand(1);
   register_run(app);
   register_bench(app);
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
   register_rig(app);
   register_keys(app);
   register_sweep(app);
+  register_bode(app);
+  register_frf(app);
 #ifdef VSA_SIM_PLOT
   register_plot(app);
 #endif
