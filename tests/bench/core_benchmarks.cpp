@@ -6,6 +6,7 @@
 
 #include "vsa/control/controller.hpp"
 #include "vsa/control/reference.hpp"
+#include "vsa/core/frequency_response.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/core/sweep.hpp"
@@ -134,6 +135,32 @@ BENCHMARK(BM_Sweep100Fig7FastSetting)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+
+// Issue 14: the closed-loop Bode of Figure 7's DOB-SMC loop sampled at 0.5 ms on 1000 points,
+// linearisation and matrix exponential included (target < 5 ms).
+void BM_ClosedLoopBode1000Points(benchmark::State& state) {
+  vsa::Scenario s = study_variant("fig7_tracking_constant_k.json", 0);
+  s.loop.sample_period = 5e-4;
+  const std::vector<double> f = vsa::log_grid(0.1, 999.0, 1000);
+  for (auto _ : state) {
+    const vsa::SampledLoop loop = vsa::sampled_loop(s, vsa::start_point(s));
+    benchmark::DoNotOptimize(vsa::loop_bode(loop, f));
+  }
+}
+BENCHMARK(BM_ClosedLoopBode1000Points)->Unit(benchmark::kMillisecond);
+
+// Issue 14: the H1 estimate of a 10 s log at 10 kHz (100 000 samples, 8 Welch segments of
+// 22 222 samples; target < 100 ms).
+void BM_Frf10sLogAt10kHz(benchmark::State& state) {
+  std::vector<double> u(100000), y(100000);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double t = static_cast<double>(i) * 1e-4;
+    u[i] = std::sin(2.0 * 3.14159265358979 * 37.0 * t) + std::sin(1234.5 * t * t);
+    y[i] = i > 0 ? 0.9 * y[i - 1] + 0.1 * u[i] : 0.0;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(vsa::estimate_frf(u, y, 1e-4, 8));
+}
+BENCHMARK(BM_Frf10sLogAt10kHz)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
