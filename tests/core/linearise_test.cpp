@@ -268,10 +268,11 @@ TEST(Linearise, GainMarginVanishesAtTheLinearSamplingLimit) {
 }
 
 // The nonlinear Figure 7 run (DOB-SMC, friction and gravity on) tracks below its sampling limit
-// and diverges above it; bisected on loop.sample_period in whole µs (the step sim.dt).
+// and diverges above it; bisected on loop.sample_period in whole µs (the step sim.dt). A run of
+// 1 s: just above the limit the growth is slow (at 533 µs the run diverges only at t = 0.47 s).
 bool tracks(Scenario s, double T) {
   s.loop.sample_period = T;
-  s.sim.duration = 0.3;
+  s.sim.duration = 1.0;
   s.sim.output_dt = 1e-3;
   try {
     for (const Sample& x : vsa::run(s)) {
@@ -293,13 +294,27 @@ TEST(Linearise, PredictedSamplingLimitAgreesWithTheNonlinearBisection) {
     (tracks(s, static_cast<double>(mid) * 1e-6) ? lo : hi) = mid;
   }
   const double nonlinear = static_cast<double>(lo) * 1e-6;
-  const double linear = linear_sampling_limit(s, start_point(s), 1e-4, 1e-3);
+  // The start (θ0 = θd(0), presliding) and the sliding the run spends nearly all its time in.
+  const OperatingPoint start = start_point(s);
+  OperatingPoint sliding = start;
+  sliding.omega0_rad_s = 1.0;
+  const double at_start = linear_sampling_limit(s, start, 1e-4, 1e-3);
+  const double at_sliding = linear_sampling_limit(s, sliding, 1e-4, 1e-3);
+  const double estimate = margin_sampling_estimate(s, start, 1e-5);
   RecordProperty("nonlinear_limit_s", std::to_string(nonlinear));
-  RecordProperty("linear_limit_s", std::to_string(linear));
-  std::printf("sampling limit: linear %.4g s, nonlinear %.4g s, ratio %.4f\n", linear, nonlinear,
-              linear / nonlinear);
-  // docs/model.md, "Frequency domain (issue 14)": within 5 %.
-  EXPECT_LT(std::abs(linear / nonlinear - 1.0), 0.05);
+  RecordProperty("linear_limit_presliding_s", std::to_string(at_start));
+  RecordProperty("linear_limit_sliding_s", std::to_string(at_sliding));
+  RecordProperty("delay_margin_estimate_s", std::to_string(estimate));
+  std::printf(
+      "sampling limit: nonlinear %.4g s; linear %.5g s (presliding), %.5g s (sliding); "
+      "2*delay margin %.4g s\n",
+      nonlinear, at_start, at_sliding, estimate);
+  // docs/model.md, "Frequency domain (issue 14)": the exact sampled linear loop within 1 %, the
+  // half-period-delay estimate from the margins above it by less than 10 %.
+  EXPECT_LT(std::abs(at_start / nonlinear - 1.0), 0.01);
+  EXPECT_LT(std::abs(at_sliding / nonlinear - 1.0), 0.01);
+  EXPECT_GT(estimate, nonlinear);
+  EXPECT_LT(estimate / nonlinear, 1.10);
 }
 
 }  // namespace
