@@ -16,6 +16,7 @@ option(VSA_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VsaWarnings)
 include(VsaCcache)
+include(VsaVersion)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -25,11 +26,13 @@ find_package(CLI11 REQUIRED)
 set(VSA_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
 
 add_subdirectory(core)
+vsa_add_build_info(vsa_core)
 add_subdirectory(hardware)
 if(VSA_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+include(VsaPackaging)  # install rules, man pages, cpack -G DEB
 
 if(VSA_BUILD_TESTS)
   enable_testing()
