@@ -2,12 +2,17 @@
 // paper's Figure 7 study loaded (or the study / session given on the command line).
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QEvent>
 #include <QLabel>
+#include <QMessageBox>
 #include <QTabWidget>
 #include <QTextStream>
+#include <QTimer>
 #include <cstdio>
 #include <vector>
 
+#include "vsa/core/resources.hpp"
+#include "vsa/core/version.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 
@@ -81,6 +86,23 @@ void print_loaded(const vsa::widgets::MainWindow& window) {
       << "status: " << (status != nullptr ? status->text() : QString()) << '\n';
 }
 
+// --quit-after-first-frame: quits once the first widget has painted, when the start-up path
+// (resources, the default study, every panel) has run and drawn; for the package test and smoke
+// tests of an installed copy.
+class QuitAfterFirstFrame : public QObject {
+ public:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Paint && !quitting_) {
+      quitting_ = true;
+      QTimer::singleShot(0, qApp, &QCoreApplication::quit);  // after the rest of this frame
+    }
+    return QObject::eventFilter(watched, event);
+  }
+
+ private:
+  bool quitting_ = false;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,30 +121,51 @@ int main(int argc, char** argv) {
   const QCommandLineOption print(
       QStringLiteral("print-loaded"),
       QStringLiteral("Open what the other options say, print what was opened and exit."));
+  const QCommandLineOption first_frame(
+      QStringLiteral("quit-after-first-frame"),
+      QStringLiteral("Show the window and quit once it has been drawn (smoke test)."));
+  // Our own --version: the same text as vsa-sim's and vsa-rig-sim's (with the paper).
+  const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
+                                   QStringLiteral("Displays version information."));
 
   SplitArguments args = split_arguments(
       argc, argv, {QStringLiteral("study"), QStringLiteral("session"), QStringLiteral("tab")},
-      {QStringLiteral("run"), QStringLiteral("bench-arm"), QStringLiteral("print-loaded")},
+      {QStringLiteral("run"), QStringLiteral("bench-arm"), QStringLiteral("print-loaded"),
+       QStringLiteral("quit-after-first-frame")},
       {QStringLiteral("s")});
   int qt_argc = static_cast<int>(args.for_qt.size()) - 1;
   QApplication app(qt_argc, args.for_qt.data());
   QApplication::setOrganizationName(QStringLiteral("VSA Workbench"));
   QApplication::setApplicationName(QStringLiteral("vsa-workbench"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QString::fromUtf8(vsa::version()));
 
   QCommandLineParser cli;
   cli.setApplicationDescription(
       QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
   cli.addHelpOption();
-  cli.addVersionOption();
-  cli.addOptions({study, session, run, tab, bench_arm, print});
+  cli.addOptions({version, study, session, run, tab, bench_arm, print, first_frame});
   cli.process(args.ours + QApplication::arguments().mid(1));
+  if (cli.isSet(version)) {
+    std::printf("%s\n", vsa::version_text("vsa-workbench").c_str());
+    return 0;
+  }
 
   const qsizetype tab_index = kTabs.indexOf(cli.value(tab).toLower());
   if (tab_index < 0) {
     std::fprintf(stderr, "vsa-workbench: unknown tab \"%s\" (live, study, xy or bench)\n",
                  qPrintable(cli.value(tab)));
     return 2;
+  }
+
+  // Without its studies and lessons the workbench cannot start; say where it looked.
+  try {
+    vsa::resource_dir();
+  } catch (const vsa::ResourceError& e) {
+    std::fprintf(stderr, "vsa-workbench: %s\n", e.what());
+    if (QGuiApplication::platformName() != QStringLiteral("offscreen")) {
+      QMessageBox::critical(nullptr, QStringLiteral("VSA Workbench"), QString::fromUtf8(e.what()));
+    }
+    return 1;
   }
 
   vsa::widgets::MainWindow window;
@@ -139,6 +182,8 @@ int main(int argc, char** argv) {
     print_loaded(window);
     return 0;
   }
+  QuitAfterFirstFrame quit_after_first_frame;
+  if (cli.isSet(first_frame)) app.installEventFilter(&quit_after_first_frame);
   window.show();
   return QApplication::exec();
 }

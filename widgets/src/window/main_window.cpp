@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "vsa/widgets/window/file_actions.hpp"
+#include "vsa/widgets/window/help_menu.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
 #include "vsa/widgets/window/run_controls.hpp"
 #include "vsa/widgets/window/status_line.hpp"
@@ -31,6 +32,7 @@ MainWindow::MainWindow(QWidget* parent)
   status_ = new StatusLine(statusBar());
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  addHelpMenu(this);
 
   connect(run_, &RunControls::autoscaleRequested, tabs_, &PlotTabs::autoscale);
   connect(run_, &RunControls::runCommanded, status_, &StatusLine::clearError);
