@@ -56,12 +56,13 @@ else()
   set(vsa_man_name_vsa-workbench "desktop workbench for the variable stiffness actuator")
   foreach(program IN LISTS vsa_programs)
     set(page ${vsa_gen}/man/${program}.1)
-    # The workbench is a Qt program: --help needs a platform, and must not need a display. The
+    # UTF-8: the help texts have dashes and Greek letters. The workbench is a Qt program: --help
+    # needs a platform, and must not need a display. The
     # version is given, not read from --version: the page does not carry the git revision.
     add_custom_command(
       OUTPUT ${page}.gz
       COMMAND ${CMAKE_COMMAND} -E make_directory ${vsa_gen}/man
-      COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${HELP2MAN} --no-info
+      COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen LC_ALL=C.UTF-8 ${HELP2MAN} --no-info
               --version-string=${PROJECT_VERSION} --name=${vsa_man_name_${program}} --output=${page} $<TARGET_FILE:${program}>
       COMMAND gzip -9nf ${page}
       DEPENDS ${program} VERBATIM
