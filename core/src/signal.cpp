@@ -101,6 +101,11 @@ std::vector<MultisineLine> multisine_lines(const Signal& s) {
   const double df = 1.0 / s.period_s;
   const auto k0 = static_cast<long long>(std::ceil(s.frequency_hz / df - 1e-9));
   const auto k1 = static_cast<long long>(std::floor(s.f1_hz / df + 1e-9));
+  if (k1 - std::max(1LL, k0) + 1 > static_cast<long long>(kMaxMultisineLines)) {
+    throw std::invalid_argument("multisine of " + std::to_string(k1 - std::max(1LL, k0) + 1) +
+                                " lines (period_s · band); at most " +
+                                std::to_string(kMaxMultisineLines));
+  }
   for (long long k = std::max(1LL, k0); k <= k1; ++k) {
     lines.push_back({static_cast<double>(k) * df, 0.0, 0.0});
   }
@@ -145,7 +150,8 @@ double Signal::value(double t) const {
     }
     case Type::kPrbs: {
       if (t < t0 || !(bit_s > 0.0)) return offset;
-      const auto period = (std::uint64_t{1} << prbs_order) - 1;
+      const int n = prbs_polynomial(prbs_order) != 0 ? prbs_order : 0;  // throws outside 2 … 24
+      const auto period = (std::uint64_t{1} << n) - 1;
       const auto m = static_cast<std::uint64_t>(std::floor((t - t0) / bit_s)) % period;
       return offset + (prbs_bit(prbs_order, m) != 0 ? amplitude : -amplitude);
     }

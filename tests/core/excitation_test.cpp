@@ -31,6 +31,11 @@ TEST(Excitation, MultisineLinesAreTheHarmonicsOfItsPeriodInsideTheBand) {
   EXPECT_DOUBLE_EQ(l.back().frequency_hz, 400.0);
   for (const MultisineLine& x : l) EXPECT_DOUBLE_EQ(x.amplitude, 1.0 / std::sqrt(200.0));
   EXPECT_TRUE(multisine_lines(multisine(3.1, 3.9, 1.0, 1.0)).empty());  // no harmonic of 1 Hz
+  EXPECT_THROW(multisine_lines(multisine(1.0, 1e4, 1e5, 1.0)), std::invalid_argument);  // 1e9
+  Signal bad;
+  bad.type = Signal::Type::kPrbs;
+  bad.prbs_order = 40;
+  EXPECT_THROW(bad.value(1.0), std::invalid_argument);
 }
 
 // RMS over a period is that of a sine of the same amplitude; Schroeder's phases keep the crest

@@ -30,6 +30,8 @@ struct Signal {
 
 inline constexpr int kMinPrbsOrder = 2;
 inline constexpr int kMaxPrbsOrder = 24;
+// More lines than this (period_s × (f1_hz − frequency_hz)) are refused: std::invalid_argument.
+inline constexpr std::size_t kMaxMultisineLines = 100000;
 
 // The lines of a multisine: frequency (Hz), amplitude (signal units) and phase (rad) of each
 // cosine, in ascending frequency. Schroeder's phases φ_k = −π·k·(k − 1)/N (k = 1 … N) keep the
