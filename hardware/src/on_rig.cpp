@@ -98,8 +98,11 @@ void unpack(const proto::Samples& s, std::uint32_t sample_period_us,
     OnRigSample& o = out[k];
     const std::uint32_t dt_us = static_cast<std::uint32_t>(k) * sample_period_us;
     o.rig_time_us = s.rig_time_us + dt_us;
-    o.armed = armed;
-    o.t = armed ? (s.loop_time_us + dt_us) * proto::kTimeScale : 0.0;
+    // Loop time is rig time since the loop's first step, mod 2^32: in the frame that arms, a
+    // sample before that step has a "negative" one and was not armed.
+    const std::uint32_t loop_us = s.loop_time_us + dt_us;
+    o.armed = armed && loop_us < 0x80000000u;
+    o.t = o.armed ? loop_us * proto::kTimeScale : 0.0;
     o.theta = x.theta * proto::kAngleScale;
     o.theta_pm = o.theta + x.twist * proto::kAngleScale;
     o.omega = x.omega * proto::kVelocityScale;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vsa/control/velocity_estimator.hpp"
+#include "vsa/hardware/on_rig.hpp"
 #include "vsa/hardware/protocol.hpp"
 #include "vsa/rig/rig_core.hpp"
 #include "vsa/rig/serial_link.hpp"
@@ -571,6 +572,33 @@ TEST(RigCoreOnRig, ArmingIsRefusedUntilGainsAreAcceptedAndTheLoopThenDrives) {
   EXPECT_NE(r.port.T_pm, 0.0);
   EXPECT_LE(std::abs(r.port.T_pm), 2.0);
   EXPECT_GT(r.core.control_steps(), 50u);
+}
+
+// Loop time 0 (θd's t = 0) is the first control step after the arming Command, as t = 0 is the
+// simulation's first control instant, whichever sample of a frame that step falls on: a frame
+// that arms after its sample 0 gives that sample a loop time before 0, which the host reads as
+// not armed (hw::unpack).
+TEST(RigCoreOnRig, TheFirstControlStepAfterArmingIsLoopTimeZeroInWhicheverSampleOfAFrame) {
+  for (std::uint32_t offset_us : {0u, 100u}) {
+    OnRig r;
+    r.gains(paper_gains(), 2);
+    r.run(1000 + offset_us);
+    r.command(0.0);
+    r.heartbeat(1);
+    r.run(2000);
+    std::vector<vsa::hw::OnRigSample> armed;
+    for (const auto& f : r.samples()) {
+      vsa::hw::OnRigSample s[proto::kSamplesPerFrame];
+      vsa::hw::unpack(f, 100, s);
+      for (const auto& x : s)
+        if (x.armed) armed.push_back(x);
+    }
+    ASSERT_GT(armed.size(), 10u);
+    EXPECT_EQ(armed.front().t, 0.0) << "offset " << offset_us;
+    for (std::size_t i = 1; i < armed.size(); ++i) {
+      EXPECT_NEAR(armed[i].t - armed[i - 1].t, 100e-6, 1e-12) << "offset " << offset_us;
+    }
+  }
 }
 
 TEST(RigCoreOnRig, TheHeartbeatWatchdogTripsExactlyWhenTheNewestHeartbeatIsTimeoutOld) {

@@ -141,6 +141,13 @@ void RigCore::control_step() {
          static_cast<std::int16_t>(std::clamp(y.omega * 1e2, -32768.0, 32767.0)));
   }
   control::Command cmd;
+  if (enabled_ && first_step_) {
+    first_step_ = false;
+    arm_us_ = now;
+    // A frame that arms after its sample 0: that sample's loop time is before 0 (mod 2^32, so
+    // the host reads sample 1's as this step's, and sample 0 as not armed).
+    if (batch_fill_ != 0) batch_.loop_time_us = batch_.rig_time_us - arm_us_;
+  }
   const std::uint32_t loop_us = enabled_ ? now - arm_us_ : 0;
   if (enabled_) {
     y.t = loop_us * proto::kTimeScale;

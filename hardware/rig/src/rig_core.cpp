@@ -101,7 +101,7 @@ void RigCore::on_command(const proto::Command& c) {
     // Arms the loop (the torque fields are not used); refused while no gains were accepted.
     if (!enabled_ && controller_.type() != ControllerType::kNone) {
       enabled_ = true;
-      arm_us_ = port_.now_us();
+      first_step_ = true;  // loop time 0 is the next control step, as t = 0 in the simulation
       controller_.reset();
     }
     return;

@@ -127,7 +127,8 @@ class RigCore {
   ControllerGains next_gains_{};
   control::Reference next_reference_{};
   control::StiffnessProfile next_stiffness_ = control::StiffnessProfile::constant(0.0);
-  std::uint32_t arm_us_ = 0;   // rig time the loop armed (loop time 0)
+  std::uint32_t arm_us_ = 0;   // rig time of the loop's first control step (loop time 0)
+  bool first_step_ = false;    // armed, the first control step not run yet
   unsigned since_sample_ = 0;  // control periods since the last sample
   proto::Samples batch_{};
   std::size_t batch_fill_ = 0;
