@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -173,6 +174,12 @@ std::vector<vsa::hw::BenchSample> drain(OnRigSession& s) {
   return out;
 }
 
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
 double max_abs_e1(const std::vector<vsa::Sample>& run, double t0, double t1) {
   double m = 0.0;
   for (const auto& s : run)
@@ -274,8 +281,8 @@ TEST(OnRig, TheSessionRunsFigure7At10kHzOnTheRigAsTheSimulationAndLogsEverySampl
   const double sim_max = max_abs_e1(vsa::run(sc), 0.5, 1.0);
   ASSERT_GT(sim_max, 0.0);
   EXPECT_NEAR(rig_max, sim_max, 0.1 * sim_max) << "rig " << rig_max << " rad, sim " << sim_max;
-  RecordProperty("rig_max_e1_rad", std::to_string(rig_max));
-  RecordProperty("sim_max_e1_rad", std::to_string(sim_max));
+  RecordProperty("rig_max_e1_rad", sci(rig_max));
+  RecordProperty("sim_max_e1_rad", sci(sim_max));
   std::remove(csv.c_str());
   std::remove((csv + ".json").c_str());
 }
@@ -328,6 +335,8 @@ TEST(OnRig, ALiveGainUploadOutsideTheLmiBandIsRejectedByTheRigAndTheTrackingStay
   const double rig_max = max_abs_e1(rows, 0.7, 1.2);
   const double sim_max = max_abs_e1(vsa::run(sc), 0.7, 1.2);
   EXPECT_NEAR(rig_max, sim_max, 0.1 * sim_max) << "rig " << rig_max << " rad, sim " << sim_max;
+  RecordProperty("rig_max_e1_after_rejection_rad", sci(rig_max));
+  RecordProperty("sim_max_e1_rad", sci(sim_max));
   // Both uploads reached the rig, X = 3.96 among them.
   const auto rx = b.link->received();
   EXPECT_EQ(count(rx, proto::MsgType::kGains), 3u);
