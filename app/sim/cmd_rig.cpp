@@ -442,28 +442,40 @@ void register_rig(CLI::App& app) {
   cmd->add_option("--duration", opts->duration, "seconds of rig time to run armed");
   cmd->add_option("--log", opts->log, "CSV log of every cycle (+ .json sidecar)");
   cmd->add_option("--mat", opts->mat, "also export the log to this MATLAB .mat file");
-  cmd->add_option("--rate", opts->rate, "telemetry rate to ask the rig for, Hz");
-  cmd->add_option("--watchdog-periods", opts->watchdog_periods,
-                  "disarm after this many periods without valid telemetry");
+  CLI::Option* rate =
+      cmd->add_option("--rate", opts->rate, "telemetry rate to ask the rig for, Hz");
+  CLI::Option* watchdog = cmd->add_option("--watchdog-periods", opts->watchdog_periods,
+                                          "disarm after this many periods without valid telemetry");
   cmd->add_option("--torque-limit", opts->torque_limit, "|T_pm| limit in N·m");
   cmd->add_option("--angle-limit", opts->angle_limit, "disarm above this |theta| in rad");
   cmd->add_option("--velocity-limit", opts->velocity_limit, "disarm above this |omega| in rad/s");
   cmd->add_option("--rt-priority", opts->rt_priority, "SCHED_FIFO priority of the loop (0 = off)");
   cmd->add_flag("--no-arm", opts->no_arm, "connect and log without arming (zero torque)");
-  cmd->add_flag("--allow-unverified-gains", opts->allow_unverified_gains,
-                "expert override: arm without simulating the gains at the bench rate first "
-                "(logged; the sustained-saturation disarm still applies)");
-  cmd->add_flag("--lockstep", opts->lockstep,
-                "with --virtual: the rig waits for each command (a deterministic sampled loop)");
-  cmd->add_flag("--on-rig", opts->on_rig,
-                "run the controller on the rig (protocol v2): upload, arm, heartbeats, log its "
-                "samples");
+  CLI::Option* unverified =
+      cmd->add_flag("--allow-unverified-gains", opts->allow_unverified_gains,
+                    "expert override: arm without simulating the gains at the bench rate first "
+                    "(logged; the sustained-saturation disarm still applies)");
+  CLI::Option* lockstep = cmd->add_flag(
+      "--lockstep", opts->lockstep,
+      "with --virtual: the rig waits for each command (a deterministic sampled loop)");
+  // The host loop's own options mean nothing to the rig's loop, and the reverse: refused.
+  CLI::Option* on_rig =
+      cmd->add_flag("--on-rig", opts->on_rig,
+                    "run the controller on the rig (protocol v2): upload, arm, heartbeats, log "
+                    "its samples")
+          ->excludes(rate)
+          ->excludes(watchdog)
+          ->excludes(unverified)
+          ->excludes(lockstep);
   cmd->add_option("--control-rate", opts->control_rate,
-                  "with --on-rig: the rig's control rate in Hz (1…20000, whole µs per period)");
+                  "with --on-rig: the rig's control rate in Hz (1…20000, whole µs per period)")
+      ->needs(on_rig);
   cmd->add_option("--decimation", opts->decimation,
-                  "with --on-rig: one logged sample every N control periods (1…255)");
+                  "with --on-rig: one logged sample every N control periods (1…255)")
+      ->needs(on_rig);
   cmd->add_option("--heartbeat-ms", opts->heartbeat_ms,
-                  "with --on-rig: the rig disarms after this long without the host (1…65535)");
+                  "with --on-rig: the rig disarms after this long without the host (1…65535)")
+      ->needs(on_rig);
   cmd->callback([opts] {
     const int rc = rig_command(*opts);
     if (rc != 0) throw CLI::RuntimeError(rc);

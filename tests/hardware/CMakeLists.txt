@@ -61,7 +61,17 @@ add_test(NAME vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
          COMMAND bash ${VSA_RIG_CLI} 1 "control rate 30000 Hz: must be 1…20000 Hz"
                  $<TARGET_FILE:vsa-sim> rig --virtual --on-rig
                  --study ${VSA_STUDIES}/fig7_tracking_constant_k.json --control-rate 30000)
+# Options of the other loop are refused, not ignored (CLI11's exit codes for a bad command line).
+add_test(NAME vsa_sim_rig_on_rig_refuses_the_host_loops_lockstep
+         COMMAND bash ${VSA_RIG_CLI} 108 "--lockstep excludes --on-rig" $<TARGET_FILE:vsa-sim> rig
+                 --virtual --on-rig --lockstep --study ${VSA_STUDIES}/fig7_tracking_constant_k.json)
+add_test(NAME vsa_sim_rig_control_rate_needs_on_rig
+         COMMAND bash ${VSA_RIG_CLI} 107 "--control-rate requires --on-rig" $<TARGET_FILE:vsa-sim>
+                 rig --virtual --control-rate 5000
+                 --study ${VSA_STUDIES}/fig7_tracking_constant_k.json)
 set_tests_properties(vsa_sim_rig_on_rig_virtual
+                     vsa_sim_rig_on_rig_refuses_the_host_loops_lockstep
+                     vsa_sim_rig_control_rate_needs_on_rig
                      vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
                      PROPERTIES LABELS hardware TIMEOUT 60)
 set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_unwritable_log_is_an_io_error
