@@ -243,8 +243,12 @@ TEST(OnRig, TheSessionRunsFigure7At10kHzOnTheRigAsTheSimulationAndLogsEverySampl
   EXPECT_EQ(st.stats.out_of_order, 0u);
 
   // What the host sent, in order: Hello v2, Mode (10 kHz, decimation 2, 1000 ms), Gains,
-  // Reference, Stiffness, the arming Command, heartbeats, and last a disarm.
-  const auto rx = b.link->received();
+  // Reference, Stiffness, the arming Command, and last disarms; heartbeats from the accepted Mode
+  // on, in between.
+  const auto all = b.link->received();
+  std::vector<RigLink::Received> rx;
+  for (const auto& r : all)
+    if (r.m.type != proto::MsgType::kHeartbeat) rx.push_back(r);
   ASSERT_GE(rx.size(), 6u);
   EXPECT_EQ(rx[0].m.type, proto::MsgType::kHello);
   EXPECT_EQ(rx[0].m.hello.version, proto::kProtocolVersion2);
@@ -262,7 +266,7 @@ TEST(OnRig, TheSessionRunsFigure7At10kHzOnTheRigAsTheSimulationAndLogsEverySampl
   EXPECT_EQ(cmds.front().flags, proto::kCmdEnable);
   for (std::size_t i = 1; i < cmds.size(); ++i) EXPECT_EQ(cmds[i].flags, 0) << i;
   // Heartbeats every 10 ms of host time for at least the loop's 1 s (the rig ran in between).
-  EXPECT_GE(count(rx, proto::MsgType::kHeartbeat), 50u);
+  EXPECT_GE(count(all, proto::MsgType::kHeartbeat), 50u);
   EXPECT_GT(st.stats.heartbeats, 0u);
   EXPECT_EQ(b.rig->status().T_pm, 0.0);
   EXPECT_FALSE(b.rig->status().enabled);
