@@ -123,18 +123,31 @@ struct VirtualRig::Impl final : rig::RigPort {
         arm_timer_at(Clock::now() + std::chrono::microseconds(50));
         return;
       }
+      const auto t0 = Clock::now();
       tick(true);
+      // The wall time a tick takes, smoothed over ~10 ticks (a slow tick is often just a
+      // preemption).
+      tick_cost_s += 0.1 * (std::chrono::duration<double>(Clock::now() - t0).count() - tick_cost_s);
       // Deadlines stay on the grid of the first one (no drift). In real time, one that passed
       // more than half a period ago is skipped and counted (the thread was late; the host sees a
       // missed cycle), not caught up with a burst of stale telemetry — but the plant and the
-      // rig's clock go on through it, as a real plant and a hardware clock would.
+      // rig's clock go on through it, as a real plant and a hardware clock would, as long as the
+      // simulation is faster than real time. When a tick costs most of a period (a sanitizer
+      // build, a loaded machine), catching up would make the next tick later still — each
+      // callback running ever more periods while the host sees a handful of frames a second —
+      // so the skipped periods are not run: the rig's clock falls behind the wall clock, as a
+      // host can see, and the periods are counted.
       next_tick += period;
       const auto late = Clock::now() - next_tick;
       if (!opt.lockstep && late > period / 2) {
         const auto skipped = (late - period / 2) / period + 1;
         overruns += static_cast<std::uint64_t>(skipped);
         next_tick += skipped * period;
-        for (auto i = skipped; i > 0; --i) tick(false);
+        if (tick_cost_s < 0.75 * std::chrono::duration<double>(period).count()) {
+          for (auto i = skipped; i > 0; --i) tick(false);
+        } else {
+          behind += static_cast<std::uint64_t>(skipped);
+        }
       }
       arm_timer();
     });
@@ -284,6 +297,7 @@ struct VirtualRig::Impl final : rig::RigPort {
     st.last_command_time = last_command_time;
     st.last_trip_time = last_trip_time;
     st.overruns = overruns;
+    st.periods_behind_real_time = behind;
     st.max_step_compute_s = max_compute;
     st.on_rig = core.on_rig();
     st.control_steps = core.control_steps();
@@ -299,6 +313,7 @@ struct VirtualRig::Impl final : rig::RigPort {
   boost::asio::steady_timer timer;
   Clock::time_point next_tick{}, telemetry_sent_at{};
   bool awaiting_command = false;
+  double tick_cost_s = 0.0;  // wall time of a tick, smoothed
   std::chrono::nanoseconds period{1'000'000};
   unsigned rate_hz = 1000;        // timer ticks per second
   unsigned periods_per_tick = 1;  // on-rig: control periods per timer tick
@@ -309,7 +324,7 @@ struct VirtualRig::Impl final : rig::RigPort {
   std::uint64_t steps = 0;
   double T_pm = 0.0, T_sm = 0.0;  // N·m, what the core applies: the plant's input
   bool plant_failed = false;
-  std::uint64_t telemetry_sent = 0, overruns = 0, trips_seen = 0, tick_count = 0;
+  std::uint64_t telemetry_sent = 0, overruns = 0, behind = 0, trips_seen = 0, tick_count = 0;
   double max_compute = 0.0, last_command_time = 0.0, last_trip_time = 0.0;
   std::mt19937 rng{1};
   struct Delayed {

@@ -57,9 +57,13 @@ struct RigStatus {
   std::uint64_t commands = 0;  // valid commands received
   std::uint64_t telemetry_sent = 0;
   std::uint64_t watchdog_trips = 0;
-  double last_command_time = 0.0;   // rig time of the last valid command
-  double last_trip_time = 0.0;      // rig time of the last watchdog trip
-  std::uint64_t overruns = 0;       // periods skipped: their tick would have been > ½ period late
+  double last_command_time = 0.0;  // rig time of the last valid command
+  double last_trip_time = 0.0;     // rig time of the last watchdog trip
+  std::uint64_t overruns = 0;      // periods skipped: their tick would have been > ½ period late
+  // Skipped periods the plant did not run through: the simulation was slower than real time for
+  // two ticks in a row, so its clock fell behind the wall clock by these periods (a host sees a
+  // rig clock that is slow). 0 on a machine that keeps up.
+  std::uint64_t periods_behind_real_time = 0;
   double max_step_compute_s = 0.0;  // slowest tick's integration time
   bool on_rig = false;              // the host switched the rig to its own control loop (v2)
   std::uint64_t control_steps = 0;  // on-rig control periods run
