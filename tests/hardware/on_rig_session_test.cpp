@@ -387,8 +387,12 @@ void expect_lie_disarms(RigLink::Lie lie, const std::string& words) {
   ASSERT_EQ(b.session->wait_for({OnRigState::kFailed}, 20), OnRigState::kFailed);
   const std::string reason = b.session->status().reason;
   EXPECT_NE(reason.find(words), std::string::npos) << reason;
-  // The repeated disarms go out on the next ticks; then nothing but silence from the host.
+  // The repeated disarms go out on the next ticks; then nothing but silence from the host: no
+  // heartbeat either, so a rig that ignored the disarm would trip its own watchdog.
   std::this_thread::sleep_for(200ms);
+  const std::size_t heartbeats = count(b.link->received(), proto::MsgType::kHeartbeat);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(count(b.link->received(), proto::MsgType::kHeartbeat), heartbeats);
   const auto after = commands(b.link->received(), true);
   ASSERT_FALSE(after.empty()) << "no disarm reached the rig";
   for (const auto& c : after) EXPECT_EQ(c.flags & proto::kCmdEnable, 0) << "command " << c.seq;
