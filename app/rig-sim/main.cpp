@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "vsa/core/scenario.hpp"
+#include "vsa/core/version.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
@@ -23,6 +24,7 @@ void on_signal(int) {
 
 int main(int argc, char** argv) {
   CLI::App app{"vsa-rig-sim — the virtual VSA test rig on a pseudo-terminal"};
+  app.set_version_flag("--version", vsa::version_text("vsa-rig-sim"));
   std::string study;
   std::size_t variant = 0;
   std::vector<std::string> overrides;

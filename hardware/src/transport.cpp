@@ -601,7 +601,10 @@ std::string port_open_error(const std::string& device, int err) {
       text += " (permission: ";
       text += group.empty() || group == "root" ? "serial ports normally belong to the group dialout"
                                                : "the port belongs to the group " + group;
-      text += "; add your user to it with `sudo usermod -aG " + join + " $USER` and log in again)";
+      text +=
+          "; add your user to it with `sudo usermod -aG " + join +
+          " $USER` and log in again, or install the udev rule 70-vsa-workbench.rules, which the "
+          "package puts in /usr/lib/udev/rules.d: docs/user-guide.md)";
       break;
     }
     case ENOENT:
