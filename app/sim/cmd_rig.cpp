@@ -86,6 +86,7 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
   cfg.limits.torque_Nm = host_torque_limit(o, sc);
   cfg.limits.angle_rad = o.angle_limit;
   cfg.limits.velocity_rad_s = o.velocity_limit;
+  cfg.realtime_priority = o.rt_priority;
   std::unique_ptr<hw::VirtualRigOnPty> vrig;
   std::string port = o.port;
   if (o.virtual_rig) {

@@ -620,7 +620,10 @@ void OnRigSession::start() {
   impl_->tr->async_read([this](const proto::Message& m) { impl_->on_message(m); },
                         [this](const std::string& e) { impl_->fail("link error: " + e, false); });
   boost::asio::post(impl_->io, [this] { impl_->begin(); });
-  thread_ = std::thread([this] { impl_->io.run(); });
+  thread_ = std::thread([this] {
+    set_realtime_priority(impl_->cfg.realtime_priority);
+    impl_->io.run();
+  });
 }
 
 void OnRigSession::stop() {

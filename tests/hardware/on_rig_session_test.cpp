@@ -135,6 +135,11 @@ struct Bench {
 
   Bench(const vsa::Scenario& sc, vsa::hw::OnRigConfig cfg, vsa::hw::RigOptions o = {},
         bool v1_only = false) {
+    // Both ends at the CLI's SCHED_FIFO default where the process may (root, as in CI): on a
+    // busy machine a starved reader loses frames once the pty's buffer is full, and a starved
+    // rig falls behind real time; neither is what these tests are about.
+    cfg.realtime_priority = 30;
+    o.realtime_priority = 30;
     auto l = std::make_unique<RigLink>(
         vsa::hw::make_fd_transport(pty.release_master(), "virtual-rig"), v1_only);
     link = l.get();

@@ -50,6 +50,10 @@ struct OnRigConfig {
   // Off only to test the rig's own refusal: gains then go to the rig without the host's check.
   bool host_gain_check = true;
   std::size_t sample_ring = 1 << 16;  // capacity of the SPSC ring to the GUI
+  // SCHED_FIFO priority of the session's thread (0 = off; needs the right to it, e.g. root or
+  // rtprio in limits.conf): at 10 kHz the rig sends 2 500 frames a second, and a reader starved
+  // for tens of ms by a busy machine loses frames once the port's buffer is full.
+  int realtime_priority = 0;
 };
 
 // The rig's answer to one upload, or why it never reached the rig.
