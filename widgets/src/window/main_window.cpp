@@ -113,11 +113,13 @@ void MainWindow::study_loaded() {
 void MainWindow::scenario_loaded() {
   run_->showSelectedVariant();
   docks_->showScenario();
+  tabs_->scenarioChanged();
 }
 
 void MainWindow::scenario_edited() {
   docks_->showEdited();
   run_->showRunState();
+  tabs_->scenarioChanged();
 }
 
 void MainWindow::live_restarted(bool layout_changed) {

@@ -6,6 +6,8 @@
 #include <exception>
 
 #include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/frequency/frequency_tab.hpp"
+#include "vsa/widgets/plots/plot_style.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/plots/study_figure.hpp"
 
@@ -25,6 +27,10 @@ PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
   addTab(xy_, tr("X–Y: torque against deflection"));
   bench_ = new BenchPanel(this);
   addTab(bench_, tr("Bench (rig)"));
+  // Last: the saved sessions' tab indices keep naming the tabs they named.
+  frequency_ = new FrequencyTab(model_, this);
+  addTab(frequency_, tr("Frequency"));
+  connect(frequency_, &FrequencyTab::message, this, &PlotTabs::message);
   // Each torque against the deflection that makes it (Eq. 1): the mechanism's T_vs = ∫K dθ against
   // θ, the transmission's T_a = K_a(θ_pm − θ) + … against θ_pm − θ.
   xy_->setPanels({PlotSpec{"T_vs (mechanism)", {"T_vs"}, "theta"},
@@ -82,6 +88,10 @@ void PlotTabs::showReference() {
   }
 }
 
+void PlotTabs::scenarioChanged() {
+  frequency_->scenarioChanged();
+}
+
 void PlotTabs::autoscale() {
   for (PlotView* v : {live_, study_, xy_}) {
     v->setAutoscale(true);
@@ -115,9 +125,23 @@ void PlotTabs::drain() {
 }
 
 bool PlotTabs::exportTo(const QString& path) {
+  if (currentWidget() == frequency_) {
+    if (QFileInfo(path).suffix().toLower() == QStringLiteral("csv")) {
+      return frequency_->exportCsv(path);
+    }
+    QString error;
+    if (!export_plot(frequency_->plot(), path, frequency_->plot()->width(),
+                     frequency_->plot()->height(), 2.0, &error)) {
+      emit message(error, true);
+      return false;
+    }
+    emit message(tr("Exported the plots to %1").arg(path), false);
+    return true;
+  }
   auto* view = qobject_cast<PlotView*>(currentWidget());
   if (view == nullptr) {
-    emit message(tr("Export works on the Live, Study and X–Y tabs (the bench panel logs to CSV)"),
+    emit message(tr("Export works on the Live, Study, X–Y and Frequency tabs (the bench panel logs "
+                    "to CSV)"),
                  true);
     return false;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The window's central tabs: the live plots of the running simulation (time and X–Y), the study
-// with every variant and the ghost of its previous result, and the bench. Draws what the model
+// with every variant and the ghost of its previous result, the bench, and the frequency response
+// of the current scenario's linear model (issue 14). Draws what the model
 // holds; the live plots take the new samples from the model on a timer.
 #include <QString>
 #include <QTabWidget>
@@ -13,6 +14,7 @@
 namespace vsa::widgets {
 
 class BenchPanel;
+class FrequencyTab;
 class PlotView;
 
 class PlotTabs : public QTabWidget {
@@ -23,6 +25,9 @@ class PlotTabs : public QTabWidget {
   PlotTabs(workbench::Workbench& model, QWidget* parent = nullptr);
 
   BenchPanel* bench() const { return bench_; }
+  FrequencyTab* frequency() const { return frequency_; }
+  // The scenario was loaded or edited: the Frequency tab recomputes its curves.
+  void scenarioChanged();
   // The study's layout and title, without runs yet.
   void showStudy();
   // The study's runs over the ghost of the previous ones; a zoom the user made stays.
@@ -52,6 +57,7 @@ class PlotTabs : public QTabWidget {
   PlotView* study_ = nullptr;
   PlotView* xy_ = nullptr;
   BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
+  FrequencyTab* frequency_ = nullptr;
   QTimer drain_timer_;
   long long frames_ = 0;
   bool live_running_ = false;  // as of the last drain: Run turns autoscale back on
