@@ -41,14 +41,18 @@ BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOption
     : config_(options.config) {
   // The gains are verified at the rig's rate before arming.
   config_.scenario = scenario;
-  auto controller = std::make_unique<BenchController>(scenario.controller, config_.model);
+  on_rig_settings_ = options.on_rig_settings;
   std::string port = options.device;
   if (options.kind == BenchLinkKind::kVirtualRig) {
     RigOptions ro;
     ro.telemetry_rate_hz = config_.telemetry_rate_hz;
-    ro.lockstep = options.lockstep;
+    ro.lockstep = options.lockstep && !options.on_rig;  // the rig's own loop keeps its own time
     ro.watchdog_s = options.rig_watchdog_s;
     ro.realtime_priority = options.rig_realtime_priority;
+    if (options.on_rig) {
+      ro.velocity = RigVelocity::kEstimated;  // a rig with encoders only, as the paper's
+      ro.velocity_cutoff_Hz = scenario.loop.velocity_cutoff_Hz;
+    }
     rig_ = std::make_unique<VirtualRigOnPty>(scenario, ro, options.virtual_slcan);
     port = rig_->port();
   } else if (port.empty()) {
@@ -58,6 +62,15 @@ BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOption
   std::unique_ptr<Transport> transport = make_transport(options, port);
   transport_description_ = transport->describe();
   describe_ = link_name(options) + " " + transport_description_;
+  if (options.on_rig) {
+    OnRigConfig cfg;
+    cfg.settings = on_rig_settings_;
+    cfg.limits = config_.limits;
+    session_ = std::make_unique<OnRigSession>(std::move(transport), scenario, cfg);
+    session_->set_sink(&sink_);
+    return;
+  }
+  auto controller = std::make_unique<BenchController>(scenario.controller, config_.model);
   loop_ = std::make_unique<BenchLoop>(std::move(transport), std::move(controller), config_);
   loop_->set_sink(&sink_);
 }
@@ -67,7 +80,11 @@ BenchConnection::~BenchConnection() {
 }
 
 void BenchConnection::start() {
-  loop_->start();
+  if (session_) {
+    session_->start();
+  } else {
+    loop_->start();
+  }
 }
 
 void BenchConnection::start_log(const std::filesystem::path& csv, const Scenario& running,
@@ -78,10 +95,18 @@ void BenchConnection::start_log(const std::filesystem::path& csv, const Scenario
                          {"limits",
                           {{"torque_Nm", config_.limits.torque_Nm},
                            {"angle_rad", config_.limits.angle_rad},
-                           {"velocity_rad_s", config_.limits.velocity_rad_s}}},
-                         {"watchdog_periods", config_.watchdog_periods},
-                         {"allow_unverified_gains", config_.allow_unverified_gains},
-                         {"gains", loop_->status().gains_verdict}};
+                           {"velocity_rad_s", config_.limits.velocity_rad_s}}}};
+  if (session_) {
+    // As `vsa-sim rig --on-rig` writes it.
+    meta["mode"] = "on-rig";
+    meta["on_rig"] = {{"control_rate_hz", on_rig_settings_.control_rate_hz},
+                      {"decimation", on_rig_settings_.decimation},
+                      {"heartbeat_ms", on_rig_settings_.heartbeat_ms}};
+  } else {
+    meta["watchdog_periods"] = config_.watchdog_periods;
+    meta["allow_unverified_gains"] = config_.allow_unverified_gains;
+    meta["gains"] = loop_->status().gains_verdict;
+  }
   if (extra.is_object()) {
     for (auto it = extra.begin(); it != extra.end(); ++it) meta[it.key()] = it.value();
   }
@@ -105,6 +130,7 @@ std::unique_ptr<CsvLogger> BenchConnection::take_log() {
 BenchLogResult BenchConnection::close_log(CsvLogger& log, const std::string& outcome,
                                           const nlohmann::json& extra) {
   sink_.quiesce();
+  if (session_) return close_on_rig_log(log, outcome, extra);
   const BenchStatus st = loop_->status();
   // Every gain the run used (live changes included): the log alone reproduces the experiment.
   nlohmann::json changes = nlohmann::json::array();
@@ -121,6 +147,32 @@ BenchLogResult BenchConnection::close_log(CsvLogger& log, const std::string& out
                          {"link", link_stats_json(st)},
                          {"rig", rig_info_json(st.rig)},
                          {"gains", st.gains_verdict}};
+  return finish_log(log, std::move(info), extra);
+}
+
+BenchLogResult BenchConnection::close_on_rig_log(CsvLogger& log, const std::string& outcome,
+                                                 const nlohmann::json& extra) {
+  const OnRigStatus st = session_->status();
+  Scenario in_force;
+  in_force.controller = st.gains;
+  nlohmann::json info = {{"outcome", outcome},
+                         {"state_at_end", to_string(st.state)},
+                         {"reason", st.reason},
+                         {"last_ack", st.last_ack},
+                         {"gains_in_force", to_json(in_force)["controller"]},
+                         {"on_rig_stats",
+                          {{"frames", st.stats.frames},
+                           {"samples", st.stats.samples},
+                           {"gaps", st.stats.gaps},
+                           {"out_of_order", st.stats.out_of_order},
+                           {"heartbeats", st.stats.heartbeats},
+                           {"host_stalls", st.stats.host_stalls},
+                           {"sink_dropped", st.stats.sink_dropped}}}};
+  return finish_log(log, std::move(info), extra);
+}
+
+BenchLogResult BenchConnection::finish_log(CsvLogger& log, nlohmann::json info,
+                                           const nlohmann::json& extra) {
   if (extra.is_object()) {
     for (auto it = extra.begin(); it != extra.end(); ++it) info[it.key()] = it.value();
   }
@@ -136,7 +188,11 @@ std::optional<BenchLogResult> BenchConnection::shutdown(const std::string& outco
                                                         const nlohmann::json& extra) {
   if (shut_) return std::nullopt;
   shut_ = true;
-  loop_->stop();
+  if (session_) {
+    session_->stop();  // a disarm to the rig's loop, the port closed
+  } else {
+    loop_->stop();
+  }
   std::optional<BenchLogResult> result;
   if (auto log = take_log()) result = close_log(*log, outcome, extra);
   if (rig_) rig_->stop();

@@ -105,6 +105,54 @@ TEST(BenchConnection, RunsTheVirtualRigLogsAndClosesTheSidecarWithTheRun) {
   fs::remove(fs::path(csv.string() + ".json"));
 }
 
+// The controller on the rig: an OnRigSession with the paper's gains at 10 kHz on an encoder-only
+// virtual rig, its Samples into the same log (the same columns), the sidecar saying on-rig.
+TEST(BenchConnection, OnRigRunsTheSessionAndLogsItsSamplesInTheSameColumns) {
+  const fs::path csv = temp("vsa_conn_on_rig.csv");
+  vsa::Scenario sc = bench_scenario();
+  sc.controller = vsa::ControllerGains{};  // Table 2, unscaled
+  sc.controller.torque_limit_Nm = 100.0;
+  vsa::hw::BenchLinkOptions o = virtual_link(sc);
+  o.on_rig = true;
+  o.config.limits.torque_Nm = 100.0;
+  vsa::hw::BenchConnection conn(sc, o);
+  ASSERT_TRUE(conn.on_rig());
+  EXPECT_EQ(conn.on_rig_settings().control_rate_hz, 10000u);
+  conn.start_log(csv, sc, {{"study", "on-rig-test"}});
+  conn.start();
+  vsa::hw::OnRigSession& s = conn.session();
+  ASSERT_EQ(s.wait_for({vsa::hw::OnRigState::kReady, vsa::hw::OnRigState::kFailed}, 20.0),
+            vsa::hw::OnRigState::kReady)
+      << s.status().reason;
+  EXPECT_EQ(s.status().gains.kp1, 1500.0);
+  EXPECT_LE(s.status().limits.torque_Nm, 100.0);
+  ASSERT_TRUE(s.arm());
+  ASSERT_EQ(s.wait_for({vsa::hw::OnRigState::kArmed, vsa::hw::OnRigState::kFailed}, 20.0),
+            vsa::hw::OnRigState::kArmed)
+      << s.status().reason;
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (s.status().stats.samples < 1000 && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const std::optional<vsa::hw::BenchLogResult> logged = conn.shutdown("test over");
+  EXPECT_EQ(s.state(), vsa::hw::OnRigState::kStopped);
+  ASSERT_TRUE(logged.has_value());
+  EXPECT_EQ(logged->error, "");
+  EXPECT_GE(logged->rows, 1000u);
+  const vsa::hw::BenchLog log = vsa::hw::read_bench_csv(csv.string());
+  EXPECT_EQ(log.rows.size(), logged->rows);
+  const nlohmann::json j = read_json(fs::path(csv.string() + ".json"));
+  EXPECT_EQ(j.at("mode"), "on-rig");
+  EXPECT_EQ(j.at("on_rig").at("control_rate_hz").get<unsigned>(), 10000u);
+  EXPECT_EQ(j.at("limits").at("torque_Nm").get<double>(), 100.0);
+  EXPECT_EQ(j.at("outcome"), "test over");
+  EXPECT_EQ(j.at("gains_in_force").at("kp1").get<double>(), 1500.0);
+  EXPECT_GE(j.at("on_rig_stats").at("samples").get<std::uint64_t>(), 1000u);
+  EXPECT_EQ(j.at("study"), "on-rig-test");
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".json"));
+}
+
 TEST(BenchConnection, AnUnwritableLogIsAnIoErrorAndNothingLogs) {
   const vsa::Scenario sc = bench_scenario();
   vsa::hw::BenchConnection conn(sc, virtual_link(sc));

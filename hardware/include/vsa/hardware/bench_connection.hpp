@@ -1,7 +1,8 @@
 #pragma once
 // One bench connection, from connect to disconnect: the in-process virtual rig (if chosen), the
-// transport (serial ports locked: port_lock.hpp), the BenchLoop with the law-switching
-// BenchController, the log sink and the logger with its sidecar. The one setup `vsa-sim rig` and
+// transport (serial ports locked: port_lock.hpp), the controller — the host's BenchLoop with the
+// law-switching BenchController, or (on_rig) an OnRigSession whose controller runs on the rig —
+// the log sink and the logger with its sidecar. The one setup `vsa-sim rig` and
 // the GUI's bench panel share. Neither constructing nor start() blocks for long (opening the port,
 // starting threads; the handshake runs on the loop's thread). shutdown() joins threads and closes
 // files: a GUI calls it off its own thread.
@@ -16,6 +17,7 @@
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/bench_log_sink.hpp"
 #include "vsa/hardware/log.hpp"
+#include "vsa/hardware/on_rig_session.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
 namespace vsa::hw {
@@ -39,6 +41,11 @@ struct BenchLinkOptions {
   int rig_realtime_priority = 0;
   bool virtual_slcan = false;  // the virtual rig plays an SLCAN adapter (CAN frames on the pty)
   BenchConfig config{};        // rate, host watchdog, limits, reference, nominal model
+  // The controller on the rig (protocol v2): an OnRigSession with these settings and
+  // config.limits; config's rate, watchdog, model and gain override do not apply. The virtual
+  // rig then measures no velocity (encoders only, RigVelocity::kEstimated).
+  bool on_rig = false;
+  OnRigSettings on_rig_settings{};
 };
 
 // What closing a log left behind.
@@ -61,11 +68,16 @@ class BenchConnection {
   // then: its destructor stops the virtual rig).
   void start();
 
+  bool on_rig() const { return session_ != nullptr; }
+  // The host's loop (not on_rig) or the on-rig session (on_rig): the one that exists.
   BenchLoop& loop() { return *loop_; }
   const BenchLoop& loop() const { return *loop_; }
+  OnRigSession& session() { return *session_; }
+  const OnRigSession& session() const { return *session_; }
   VirtualRigOnPty* virtual_rig() { return rig_.get(); }
   // The loop's settings as connected (rate, watchdog, handshake timeout, limits).
   const BenchConfig& config() const { return config_; }
+  const OnRigSettings& on_rig_settings() const { return on_rig_settings_; }  // on_rig
   // "serial /dev/ttyUSB0 at 3000000 baud": the link kind and the transport's own description.
   const std::string& describe() const { return describe_; }
   const std::string& transport_description() const { return transport_description_; }
@@ -90,18 +102,24 @@ class BenchConnection {
   BenchLogResult close_log(CsvLogger& log, const std::string& outcome,
                            const nlohmann::json& extra = {});
 
-  // Zero torque and disable to the rig, joins the loop, closes the log (close_log), stops the
-  // virtual rig. Blocking (milliseconds); idempotent. The log's result, if one was open; the loop
-  // (its final status) stays readable.
+  // Zero torque and disable to the rig (on_rig: the session's disarm and stop), joins the loop,
+  // closes the log (close_log), stops the virtual rig. Blocking (milliseconds); idempotent. The
+  // log's result, if one was open; the loop (its final status) stays readable.
   std::optional<BenchLogResult> shutdown(const std::string& outcome = "disconnected",
                                          const nlohmann::json& extra = {});
 
  private:
+  BenchLogResult close_on_rig_log(CsvLogger& log, const std::string& outcome,
+                                  const nlohmann::json& extra);
+  BenchLogResult finish_log(CsvLogger& log, nlohmann::json info, const nlohmann::json& extra);
+
   BenchConfig config_;
   std::unique_ptr<VirtualRigOnPty> rig_;
   BenchLogSink sink_;
   std::unique_ptr<CsvLogger> logger_;
   std::unique_ptr<BenchLoop> loop_;
+  std::unique_ptr<OnRigSession> session_;
+  OnRigSettings on_rig_settings_{};
   std::string transport_description_;
   std::string describe_;
   bool shut_ = false;
