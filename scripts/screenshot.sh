@@ -2,6 +2,7 @@
 # Takes a screenshot of the running workbench under Xvfb; builds nothing (run scripts/build.sh).
 #   scripts/screenshot.sh                        → docs/screenshots/workbench.png (Live tab)
 #   OUT=docs/screenshots/workbench-study.png scripts/screenshot.sh --tab study
+#   OUT=docs/screenshots/frequency.png scripts/screenshot.sh --tab frequency   (Figure 7's Bode plot)
 # Environment: BUILD_DIR (default build), WAIT_S (seconds before the shot, default 10), OUT,
 # SCREEN (the virtual screen, default 1500x950; e.g. SCREEN=1024x700 for a small laptop's).
 # Arguments are passed to vsa-workbench after --run.
@@ -26,6 +27,25 @@ cleanup() {
 }
 trap cleanup EXIT
 sleep 1
+# vsa-workbench's --tab does not name the Frequency tab (the fifth): a session of Figure 7's
+# scenario that was saved on that tab shows it.
+args=()
+while [ $# -gt 0 ]; do
+  if [ "$1" = "--tab" ] && [ "${2:-}" = "frequency" ]; then
+    python3 - "$PWD/resources/studies/fig7_tracking_constant_k.json" "$settings/frequency.vsa.json" <<'PY'
+import json, sys
+study = json.load(open(sys.argv[1]))
+json.dump({"format": "vsa-workbench-session", "version": 1, "study": sys.argv[1], "variant": 0,
+           "speed": 1.0, "view": {"tab": 4}, "scenario": study["base"]}, open(sys.argv[2], "w"))
+PY
+    args+=(--session "$settings/frequency.vsa.json")
+    shift 2
+  else
+    args+=("$1")
+    shift
+  fi
+done
+set -- ${args[@]+"${args[@]}"}
 # A clean settings directory, so a remembered window layout doesn't change the picture.
 DISPLAY="$display" XDG_CONFIG_HOME="$settings" QT_QPA_PLATFORM=xcb "$app" --run "$@" \
   2> >(grep -v -e OpenGL -e XDG_RUNTIME_DIR >&2) &

@@ -183,11 +183,11 @@ FrequencyTab::FrequencyTab(workbench::Workbench& model, QWidget* parent)
 
   load_mode_ = addMarker("frequency.marker.load", 0.04);
   antiresonance_ = addMarker("frequency.marker.antiresonance", 0.14);
-  transmission_ = addMarker("frequency.marker.transmission", 0.04);
+  transmission_ = addMarker("frequency.marker.transmission", 0.24);
 
   // The controls and the read-out, right of the plot.
   auto* side = new QWidget(this);
-  side->setMaximumWidth(300);
+  side->setMaximumWidth(260);
   auto* form = new QFormLayout;
   output_ = new QComboBox(side);
   output_->setObjectName(QStringLiteral("frequency.output"));
@@ -301,9 +301,10 @@ void FrequencyTab::placeMarker(Marker& m, double f_hz, const QString& text) {
   m.label->setVisible(shown);
   if (!shown) return;
   m.label->position->setCoords(f_hz, m.label->position->coords().y());
-  // Left of its line near the right edge, where a label to the right would be cut off.
-  const bool right_edge = f_hz > kToHz / 20.0;
-  m.label->setPositionAlignment((right_edge ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
+  // Left of its line in the right part of the plot, where a label to the right would be cut off.
+  const QCPRange x = magnitude_rect_->axis(QCPAxis::atBottom)->range();
+  const bool right = std::log(f_hz / x.lower) > 0.6 * std::log(x.upper / x.lower);
+  m.label->setPositionAlignment((right ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
   m.label->setText(QStringLiteral("%1 %2 Hz").arg(text, hz(f_hz)));
 }
 
