@@ -50,6 +50,10 @@ double BenchLimitsBox::torqueLimitNm() const {
   return torque_->value();
 }
 
+void BenchLimitsBox::setTorqueLimitNm(double limit) {
+  torque_->setValue(limit);
+}
+
 void BenchLimitsBox::applyTo(hw::BenchConfig& config) const {
   config.limits.torque_Nm = torque_->value();
   config.limits.angle_rad = angle_->value();

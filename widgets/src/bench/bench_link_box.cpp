@@ -20,6 +20,16 @@ constexpr double kVirtualRigWatchdogS = 0.2;
 
 BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
   auto* form = new QFormLayout(this);
+  mode_ = new QComboBox;
+  mode_->setObjectName(QStringLiteral("bench.mode"));
+  mode_->addItem(tr("Controller on this computer"), false);
+  mode_->addItem(tr("Controller on the rig"), true);
+  mode_->setToolTip(
+      tr("On this computer: the host's loop (1 kHz) computes each torque; it cannot run the "
+         "paper's gains, so it starts at a tenth of them. On the rig: the controller is uploaded "
+         "and runs on the rig at 10 kHz with the paper's gains; the host checks every sample "
+         "against its limits and disarms on anything wrong. Chosen before Connect"));
+  form->addRow(tr("Controller"), mode_);
   link_ = new QComboBox;
   link_->setObjectName(QStringLiteral("bench.port"));
   // Editable: a port the scan does not find (the pty vsa-rig-sim prints, a by-id name, ttyAMA0,
@@ -58,7 +68,9 @@ BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
   rate_->setRange(100, 20000);
   rate_->setValue(1000);
   rate_->setSuffix(tr(" Hz"));
-  rate_->setToolTip(tr("Telemetry rate asked for in the handshake: the control-loop rate"));
+  rate_->setToolTip(
+      tr("Telemetry rate asked for in the handshake: the control-loop rate (controller on this "
+         "computer; on the rig it runs at 10 kHz)"));
   form->addRow(tr("Loop rate"), rate_);
   watchdog_ = new QSpinBox;
   watchdog_->setRange(2, 5000);
@@ -87,6 +99,10 @@ BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
   connect(link_, &QComboBox::currentIndexChanged, this, &BenchLinkBox::updateEnabled);
   connect(link_, &QComboBox::editTextChanged, this, &BenchLinkBox::updateEnabled);
   connect(framing_, &QComboBox::currentIndexChanged, this, &BenchLinkBox::updateEnabled);
+  connect(mode_, &QComboBox::currentIndexChanged, this, [this] {
+    updateEnabled();
+    emit modeChanged(onRig());
+  });
   connect(connect_, &QPushButton::clicked, this, &BenchLinkBox::connectClicked);
   connect(disconnect_, &QPushButton::clicked, this, &BenchLinkBox::disconnectClicked);
   refreshPorts();
@@ -107,8 +123,13 @@ hw::BenchLinkKind BenchLinkBox::chosenKind() const {
   return static_cast<hw::BenchLinkKind>(chosenPort().at(0).toInt());
 }
 
+bool BenchLinkBox::onRig() const {
+  return mode_->currentData().toBool();
+}
+
 hw::BenchLinkOptions BenchLinkBox::options() const {
   hw::BenchLinkOptions o;
+  o.on_rig = onRig();  // at OnRigSettings' 10 kHz
   o.kind = chosenKind();
   if (o.kind == hw::BenchLinkKind::kSerial) {
     o.kind = static_cast<hw::BenchLinkKind>(framing_->currentData().toInt());
@@ -161,14 +182,17 @@ void BenchLinkBox::updateEnabled() {
   const bool serial = kind == hw::BenchLinkKind::kSerial;
   const bool slcan = serial && static_cast<hw::BenchLinkKind>(framing_->currentData().toInt()) ==
                                    hw::BenchLinkKind::kSlcan;
+  const bool host_loop = !onRig();
+  mode_->setEnabled(idle_);
   link_->setEnabled(idle_);
   refresh_->setEnabled(idle_);
   framing_->setEnabled(idle_ && serial);
   baud_->setEnabled(idle_ && serial);
   can_bitrate_->setEnabled(idle_ && slcan);
-  rate_->setEnabled(idle_);
-  watchdog_->setEnabled(idle_);
-  lockstep_->setEnabled(idle_ && kind == hw::BenchLinkKind::kVirtualRig);
+  // The host loop's own settings: the rig's loop keeps its own time and watches the heartbeats.
+  rate_->setEnabled(idle_ && host_loop);
+  watchdog_->setEnabled(idle_ && host_loop);
+  lockstep_->setEnabled(idle_ && host_loop && kind == hw::BenchLinkKind::kVirtualRig);
   connect_->setEnabled(idle_);
   disconnect_->setEnabled(live_);
 }

@@ -71,6 +71,7 @@ BenchPanel::BenchPanel(QWidget* parent)
   }
   connect(controller_, &ControllerPanel::edited, this, &BenchPanel::onControllerEdit);
   connect(reference_, &ReferencePanel::edited, this, &BenchPanel::onReferenceEdit);
+  connect(link_, &BenchLinkBox::modeChanged, this, &BenchPanel::onModeChanged);
   connect(link_, &BenchLinkBox::connectClicked, this, [this] { connectLink(); });
   connect(link_, &BenchLinkBox::disconnectClicked, this, &BenchPanel::disconnectLink);
   connect(status_box_, &BenchStatusBox::estopPressed, this, &BenchPanel::estop);
@@ -99,7 +100,9 @@ void BenchPanel::setScenario(const Scenario& s) {
   controller_->setScenario(scenario_);
   reference_->setScenario(scenario_);
   pushGains();
-  if (connected()) connection()->loop().set_reference(scenario_.reference);
+  if (connected() && !connection()->on_rig()) {
+    connection()->loop().set_reference(scenario_.reference);
+  }
 }
 
 Scenario BenchPanel::runningScenario() const {
@@ -123,6 +126,9 @@ bool BenchPanel::connectLink() {
     return false;
   }
   showBanner(QString(), false);
+  on_rig_status_ = {};
+  on_rig_estopped_ = false;
+  gains_pending_ = false;  // the session uploads the gains it was opened with
   plot_.clear();
   poll_timer_.start();
   if (log_->wanted()) setLogging(true);
@@ -140,8 +146,12 @@ void BenchPanel::disconnectLink() {
   if (!connected()) return;
   poll();  // the last samples and the state before the stop
   // The log is closed after the loop has stopped (complete statistics), with the state it was in.
-  const std::string outcome = "disconnected while " + hw::to_string(status_.state) +
-                              ", last disarm: " + hw::to_string(status_.reason);
+  const std::string outcome =
+      connection()->on_rig()
+          ? "disconnected while " + hw::to_string(on_rig_status_.state) +
+                (on_rig_status_.reason.empty() ? std::string() : ", " + on_rig_status_.reason)
+          : "disconnected while " + hw::to_string(status_.state) +
+                ", last disarm: " + hw::to_string(status_.reason);
   log_->noteDisconnect();
   session_.close(outcome);
   poll_timer_.stop();
@@ -153,6 +163,19 @@ void BenchPanel::disconnectLink() {
 
 bool BenchPanel::arm() {
   if (!connected()) return false;
+  if (connection()->on_rig()) {
+    hw::OnRigSession& session = connection()->session();
+    if (on_rig_estopped_) {
+      showBanner(tr("Cannot arm: clear the E-STOP first"), true);
+      return false;
+    }
+    if (!session.arm()) {
+      showBanner(tr("Cannot arm while %1").arg(on_rig_state_text(session.state())), true);
+      return false;
+    }
+    showBanner(QString(), false);
+    return true;
+  }
   pushGains();
   hw::BenchLoop& loop = connection()->loop();
   const bool ok = loop.arm();
@@ -168,7 +191,12 @@ bool BenchPanel::arm() {
 }
 
 void BenchPanel::disarm() {
-  if (connected()) connection()->loop().disarm();
+  if (!connected()) return;
+  if (connection()->on_rig()) {
+    connection()->session().disarm();
+  } else {
+    connection()->loop().disarm();
+  }
 }
 
 void BenchPanel::estop() {
@@ -176,13 +204,26 @@ void BenchPanel::estop() {
     showBanner(tr("E-STOP: no rig connected"), true);
     return;
   }
-  connection()->loop().estop();  // posted to the loop's thread: zero torque at once, latched
+  if (connection()->on_rig()) {
+    // The rig's loop to zero torque (posted to the session's thread); the panel latches.
+    on_rig_estopped_ = true;
+    arm_when_ready_ = false;
+    connection()->session().disarm();
+    poll();
+  } else {
+    connection()->loop().estop();  // posted to the loop's thread: zero torque at once, latched
+  }
   showBanner(tr("E-STOP: zero torque, rig disarmed. Clear E-STOP to arm again."), true);
 }
 
 void BenchPanel::clearEstop() {
   if (!connected()) return;
-  connection()->loop().clear_estop();
+  if (connection()->on_rig()) {
+    on_rig_estopped_ = false;
+    poll();
+  } else {
+    connection()->loop().clear_estop();
+  }
   showBanner(QString(), false);
 }
 
@@ -224,16 +265,66 @@ void BenchPanel::onControllerEdit(const ScenarioEdit& edit) {
 
 void BenchPanel::onReferenceEdit(const ScenarioEdit& edit) {
   edit.apply(scenario_);
-  if (connected()) connection()->loop().set_reference(scenario_.reference);
+  // The rig's loop takes its reference at Connect (protocol v2 has no live reference).
+  if (connected() && !connection()->on_rig()) {
+    connection()->loop().set_reference(scenario_.reference);
+  }
+}
+
+void BenchPanel::onModeChanged(bool on_rig) {
+  // Each mode starts at gains its loop can run: the paper's (Table 2) on the rig at 10 kHz, a
+  // tenth of them in the host's 1 kHz loop; and a host torque limit to match.
+  scenario_.controller = on_rig ? ControllerGains{} : defaultScenario().controller;
+  controller_->setScenario(scenario_);
+  limits_->setTorqueLimitNm(on_rig ? kOnRigTorqueLimitNm : kHostLoopTorqueLimitNm);
 }
 
 void BenchPanel::pushGains() {
-  // Latest value wins; rejected gains come back in the status.
-  if (connected()) connection()->loop().set_gains(runningScenario().controller);
+  if (!connected()) return;
+  if (connection()->on_rig()) {
+    gains_pending_ = true;
+    uploadPendingGains();
+  } else {
+    // Latest value wins; rejected gains come back in the status.
+    connection()->loop().set_gains(runningScenario().controller);
+  }
+}
+
+void BenchPanel::uploadPendingGains() {
+  if (!gains_pending_ || !connected() || !connection()->on_rig()) return;
+  // Before kReady the session is still uploading what it was opened with: the edit waits.
+  const hw::OnRigState s = connection()->session().state();
+  if (s != hw::OnRigState::kReady && s != hw::OnRigState::kArmed) return;
+  // One upload at a time; the newest edit follows when the one in flight is answered.
+  if (session_.uploadGains(runningScenario().controller,
+                           [this](const hw::OnRigAck& ack) { onGainsAck(ack); })) {
+    gains_pending_ = false;
+  }
+}
+
+void BenchPanel::onGainsAck(const hw::OnRigAck& ack) {
+  const QString text = QString::fromStdString(ack.text);
+  if (ack.accepted) {
+    showBanner(tr("Gains accepted: %1").arg(text), false);
+  } else {
+    showBanner(tr("Gains not changed, the rig keeps the gains in force: %1").arg(text), true);
+    // The panel shows the gains in force again (unless a newer edit waits), so that the next
+    // edit does not carry the refused value with it.
+    if (!gains_pending_ && connected() && connection()->on_rig()) {
+      scenario_.controller = connection()->session().status().gains;
+      controller_->setScenario(scenario_);
+    }
+  }
+  uploadPendingGains();
+  poll();
 }
 
 void BenchPanel::poll() {
   if (!connected()) return;
+  if (connection()->on_rig()) {
+    pollOnRig();
+    return;
+  }
   hw::BenchLoop& loop = connection()->loop();
   plot_.drain(loop);
   const hw::BenchStatus st = loop.status();  // a copy under a mutex held ~µs per cycle
@@ -243,6 +334,50 @@ void BenchPanel::poll() {
   status_ = st;
   reportDisarm(st, before, reason_before);
   log_->checkFailure();
+  updateStatus();
+  if (state_ != before) emit stateChanged(state_);
+  if (arm_when_ready_ && state_ != hw::BenchState::kConnecting) {
+    arm_when_ready_ = false;
+    if (state_ == hw::BenchState::kDisarmed) arm();
+  }
+}
+
+void BenchPanel::pollOnRig() {
+  hw::OnRigSession& session = connection()->session();
+  plot_.drain(session);
+  const hw::OnRigStatus st = session.status();
+  const hw::BenchState before = state_;
+  on_rig_status_ = st;
+  switch (st.state) {
+    case hw::OnRigState::kStopped:
+      state_ = hw::BenchState::kStopped;
+      break;
+    case hw::OnRigState::kConnecting:
+    case hw::OnRigState::kUploading:
+      state_ = hw::BenchState::kConnecting;
+      break;
+    case hw::OnRigState::kReady:
+      state_ = on_rig_estopped_ ? hw::BenchState::kEStopped : hw::BenchState::kDisarmed;
+      break;
+    case hw::OnRigState::kArmed:
+      state_ = hw::BenchState::kArmed;
+      break;
+    case hw::OnRigState::kFailed:
+      state_ = hw::BenchState::kError;
+      break;
+  }
+  status_ = {};
+  status_.state = state_;
+  if (state_ == hw::BenchState::kError && before != hw::BenchState::kError) {
+    // The session has sent the rig a disarm and latched: say why, once.
+    const QString text = tr("On-rig loop failed, rig disarmed (zero torque): %1. Disconnect, then "
+                            "Connect again.")
+                             .arg(QString::fromStdString(st.reason));
+    showBanner(text, true);
+    emit alarm(text);
+  }
+  log_->checkFailure();
+  uploadPendingGains();
   updateStatus();
   if (state_ != before) emit stateChanged(state_);
   if (arm_when_ready_ && state_ != hw::BenchState::kConnecting) {
@@ -285,8 +420,13 @@ void BenchPanel::reportDisarm(const hw::BenchStatus& st, hw::BenchState before,
 void BenchPanel::updateStatus() {
   const bool live = connected();
   const bool idle = !live && !disconnecting();
-  status_box_->showStatus(status_, live, disconnecting(),
-                          live ? connection()->describe() : std::string());
+  if (live && connection()->on_rig()) {
+    status_box_->showOnRigStatus(on_rig_status_, state_, disconnecting(), connection()->describe(),
+                                 connection()->on_rig_settings());
+  } else {
+    status_box_->showStatus(status_, live, disconnecting(),
+                            live ? connection()->describe() : std::string());
+  }
   link_->setLinkState(idle, live);
   limits_->setIdle(idle);
   log_->setIdle(idle);

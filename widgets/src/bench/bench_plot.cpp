@@ -56,9 +56,18 @@ void BenchPlot::clear() {
 }
 
 void BenchPlot::drain(hw::BenchLoop& loop) {
+  drainFrom(loop);
+}
+
+void BenchPlot::drain(hw::OnRigSession& session) {
+  drainFrom(session);
+}
+
+template <class Source>
+void BenchPlot::drainFrom(Source& source) {
   std::vector<Sample> fresh;
   hw::BenchSample b;
-  while (static_cast<int>(fresh.size()) < kMaxSamplesPerDrain && loop.pop_sample(b)) {
+  while (static_cast<int>(fresh.size()) < kMaxSamplesPerDrain && source.pop_sample(b)) {
     if (samples_received_ == 0 && fresh.empty()) rig_t0_ = b.rig_time;
     fresh.push_back(plot_sample(b, rig_t0_));
     last_sample_ = b;

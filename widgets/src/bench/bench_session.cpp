@@ -11,6 +11,7 @@ BenchSession::BenchSession(QObject* parent) : QObject(parent) {}
 BenchSession::~BenchSession() {
   if (conn_) conn_->shutdown("window closed");  // zero torque to the rig before we go
   for (QFutureWatcher<void>* w : watchers_) w->waitForFinished();
+  if (upload_) upload_->waitForFinished();  // the stopped session answers it at once
 }
 
 void BenchSession::open(const Scenario& scenario, const hw::BenchLinkOptions& options) {
@@ -32,6 +33,22 @@ void BenchSession::closeLog(const std::string& outcome, std::function<void()> do
   // connection alive until it has finished.
   std::shared_ptr<hw::CsvLogger> log(conn_->take_log());
   runOffThread([conn = conn_, log, outcome] { conn->close_log(*log, outcome); }, std::move(done));
+}
+
+bool BenchSession::uploadGains(const ControllerGains& gains,
+                               std::function<void(const hw::OnRigAck&)> done) {
+  if (!conn_ || !conn_->on_rig() || upload_) return false;
+  upload_ = new QFutureWatcher<hw::OnRigAck>(this);
+  connect(upload_, &QFutureWatcher<hw::OnRigAck>::finished, this, [this, done] {
+    const hw::OnRigAck ack = upload_->result();
+    upload_->deleteLater();
+    upload_ = nullptr;
+    if (done) done(ack);
+  });
+  // The worker holds the connection: a disconnect meanwhile stops the session, which answers.
+  upload_->setFuture(
+      QtConcurrent::run([conn = conn_, gains] { return conn->session().upload_gains(gains); }));
+  return true;
 }
 
 void BenchSession::runOffThread(std::function<void()> job, std::function<void()> done) {

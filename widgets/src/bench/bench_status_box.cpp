@@ -112,14 +112,7 @@ void BenchStatusBox::showStatus(const hw::BenchStatus& st, bool live, bool closi
   if (live && st.state != hw::BenchState::kArmed && st.reason != hw::DisarmReason::kNone) {
     state += tr(" — last disarm: %1").arg(bench_reason_text(st.reason));
   }
-  if (closing) state += tr(" (closing the link…)");
-  state_label_->setText(state);
-  QString color = QStringLiteral("palette(text)");
-  if (live && st.state == hw::BenchState::kArmed) color = QStringLiteral("#1e8449");
-  if (live && (st.state == hw::BenchState::kEStopped || st.state == hw::BenchState::kError)) {
-    color = QStringLiteral("#c0392b");
-  }
-  state_label_->setStyleSheet(QStringLiteral("QLabel { color: %1; }").arg(color));
+  showState(state, live ? st.state : hw::BenchState::kStopped, closing);
   if (!live) {
     rig_label_->setText(tr("Choose a link and Connect. The virtual rig needs no hardware."));
     link_label_->clear();
@@ -133,6 +126,35 @@ void BenchStatusBox::showStatus(const hw::BenchStatus& st, bool live, bool closi
   disarm_->setEnabled(live && st.state == hw::BenchState::kArmed);
   clear_estop_->setEnabled(live && st.state == hw::BenchState::kEStopped);
   estop_->setEnabled(true);  // always
+}
+
+void BenchStatusBox::showOnRigStatus(const hw::OnRigStatus& st, hw::BenchState shown, bool closing,
+                                     const std::string& describe,
+                                     const hw::OnRigSettings& settings) {
+  QString state =
+      shown == hw::BenchState::kEStopped ? bench_state_text(shown) : on_rig_state_text(st.state);
+  if (st.state != hw::OnRigState::kArmed && !st.reason.empty()) {
+    state += tr(" — %1").arg(QString::fromStdString(st.reason));
+  }
+  showState(state, shown, closing);
+  rig_label_->setText(QString::fromStdString(describe) + QStringLiteral("\n") +
+                      on_rig_rig_text(st, settings));
+  link_label_->setText(on_rig_link_text(st));
+  arm_->setEnabled(shown == hw::BenchState::kDisarmed);
+  disarm_->setEnabled(shown == hw::BenchState::kArmed);
+  clear_estop_->setEnabled(shown == hw::BenchState::kEStopped);
+  estop_->setEnabled(true);  // always
+}
+
+void BenchStatusBox::showState(QString state, hw::BenchState shown, bool closing) {
+  if (closing) state += tr(" (closing the link…)");
+  state_label_->setText(state);
+  QString color = QStringLiteral("palette(text)");
+  if (shown == hw::BenchState::kArmed) color = QStringLiteral("#1e8449");
+  if (shown == hw::BenchState::kEStopped || shown == hw::BenchState::kError) {
+    color = QStringLiteral("#c0392b");
+  }
+  state_label_->setStyleSheet(QStringLiteral("QLabel { color: %1; }").arg(color));
 }
 
 }  // namespace vsa::widgets

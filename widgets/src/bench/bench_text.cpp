@@ -102,4 +102,50 @@ QString bench_link_text(const hw::BenchStatus& st) {
          tr(" · refused %1").arg(l.refused);
 }
 
+QString on_rig_state_text(hw::OnRigState state) {
+  switch (state) {
+    case hw::OnRigState::kStopped:
+      return tr("Not connected");
+    case hw::OnRigState::kConnecting:
+      return tr("Connecting (handshake, protocol 2)…");
+    case hw::OnRigState::kUploading:
+      return tr("Uploading the controller to the rig…");
+    case hw::OnRigState::kReady:
+      return tr("On-rig loop ready, disarmed (zero torque)");
+    case hw::OnRigState::kArmed:
+      return tr("ARMED: the rig's own controller drives the motor");
+    case hw::OnRigState::kFailed:
+      return tr("On-rig loop failed: disarmed");
+  }
+  return {};
+}
+
+QString on_rig_rig_text(const hw::OnRigStatus& st, const hw::OnRigSettings& settings) {
+  const ControllerGains& g = st.gains;
+  return tr("protocol %1 · loop %2 Hz on the rig · heartbeat every %3 ms · torque limit %4 N·m\n"
+            "last Ack: %5\ngains in force: k_p1 %6 · k_p2 %7 · η1 %8 · X %9")
+      .arg(st.rig.version)
+      .arg(settings.control_rate_hz)
+      .arg(st.heartbeat_period_s * 1e3, 0, 'f', 0)
+      .arg(st.limits.torque_Nm, 0, 'g', 4)
+      .arg(st.last_ack.empty() ? tr("none yet") : QString::fromStdString(st.last_ack))
+      .arg(g.kp1, 0, 'g', 6)
+      .arg(g.kp2, 0, 'g', 6)
+      .arg(g.eta1, 0, 'g', 6)
+      .arg(g.X, 0, 'g', 6);
+}
+
+QString on_rig_link_text(const hw::OnRigStatus& st) {
+  const hw::OnRigStats& s = st.stats;
+  return tr("frames %1 · samples %2 · gaps %3 · out of order %4\nheartbeats %5 · host stalls %6 · "
+            "log/plot dropped %7")
+      .arg(s.frames)
+      .arg(s.samples)
+      .arg(s.gaps)
+      .arg(s.out_of_order)
+      .arg(s.heartbeats)
+      .arg(s.host_stalls)
+      .arg(s.sink_dropped);
+}
+
 }  // namespace vsa::widgets

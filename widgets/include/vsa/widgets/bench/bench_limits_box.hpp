@@ -18,6 +18,7 @@ class BenchLimitsBox : public QWidget {
   explicit BenchLimitsBox(QWidget* parent = nullptr);
 
   double torqueLimitNm() const;
+  void setTorqueLimitNm(double limit);
   // Writes the limits and the override into a loop configuration.
   void applyTo(hw::BenchConfig& config) const;
   void setIdle(bool idle);  // the set-at-Connect settings are editable only while idle

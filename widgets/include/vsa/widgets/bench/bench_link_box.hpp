@@ -1,8 +1,9 @@
 #pragma once
-// The bench panel's "Link" box: the port (virtual rig, the serial ports and CAN interfaces the
-// scan found, or any port typed into the editable box), framing,
-// baud and CAN rates, loop rate, host watchdog, lockstep, Connect / Disconnect. Its settings are
-// read at Connect and locked while a link is live or closing.
+// The bench panel's "Link" box: where the controller runs (on the rig, protocol v2 at 10 kHz, or
+// on this computer, the host's 1 kHz loop), the port (virtual rig, the serial ports and CAN
+// interfaces the scan found, or any port typed into the editable box), framing, baud and CAN rates,
+// loop rate, host watchdog, lockstep, Connect / Disconnect. Its settings are read at Connect and
+// locked while a link is live or closing.
 #include <QGroupBox>
 #include <QVariantList>
 
@@ -27,6 +28,9 @@ class BenchLinkBox : public QGroupBox {
   // idle: no link live or closing (settings editable, Connect); live: a link to disconnect.
   void setLinkState(bool idle, bool live);
 
+  // The controller on the rig (an on-rig session) rather than on this computer (the host loop).
+  bool onRig() const;
+  QComboBox* modeBox() const { return mode_; }
   QComboBox* linkBox() const { return link_; }
   QPushButton* connectButton() const { return connect_; }
   QSpinBox* watchdogPeriods() const { return watchdog_; }
@@ -34,6 +38,7 @@ class BenchLinkBox : public QGroupBox {
  signals:
   void connectClicked();
   void disconnectClicked();
+  void modeChanged(bool on_rig);  // the user chose where the controller runs
 
  private:
   // {kind, device[, virtual SLCAN]}: the suggestion the box's text names, or the port typed.
@@ -41,6 +46,7 @@ class BenchLinkBox : public QGroupBox {
   hw::BenchLinkKind chosenKind() const;  // kSerial for any serial port, whatever its framing
   void updateEnabled();
 
+  QComboBox* mode_ = nullptr;
   QComboBox* link_ = nullptr;
   QComboBox* framing_ = nullptr;  // serial ports: rig protocol (COBS) or SLCAN adapter
   QComboBox* baud_ = nullptr;

@@ -1,8 +1,9 @@
 #pragma once
 // Bench mode: run the controller against the rig (or the in-process virtual rig) with live plots.
-// Link choice and settings, Connect / Disconnect, link status, Arm / Disarm, a large E-STOP (also
-// on Esc and F1, anywhere in the application), the controller and reference panels tuned live
-// through the loop's mailboxes, limits, and logging (CSV + JSON sidecar).
+// Where the controller runs (this computer's 1 kHz loop, or uploaded to the rig's own 10 kHz loop:
+// an OnRigSession), link choice and settings, Connect / Disconnect, link status, Arm / Disarm, a
+// large E-STOP (also on Esc and F1, anywhere in the application), the controller and reference
+// panels tuned live through the loop's mailboxes, limits, and logging (CSV + JSON sidecar).
 //
 // Threads: the GUI thread never waits on the loop. A QTimer drains the loop's SPSC sample ring and
 // polls its status snapshot; every blocking step of a disconnect (joins, closing the log) runs on
@@ -53,6 +54,10 @@ class BenchPanel : public QWidget {
   // DOB-SMC with gains stable in a 1 kHz loop (a tenth of Table 2's k_p1, k_p2), the paper's
   // reference, K = 5 N·m/rad (the reference then needs ≈ 4.4 N·m, under the 10 N·m limit).
   static Scenario defaultScenario();
+  // The host's |T_pm| limit the panel starts at: 10 N·m for the host loop; 100 N·m with the
+  // controller on the rig, above the 77 N·m the paper's loop peaks at (Figure 7).
+  static constexpr double kHostLoopTorqueLimitNm = 10.0;
+  static constexpr double kOnRigTorqueLimitNm = 100.0;
 
   // Actions (the buttons call these; so do the tests).
   bool connectLink();  // false with the reason in the banner
@@ -72,6 +77,9 @@ class BenchPanel : public QWidget {
 
   // State, for the window and the tests.
   bool connected() const { return session_.live(); }
+  bool onRig() const { return link_->onRig(); }  // the controller on the rig (chosen at Connect)
+  // The on-rig session's status as last polled (on-rig links).
+  const hw::OnRigStatus& lastOnRigStatus() const { return on_rig_status_; }
   bool disconnecting() const { return session_.closing(); }
   hw::BenchState state() const { return state_; }
   const hw::BenchStatus& lastStatus() const { return status_; }
@@ -87,6 +95,7 @@ class BenchPanel : public QWidget {
   PlotView* plot() const { return plot_.view(); }
   ControllerPanel* controllerPanel() const { return controller_; }
   ReferencePanel* referencePanel() const { return reference_; }
+  QComboBox* modeBox() const { return link_->modeBox(); }
   QComboBox* linkBox() const { return link_->linkBox(); }
   QPushButton* connectButton() const { return link_->connectButton(); }
   QPushButton* estopButton() const { return status_box_->estopButton(); }
@@ -108,8 +117,12 @@ class BenchPanel : public QWidget {
   Scenario runningScenario() const;  // with the panel's torque limit
   void onControllerEdit(const ScenarioEdit& edit);
   void onReferenceEdit(const ScenarioEdit& edit);
+  void onModeChanged(bool on_rig);
   void pushGains();
+  void uploadPendingGains();  // on-rig: the newest edit to the rig, off the GUI thread
+  void onGainsAck(const hw::OnRigAck& ack);
   void poll();
+  void pollOnRig();
   void reportDisarm(const hw::BenchStatus& st, hw::BenchState before,
                     hw::DisarmReason reason_before);
   void updateStatus();
@@ -124,6 +137,11 @@ class BenchPanel : public QWidget {
   hw::BenchState state_ = hw::BenchState::kStopped;
   hw::BenchStatus status_{};
   bool arm_when_ready_ = false;
+  // On-rig links: the session's status; the panel's e-stop latch (the rig's loop was disarmed
+  // and Arm stays off until Clear E-STOP); a gain edit not yet uploaded.
+  hw::OnRigStatus on_rig_status_{};
+  bool on_rig_estopped_ = false;
+  bool gains_pending_ = false;
   hw::Overlay replay_overlay_{};
   BenchPlot plot_;
   BenchLinkBox* link_ = nullptr;

@@ -8,6 +8,7 @@
 
 #include "vsa/core/sample.hpp"
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/on_rig_session.hpp"
 
 namespace vsa::widgets {
 
@@ -27,6 +28,7 @@ class BenchPlot {
   void clear();
   // Takes what the loop has sampled since the last call (bounded per call) and redraws.
   void drain(hw::BenchLoop& loop);
+  void drain(hw::OnRigSession& session);  // the same from the on-rig session's ring
   void showReplay(const BenchReplay& replay);
 
   // The samples shown (T_cmd in Sample::T_pm, T_meas in Sample::T_a).
@@ -35,6 +37,8 @@ class BenchPlot {
   std::uint64_t samplesReceived() const { return samples_received_; }
 
  private:
+  template <class Source>
+  void drainFrom(Source& source);
   void hideEmptySimTraces();
 
   PlotView* view_ = nullptr;

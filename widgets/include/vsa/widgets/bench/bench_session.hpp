@@ -29,6 +29,12 @@ class BenchSession : public QObject {
   // Detaches the log (if one is open) and closes it on a worker; `done` runs on the GUI thread.
   void closeLog(const std::string& outcome, std::function<void()> done);
 
+  // On-rig links: uploads `gains` on a worker (OnRigSession::upload_gains blocks up to its Ack
+  // timeout); `done` gets the rig's answer on the GUI thread. One at a time: false while one is
+  // in flight, or with no on-rig link.
+  bool uploadGains(const ControllerGains& gains, std::function<void(const hw::OnRigAck&)> done);
+  bool uploading() const { return upload_ != nullptr; }
+
   hw::BenchConnection* connection() const { return conn_.get(); }
   bool live() const { return conn_ != nullptr; }
   bool closing() const { return jobs_ > 0; }
@@ -43,6 +49,7 @@ class BenchSession : public QObject {
   std::shared_ptr<hw::BenchConnection> conn_;
   int jobs_ = 0;  // worker jobs still running
   std::vector<QFutureWatcher<void>*> watchers_;
+  QFutureWatcher<hw::OnRigAck>* upload_ = nullptr;  // the gain upload in flight
 };
 
 }  // namespace vsa::widgets

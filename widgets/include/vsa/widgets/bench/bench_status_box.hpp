@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/on_rig_session.hpp"
 
 class QLabel;
 class QPushButton;
@@ -22,6 +23,10 @@ class BenchStatusBox : public QGroupBox {
   QString bannerText() const;                        // empty while hidden
   // `describe`: the link in words; `live` false shows the not-connected hints.
   void showStatus(const hw::BenchStatus& st, bool live, bool closing, const std::string& describe);
+  // A live on-rig link: the session's state and reason, the rig's last Ack, the gains in force.
+  // `shown` is the panel's state (kEStopped while its e-stop latch holds the rig disarmed).
+  void showOnRigStatus(const hw::OnRigStatus& st, hw::BenchState shown, bool closing,
+                       const std::string& describe, const hw::OnRigSettings& settings);
 
   QPushButton* estopButton() const { return estop_; }
   QPushButton* armButton() const { return arm_; }
@@ -33,6 +38,8 @@ class BenchStatusBox : public QGroupBox {
   void clearEstopClicked();
 
  private:
+  void showState(QString state, hw::BenchState shown, bool closing);
+
   QLabel* banner_ = nullptr;
   QLabel* state_label_ = nullptr;
   QLabel* rig_label_ = nullptr;

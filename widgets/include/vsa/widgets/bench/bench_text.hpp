@@ -4,6 +4,7 @@
 #include <QString>
 
 #include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/on_rig_session.hpp"
 
 namespace vsa::widgets {
 
@@ -16,5 +17,12 @@ bool bench_reason_is_alarm(hw::DisarmReason reason);
 QString bench_rig_text(const hw::BenchStatus& st);
 // "1000 Hz · jitter p50/p99/max 12/80/300 µs · CRC errors 0 · dropped 0 · out of order 0".
 QString bench_link_text(const hw::BenchStatus& st);
+// The controller on the rig: "On-rig loop ARMED: the rig's controller drives the motor".
+QString on_rig_state_text(hw::OnRigState state);
+// "protocol 2 · loop 10000 Hz · heartbeat 250 ms · torque limit 100 N·m\nlast Ack: …\ngains in
+// force: k_p1 1500 · k_p2 50 · η1 0.1 · X 3.9".
+QString on_rig_rig_text(const hw::OnRigStatus& st, const hw::OnRigSettings& settings);
+// "frames 1234 · samples 2468 · gaps 0 · out of order 0 · heartbeats 40 · host stalls 0".
+QString on_rig_link_text(const hw::OnRigStatus& st);
 
 }  // namespace vsa::widgets
