@@ -66,6 +66,13 @@ QString state_label(BenchPanel& p) {
   return p.findChild<QLabel*>(QStringLiteral("bench.state"))->text();
 }
 
+// Some label of the panel shows `text`.
+bool shows(BenchPanel& p, const QString& text) {
+  const QList<QLabel*> labels = p.findChildren<QLabel*>();
+  return std::any_of(labels.begin(), labels.end(),
+                     [&](const QLabel* l) { return l->text().contains(text); });
+}
+
 TEST(BenchOnRig, ThePapersGainsRunOnTheVirtualRigArmedByAClick) {
   BenchPanel p;
   EXPECT_FALSE(p.onRig()) << "the host loop stays the default";
@@ -90,8 +97,13 @@ TEST(BenchOnRig, ThePapersGainsRunOnTheVirtualRigArmedByAClick) {
   ASSERT_TRUE(test::wait_until(
       [&] { return p.lastSample().armed && p.samplesReceived() > at_arm + 500; }, kTimeoutMs));
   EXPECT_GT(p.plotted().size(), 500u);
-  // The last Ack (the arming) is in the status box.
-  EXPECT_FALSE(p.lastOnRigStatus().last_ack.empty());
+  // The rig's last Ack and the gains in force are in the status box.
+  const std::string ack = p.lastOnRigStatus().last_ack;
+  ASSERT_FALSE(ack.empty());
+  EXPECT_TRUE(
+      shows(p, QStringLiteral("last Ack: ") +
+                   QString::fromStdString(ack.substr(0, std::min<std::size_t>(20, ack.size())))));
+  EXPECT_TRUE(shows(p, QStringLiteral("gains in force: k_p1 1500 · k_p2 50")));
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 

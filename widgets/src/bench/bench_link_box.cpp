@@ -29,7 +29,7 @@ BenchLinkBox::BenchLinkBox(QWidget* parent) : QGroupBox(tr("Link"), parent) {
          "paper's gains, so it starts at a tenth of them. On the rig: the controller is uploaded "
          "and runs on the rig at 10 kHz with the paper's gains; the host checks every sample "
          "against its limits and disarms on anything wrong. Chosen before Connect"));
-  form->addRow(tr("Controller"), mode_);
+  form->addRow(tr("Mode"), mode_);
   link_ = new QComboBox;
   link_->setObjectName(QStringLiteral("bench.port"));
   // Editable: a port the scan does not find (the pty vsa-rig-sim prints, a by-id name, ttyAMA0,

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "vsa/widgets/bench/bench_text.hpp"
 
@@ -26,6 +27,7 @@ constexpr int kStateLines = 3;
 constexpr int kBannerLines = 4;
 constexpr int kRigLines = 3;
 constexpr int kLinkLines = 4;
+constexpr int kMinAckWidthPx = 200;  // before the first layout
 
 QLabel* make_label(int lines, bool bold) {
   auto* label = new QLabel;
@@ -113,6 +115,7 @@ void BenchStatusBox::showStatus(const hw::BenchStatus& st, bool live, bool closi
     state += tr(" — last disarm: %1").arg(bench_reason_text(st.reason));
   }
   showState(state, live ? st.state : hw::BenchState::kStopped, closing);
+  link_label_->setToolTip(QString());  // the on-rig Ack's
   if (!live) {
     rig_label_->setText(tr("Choose a link and Connect. The virtual rig needs no hardware."));
     link_label_->clear();
@@ -139,7 +142,15 @@ void BenchStatusBox::showOnRigStatus(const hw::OnRigStatus& st, hw::BenchState s
   showState(state, shown, closing);
   rig_label_->setText(QString::fromStdString(describe) + QStringLiteral("\n") +
                       on_rig_rig_text(st, settings));
-  link_label_->setText(on_rig_link_text(st));
+  // The rig's last Ack on one line (the banner has a refusal in full; so has the tooltip): the
+  // box keeps its height whatever the rig answers.
+  const QString ack =
+      tr("last Ack: %1")
+          .arg(st.last_ack.empty() ? tr("none yet") : QString::fromStdString(st.last_ack));
+  const int width = std::max(link_label_->contentsRect().width(), kMinAckWidthPx);
+  link_label_->setText(on_rig_link_text(st) + QStringLiteral("\n") +
+                       link_label_->fontMetrics().elidedText(ack, Qt::ElideRight, width));
+  link_label_->setToolTip(ack);
   arm_->setEnabled(shown == hw::BenchState::kDisarmed);
   disarm_->setEnabled(shown == hw::BenchState::kArmed);
   clear_estop_->setEnabled(shown == hw::BenchState::kEStopped);

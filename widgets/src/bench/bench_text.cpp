@@ -121,31 +121,29 @@ QString on_rig_state_text(hw::OnRigState state) {
 }
 
 QString on_rig_rig_text(const hw::OnRigStatus& st, const hw::OnRigSettings& settings) {
-  const ControllerGains& g = st.gains;
-  return tr("protocol %1 · loop %2 Hz on the rig · heartbeat every %3 ms · torque limit %4 N·m\n"
-            "last Ack: %5\ngains in force: k_p1 %6 · k_p2 %7 · η1 %8 · X %9")
+  return tr("protocol %1 · loop %2 Hz on the rig · heartbeat every %3 ms · torque limit %4 N·m")
       .arg(st.rig.version)
       .arg(settings.control_rate_hz)
       .arg(st.heartbeat_period_s * 1e3, 0, 'f', 0)
-      .arg(st.limits.torque_Nm, 0, 'g', 4)
-      .arg(st.last_ack.empty() ? tr("none yet") : QString::fromStdString(st.last_ack))
-      .arg(g.kp1, 0, 'g', 6)
-      .arg(g.kp2, 0, 'g', 6)
-      .arg(g.eta1, 0, 'g', 6)
-      .arg(g.X, 0, 'g', 6);
+      .arg(st.limits.torque_Nm, 0, 'g', 4);
 }
 
 QString on_rig_link_text(const hw::OnRigStatus& st) {
   const hw::OnRigStats& s = st.stats;
+  const ControllerGains& g = st.gains;
   return tr("frames %1 · samples %2 · gaps %3 · out of order %4\nheartbeats %5 · host stalls %6 · "
-            "log/plot dropped %7")
+            "log/plot dropped %7\ngains in force: k_p1 %8 · k_p2 %9 · η1 %10 · X %11")
       .arg(s.frames)
       .arg(s.samples)
       .arg(s.gaps)
       .arg(s.out_of_order)
       .arg(s.heartbeats)
       .arg(s.host_stalls)
-      .arg(s.sink_dropped);
+      .arg(s.sink_dropped)
+      .arg(g.kp1, 0, 'g', 6)
+      .arg(g.kp2, 0, 'g', 6)
+      .arg(g.eta1, 0, 'g', 6)
+      .arg(g.X, 0, 'g', 6);
 }
 
 }  // namespace vsa::widgets

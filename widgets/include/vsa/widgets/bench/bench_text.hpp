@@ -19,10 +19,10 @@ QString bench_rig_text(const hw::BenchStatus& st);
 QString bench_link_text(const hw::BenchStatus& st);
 // The controller on the rig: "On-rig loop ARMED: the rig's controller drives the motor".
 QString on_rig_state_text(hw::OnRigState state);
-// "protocol 2 · loop 10000 Hz · heartbeat 250 ms · torque limit 100 N·m\nlast Ack: …\ngains in
-// force: k_p1 1500 · k_p2 50 · η1 0.1 · X 3.9".
+// "protocol 2 · loop 10000 Hz on the rig · heartbeat every 10 ms · torque limit 100 N·m".
 QString on_rig_rig_text(const hw::OnRigStatus& st, const hw::OnRigSettings& settings);
-// "frames 1234 · samples 2468 · gaps 0 · out of order 0 · heartbeats 40 · host stalls 0".
+// "frames 1234 · samples 2468 · gaps 0 · out of order 0\nheartbeats 40 · host stalls 0 · log/plot
+// dropped 0\ngains in force: k_p1 1500 · k_p2 50 · η1 0.1 · X 3.9".
 QString on_rig_link_text(const hw::OnRigStatus& st);
 
 }  // namespace vsa::widgets
