@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <qcustomplot.h>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QLineEdit>
@@ -123,6 +125,50 @@ TEST(FrequencyTab, ShowsTheBodePlotOnALogAxisWithTheModesTheCoreComputes) {
   EXPECT_TRUE(readout(w).contains(QStringLiteral("gain margin 4.7"))) << readout(w).toStdString();
   EXPECT_TRUE(graph(w, "frequency.loop")->visible());
   EXPECT_EQ(graph(w, "frequency.loop")->dataCount(), FrequencyTab::kPoints);  // Nyquist 500 kHz
+}
+
+TEST(FrequencyTab, TheOutputChoiceAndTheSTBoxChangeTheCurvesDrawn) {
+  MainWindow w;
+  w.model().open_default();
+  ASSERT_NO_FATAL_FAILURE(show_frequency_tab(w));
+  const Scenario& s = w.model().scenario();
+  const PlantBode b =
+      plant_bode(linearise_plant(s, start_point(s)),
+                 log_grid(FrequencyTab::kFromHz, FrequencyTab::kToHz, FrequencyTab::kPoints));
+  const auto value_at = [&](int i) { return (model_graph(w)->data()->constBegin() + i)->value; };
+  EXPECT_DOUBLE_EQ(value_at(500), b.theta.magnitude_db[500]);  // θ by default
+  auto* output = test::find<QComboBox>(w, "frequency.output");
+  output->setFocus();
+  QTest::keyClick(output, Qt::Key_Up);  // θ → θ_pm
+  EXPECT_DOUBLE_EQ(value_at(500), b.theta_pm.magnitude_db[500]);
+  QTest::keyClick(output, Qt::Key_Down);
+  QTest::keyClick(output, Qt::Key_Down);  // θ̇
+  EXPECT_DOUBLE_EQ(value_at(500), b.omega.magnitude_db[500]);
+
+  auto* st = test::find<QCheckBox>(w, "frequency.show_st");
+  ASSERT_TRUE(st->isEnabled());  // Figure 7 has a loop
+  EXPECT_FALSE(graph(w, "frequency.sensitivity")->visible());
+  QTest::mouseClick(st, Qt::LeftButton, {}, QPoint(8, st->height() / 2));
+  EXPECT_TRUE(graph(w, "frequency.sensitivity")->visible());
+  EXPECT_TRUE(graph(w, "frequency.complementary")->visible());
+  EXPECT_EQ(graph(w, "frequency.sensitivity")->dataCount(), FrequencyTab::kPoints);
+}
+
+TEST(FrequencyTab, CtrlEExportsTheFrequencyTabAsCsvOrImage) {
+  QTemporaryDir dir;
+  MainWindow w;
+  w.model().open_default();
+  ASSERT_NO_FATAL_FAILURE(show_frequency_tab(w));
+  auto* tabs = test::find<PlotTabs>(w);  // what Ctrl+E calls with the file its dialog asked for
+  const QString csv = dir.filePath(QStringLiteral("f.csv"));
+  ASSERT_TRUE(tabs->exportTo(csv));
+  std::ifstream in(csv.toStdString());
+  std::string header;
+  ASSERT_TRUE(std::getline(in, header));
+  EXPECT_EQ(header.rfind("f_hz,theta_pm_db,", 0), 0u);
+  const QString png = dir.filePath(QStringLiteral("f.png"));
+  ASSERT_TRUE(tabs->exportTo(png));
+  EXPECT_GT(QFileInfo(png).size(), 1000);
 }
 
 TEST(FrequencyTab, KTypedIntoItsFieldMovesTheLoadMode) {

@@ -170,6 +170,8 @@ FrequencyTab::FrequencyTab(workbench::Workbench& model, QWidget* parent)
   // Named, so that a test finds the curve a user sees.
   model_magnitude_->setObjectName(QStringLiteral("frequency.model"));
   loop_magnitude_->setObjectName(QStringLiteral("frequency.loop"));
+  sensitivity_->setObjectName(QStringLiteral("frequency.sensitivity"));
+  complementary_->setObjectName(QStringLiteral("frequency.complementary"));
   measured_magnitude_->setObjectName(QStringLiteral("frequency.measured"));
   faded_magnitude_->setObjectName(QStringLiteral("frequency.faded"));
   coherence_->setObjectName(QStringLiteral("frequency.coherence"));
