@@ -7,11 +7,17 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
+#include "vsa/hardware/log.hpp"
 #include "vsa/hardware/on_rig_session.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/panels/controller_panel.hpp"
@@ -196,9 +202,45 @@ TEST(BenchOnRig, AReferenceEditWhileConnectedWaitsForTheNextConnect) {
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
 }
 
+TEST(BenchOnRig, TheLogHasTheSessionsSamplesAndSaysOnRig) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString csv = dir.filePath(QStringLiteral("on_rig.csv"));
+  BenchPanel p;
+  p.logPath()->setText(csv);
+  ASSERT_NO_FATAL_FAILURE(connect_ready(p));
+  ASSERT_TRUE(p.setLogging(true)) << p.bannerText().toStdString();
+  ASSERT_NO_FATAL_FAILURE(arm_by_click(p));
+  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 0.2; }, kTimeoutMs));
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
+  ASSERT_GT(log.rows.size(), 1000u);  // 5000 samples/s
+  const std::vector<hw::BenchSample> rows = hw::samples_from_log(log);
+  EXPECT_TRUE(std::any_of(rows.begin(), rows.end(),
+                          [](const hw::BenchSample& r) { return r.armed && r.t > 0.1; }));
+  std::ifstream side(csv.toStdString() + ".json");
+  const nlohmann::json j = nlohmann::json::parse(side);
+  EXPECT_EQ(j.at("mode"), "on-rig");
+  EXPECT_EQ(j.at("limits").at("torque_Nm").get<double>(), BenchPanel::kOnRigTorqueLimitNm);
+  EXPECT_EQ(j.at("scenario").at("controller").at("kp1").get<double>(), 1500.0);
+}
+
+TEST(BenchOnRig, ConnectAndArmArmsTheRigsLoopOnceItIsReady) {
+  BenchPanel p;
+  ASSERT_NO_FATAL_FAILURE(choose_on_rig(p));
+  ASSERT_TRUE(p.connectAndArm()) << p.bannerText().toStdString();
+  ASSERT_TRUE(test::wait_until(
+      [&] { return p.state() == BenchState::kArmed || p.state() == BenchState::kError; },
+      kTimeoutMs));
+  EXPECT_EQ(session_state(p), OnRigState::kArmed) << p.lastOnRigStatus().reason;
+  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+}
+
 TEST(BenchOnRig, TheModeCannotChangeWhileConnected) {
   BenchPanel p;
   p.show();
+  ASSERT_NO_FATAL_FAILURE(choose_on_rig(p));
+  EXPECT_FALSE(p.watchdogPeriods()->isEnabled()) << "the host loop's own settings do not apply";
   ASSERT_NO_FATAL_FAILURE(connect_ready(p));
   EXPECT_FALSE(p.modeBox()->isEnabled());
   QTest::keyClick(p.modeBox(), Qt::Key_Up);  // a disabled box takes no key
@@ -210,6 +252,7 @@ TEST(BenchOnRig, TheModeCannotChangeWhileConnected) {
   EXPECT_FALSE(p.onRig());
   EXPECT_DOUBLE_EQ(p.controllerPanel()->kp1()->value(), 150.0);  // back to the host loop's
   EXPECT_DOUBLE_EQ(p.torqueLimit()->value(), BenchPanel::kHostLoopTorqueLimitNm);
+  EXPECT_TRUE(p.watchdogPeriods()->isEnabled());
 }
 
 }  // namespace
