@@ -27,25 +27,6 @@ cleanup() {
 }
 trap cleanup EXIT
 sleep 1
-# vsa-workbench's --tab does not name the Frequency tab (the fifth): a session of Figure 7's
-# scenario that was saved on that tab shows it.
-args=()
-while [ $# -gt 0 ]; do
-  if [ "$1" = "--tab" ] && [ "${2:-}" = "frequency" ]; then
-    python3 - "$PWD/resources/studies/fig7_tracking_constant_k.json" "$settings/frequency.vsa.json" <<'PY'
-import json, sys
-study = json.load(open(sys.argv[1]))
-json.dump({"format": "vsa-workbench-session", "version": 1, "study": sys.argv[1], "variant": 0,
-           "speed": 1.0, "view": {"tab": 4}, "scenario": study["base"]}, open(sys.argv[2], "w"))
-PY
-    args+=(--session "$settings/frequency.vsa.json")
-    shift 2
-  else
-    args+=("$1")
-    shift
-  fi
-done
-set -- ${args[@]+"${args[@]}"}
 # A clean settings directory, so a remembered window layout doesn't change the picture.
 DISPLAY="$display" XDG_CONFIG_HOME="$settings" QT_QPA_PLATFORM=xcb "$app" --run "$@" \
   2> >(grep -v -e OpenGL -e XDG_RUNTIME_DIR >&2) &

@@ -18,8 +18,9 @@
 
 namespace {
 
+// In the order of PlotTabs (the Frequency tab came last, so saved sessions keep their indices).
 const QStringList kTabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
-                           QStringLiteral("bench")};
+                           QStringLiteral("bench"), QStringLiteral("frequency")};
 
 // QGuiApplication takes some options for itself and removes them from argv, with one dash or
 // two: "--session FILE" went to Qt's session manager and never reached the parser ("--session=F"
@@ -112,9 +113,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption session(
       QStringLiteral("session"), QStringLiteral("Open this session file."), QStringLiteral("FILE"));
   const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start the run at once."));
-  const QCommandLineOption tab(QStringLiteral("tab"),
-                               QStringLiteral("Show this tab: live, study, xy or bench."),
-                               QStringLiteral("TAB"), QStringLiteral("live"));
+  const QCommandLineOption tab(
+      QStringLiteral("tab"), QStringLiteral("Show this tab: live, study, xy, bench or frequency."),
+      QStringLiteral("TAB"), QStringLiteral("live"));
   const QCommandLineOption bench_arm(
       QStringLiteral("bench-arm"),
       QStringLiteral("Bench tab: connect to the virtual rig and arm at once (for demos)."));
@@ -152,7 +153,8 @@ int main(int argc, char** argv) {
 
   const qsizetype tab_index = kTabs.indexOf(cli.value(tab).toLower());
   if (tab_index < 0) {
-    std::fprintf(stderr, "vsa-workbench: unknown tab \"%s\" (live, study, xy or bench)\n",
+    std::fprintf(stderr,
+                 "vsa-workbench: unknown tab \"%s\" (live, study, xy, bench or frequency)\n",
                  qPrintable(cli.value(tab)));
     return 2;
   }
