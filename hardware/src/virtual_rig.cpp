@@ -254,7 +254,8 @@ struct VirtualRig::Impl final : rig::RigPort {
   void tick(bool report) {
     if (core.on_rig()) {
       for (unsigned i = 0; i < periods_per_tick; ++i) {
-        core.check_watchdog();
+        core.check_watchdog();  // on-rig: the host's heartbeat
+        note_trip();
         integrate();
         core.control_step();
       }
@@ -263,10 +264,7 @@ struct VirtualRig::Impl final : rig::RigPort {
       return;
     }
     core.check_watchdog();
-    if (core.watchdog_trips() != trips_seen) {
-      trips_seen = core.watchdog_trips();
-      last_trip_time = t;
-    }
+    note_trip();
     integrate();
     if (silent_) {
       // A hung rig: the drive stops too (it has its own watchdog), nothing is sent.
@@ -281,6 +279,13 @@ struct VirtualRig::Impl final : rig::RigPort {
     }
     ++tick_count;
     publish();
+  }
+
+  // The rig time of the newest watchdog trip, for the status.
+  void note_trip() {
+    if (core.watchdog_trips() == trips_seen) return;
+    trips_seen = core.watchdog_trips();
+    last_trip_time = t;
   }
 
   void publish() {

@@ -92,6 +92,22 @@ std::vector<vsa::hw::OnRigSample> samples_of(const std::vector<proto::Message>& 
   return out;
 }
 
+// The newest sample, unpacking only the newest Samples frame: wait predicates run at every
+// message received (2 500 frames a second) under the lock the reader needs, and unpacking every
+// frame each time was quadratic and, under a sanitizer, slower than the rig (the test never
+// ended). False if no frame came yet.
+bool newest_sample(const std::vector<proto::Message>& v, std::uint32_t period_us,
+                   vsa::hw::OnRigSample& out) {
+  const auto last = std::find_if(v.rbegin(), v.rend(), [](const proto::Message& m) {
+    return m.type == proto::MsgType::kSamples;
+  });
+  if (last == v.rend()) return false;
+  vsa::hw::OnRigSample s[proto::kSamplesPerFrame];
+  vsa::hw::unpack(last->samples, period_us, s);
+  out = s[proto::kSamplesPerFrame - 1];
+  return true;
+}
+
 // Hello v2, the scenario's uploads (all acknowledged as accepted), then the arming Command.
 void connect_upload_arm(Host& host, const vsa::hw::OnRigUploads& u) {
   proto::Hello h;
@@ -124,18 +140,10 @@ void run_until(Host& host, double t_end, std::uint32_t period_us, std::uint16_t&
     proto::Heartbeat hb;
     hb.seq = hb_seq++;
     host.send(proto::make_message(hb));
-    // Only the newest Samples frame is unpacked: the predicate runs at every message received
-    // (2 500 frames a second), under the lock the reader needs; unpacking them all each time was
-    // quadratic and, under a sanitizer, slower than the rig (the test never ended).
     const bool done = host.wait(
         [&](const auto& v) {
-          const auto last = std::find_if(v.rbegin(), v.rend(), [](const proto::Message& m) {
-            return m.type == proto::MsgType::kSamples;
-          });
-          if (last == v.rend()) return false;
-          vsa::hw::OnRigSample s[proto::kSamplesPerFrame];
-          vsa::hw::unpack(last->samples, period_us, s);
-          return s[proto::kSamplesPerFrame - 1].t >= t_end;
+          vsa::hw::OnRigSample newest;
+          return newest_sample(v, period_us, newest) && newest.t >= t_end;
         },
         10ms);
     if (done) return;
@@ -221,8 +229,8 @@ TEST(OnRig, TheHostFallingSilentDisarmsTheRigWithinItsHeartbeatTimeoutAtZeroTorq
   // The rig heard the last heartbeat no earlier than that sample; it trips 50 ms after.
   EXPECT_GE(f->fault.rig_time_us - last_heard_after, 50000u);
   ASSERT_TRUE(host.wait([&](const auto& m) {
-    const auto s = samples_of(m, 200);
-    return !s.empty() && s.back().rig_time_us > f->fault.rig_time_us + 10000;
+    vsa::hw::OnRigSample newest;
+    return newest_sample(m, 200, newest) && newest.rig_time_us > f->fault.rig_time_us + 10000;
   }));
   for (const auto& x : samples_of(host.messages(), 200)) {
     // A frame's status bits cover both its samples: look from the frame after the trip on.
@@ -230,8 +238,11 @@ TEST(OnRig, TheHostFallingSilentDisarmsTheRigWithinItsHeartbeatTimeoutAtZeroTorq
     EXPECT_FALSE(x.armed);
     EXPECT_EQ(x.T_pm, 0.0);
   }
-  EXPECT_EQ(rig.rig().status().T_pm, 0.0);
-  EXPECT_FALSE(rig.rig().status().enabled);
+  const auto st = rig.rig().status();
+  EXPECT_EQ(st.T_pm, 0.0);
+  EXPECT_FALSE(st.enabled);
+  EXPECT_EQ(st.watchdog_trips, 1u);
+  EXPECT_NEAR(st.last_trip_time, f->fault.rig_time_us * 1e-6, 1e-4) << "the status knows when";
 }
 
 TEST(OnRig, AGainUploadOutsideTheLmiBandIsRejectedAndTheHostCanSayWhy) {
