@@ -45,8 +45,10 @@ class RigLink : public vsa::hw::Transport {
   bool is_open() const override { return inner_->is_open(); }
   void write(const proto::Message& m) override {
     proto::Message out = m;
+    std::vector<proto::Message> injected;
     {
       std::lock_guard<std::mutex> lock(mu_);
+      injected.swap(injected_);
       if (out.type == proto::MsgType::kSamples && lie_) {
         lied_ = true;
         if (!lie_(out.samples)) return;
@@ -56,6 +58,7 @@ class RigLink : public vsa::hw::Transport {
         out.rig_info.version = 1;
       }
     }
+    for (const proto::Message& x : injected) inner_->write(x);
     inner_->write(out);
   }
   void async_read(MessageHandler on_message, ErrorHandler on_error) override {
@@ -80,7 +83,12 @@ class RigLink : public vsa::hw::Transport {
     std::lock_guard<std::mutex> lock(mu_);
     lie_ = std::move(f);
   }
-  void inject(const proto::Message& m) { inner_->write(m); }
+  // A message another host would put on the wire: written on the rig's thread, before the rig's
+  // next message (the transport is the rig thread's alone).
+  void inject(const proto::Message& m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    injected_.push_back(m);
+  }
   // What the rig receives from now on counts as after the lie.
   void mark() {
     std::lock_guard<std::mutex> lock(mu_);
@@ -104,6 +112,7 @@ class RigLink : public vsa::hw::Transport {
   bool lied_ = false;
   int last_hello_version_ = 0;
   std::vector<Received> received_;
+  std::vector<proto::Message> injected_;
 };
 
 vsa::Scenario fig7_at_10kHz_with_encoder_velocity(double duration_s) {
