@@ -1,6 +1,7 @@
 // Benchmarks of the workbench (issue 4, "Performance"): live redraw of 8 traces × 20 000 points,
-// slider to a redrawn whole study in the fast setting, the event loop's lateness with the
-// simulation at full speed and with bench mode armed, start-up to the first frame.
+// slider to a redrawn whole study in the fast setting, slider to a redrawn Frequency tab, the
+// event loop's lateness with the simulation at full speed and with bench mode armed, start-up to
+// the first frame.
 // Run: QT_QPA_PLATFORM=offscreen build/tests/widgets/vsa_widgets_bench
 #include <benchmark/benchmark.h>
 
@@ -86,6 +87,29 @@ void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SliderToRedrawnStudyFastSetting)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Issue 14: an edit of K (what a slider step sends) to the Frequency tab redrawn — plant Bode,
+// the sampled loop's L with its margins and the modes, 1000 points each. Target: < 50 ms.
+void BM_SliderToRedrawnFrequencyTab(benchmark::State& state) {
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  w.model().open_default();
+  QWidget* tab = w.findChild<QWidget*>(QStringLiteral("frequency.tab"));
+  w.tabs()->setCurrentWidget(tab);
+  QCustomPlot* plot = w.findChild<QCustomPlot*>(QStringLiteral("frequency.plot"));
+  QSignalSpy spy(plot, &QCustomPlot::afterReplot);
+  QApplication::processEvents();
+  double K0 = 100.0;
+  for (auto _ : state) {
+    K0 = K0 == 100.0 ? 90.0 : 100.0;
+    const double k = K0;
+    spy.clear();
+    w.model().apply_edit({"K0", [k](Scenario& s) { s.stiffness = StiffnessProfile::constant(k); }});
+    while (spy.isEmpty()) spy.wait(30000);
+  }
+}
+BENCHMARK(BM_SliderToRedrawnFrequencyTab)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 double percentile(std::vector<double> v, int p) {
   std::sort(v.begin(), v.end());
