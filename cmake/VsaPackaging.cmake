@@ -56,14 +56,15 @@ else()
   set(vsa_man_name_vsa-workbench "desktop workbench for the variable stiffness actuator")
   foreach(program IN LISTS vsa_programs)
     set(page ${vsa_gen}/man/${program}.1)
-    # UTF-8: the help texts have dashes and Greek letters. The workbench is a Qt program: --help
+    # UTF-8: the help texts have dashes and Greek letters; help2man's own --locale (LC_ALL in its
+    # environment still wrote them as "???"). The workbench is a Qt program: --help
     # needs a platform, and must not need a display. The
     # version is given, not read from --version: the page does not carry the git revision.
     add_custom_command(
       OUTPUT ${page}.gz
       COMMAND ${CMAKE_COMMAND} -E make_directory ${vsa_gen}/man
-      COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen LC_ALL=C.UTF-8 ${HELP2MAN} --no-info
-              --version-string=${PROJECT_VERSION} --name=${vsa_man_name_${program}} --output=${page} $<TARGET_FILE:${program}>
+      COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${HELP2MAN} --no-info
+              --locale=C.UTF-8 --version-string=${PROJECT_VERSION} --name=${vsa_man_name_${program}} --output=${page} $<TARGET_FILE:${program}>
       COMMAND gzip -9nf ${page}
       DEPENDS ${program} VERBATIM
       COMMENT "Man page ${program}.1 (help2man)")

@@ -39,6 +39,12 @@ for f in bin/vsa-workbench bin/vsa-sim bin/vsa-rig-sim \
   [ -e "$usr/$f" ] || fail "the package lacks /usr/$f"
 done
 zcat "$usr/share/man/man1/vsa-sim.1.gz" | grep -q '^\.SH' || fail "vsa-sim.1 is not a man page"
+# The help texts' dashes and Greek letters survive (help2man wrote "???" without its --locale).
+for page in "$usr"/share/man/man1/*.1.gz; do
+  if zcat "$page" | grep -q '???'; then fail "$(basename "$page") has ??? for non-ASCII text"; fi
+done
+zcat "$usr/share/man/man1/vsa-sim.1.gz" | grep -q 'vsa\\-sim — simulate' ||
+  fail "vsa-sim.1 lost the em dash of its description"
 
 # From a folder of its own, so no relative path can reach the build tree.
 cd "$tmp"
