@@ -10,6 +10,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "variant_choice.hpp"
 #include "vsa/core/frequency_response.hpp"
 #include "vsa/core/output_file.hpp"
 
@@ -29,26 +30,6 @@ struct BodeOptions {
   std::string out;
   std::string summary;
 };
-
-std::size_t pick(const Study& study, const BodeOptions& o) {
-  if (o.variant) {
-    if (*o.variant >= study.variants.size()) {
-      throw std::runtime_error("--variant " + std::to_string(*o.variant) + ": " + o.file + " has " +
-                               std::to_string(study.variants.size()) +
-                               " variant(s), numbered from 0");
-    }
-    return *o.variant;
-  }
-  if (study.variants.size() > 1) {
-    std::string labels;
-    for (std::size_t v = 0; v < study.variants.size(); ++v) {
-      labels += "\n  " + std::to_string(v) + ": " + study.variants[v].label;
-    }
-    throw std::runtime_error(o.file + " is a study of " + std::to_string(study.variants.size()) +
-                             " variants: choose one with --variant N" + labels);
-  }
-  return 0;
-}
 
 nlohmann::json roots_json(const std::vector<Root>& roots) {
   nlohmann::json a = nlohmann::json::array();
@@ -74,7 +55,7 @@ void put(std::string& row, double v) {
 
 void bode_command(const BodeOptions& o) {
   const Study study = load_study(o.file, o.sets);
-  const Scenario& s = study.variants[pick(study, o)].scenario;
+  const Scenario& s = study.variants[choose_variant(study, o.variant, o.file)].scenario;
   for (const auto& [flag, path] :
        {std::pair{"--out", &o.out}, std::pair{"--summary", &o.summary}}) {
     if (!path->empty() && same_file(*path, o.file)) {

@@ -76,6 +76,22 @@ double host_torque_limit(const RigCliOptions& o, const Scenario& sc) {
   return hw::BenchLimits{}.torque_Nm;
 }
 
+// After a closed log (`log_error` empty if it closed well): the .mat export if asked, then a log
+// that failed is said with its path and is the exit code when the run itself succeeded.
+void finish_log(const RigCliOptions& o, std::string& log_error, int& rc) {
+  if (log_error.empty() && !o.mat.empty()) {
+    try {
+      hw::export_mat(hw::read_bench_csv(o.log), o.mat);
+    } catch (const IoError& e) {
+      log_error = e.what();
+    }
+  }
+  if (!log_error.empty()) {
+    std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
+    if (rc == 0) rc = kExitIoError;
+  }
+}
+
 // The on-rig loop (--on-rig): the session uploads the scenario, arms the rig's own loop, keeps it
 // alive with heartbeats and logs its Samples; the host believes none of them (on_rig_session.hpp).
 int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& sc) {
@@ -218,17 +234,7 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
     }
     if (log_error.empty() && log->failed()) log_error = log->error();
     rows = log->rows_written();
-    if (log_error.empty() && !o.mat.empty()) {
-      try {
-        hw::export_mat(hw::read_bench_csv(o.log), o.mat);
-      } catch (const IoError& e) {
-        log_error = e.what();
-      }
-    }
-    if (!log_error.empty()) {
-      std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
-      if (rc == 0) rc = kExitIoError;
-    }
+    finish_log(o, log_error, rc);
   }
   if (rc == kExitBenchFault) std::fprintf(stderr, "vsa-sim rig: %s\n", outcome.c_str());
   std::printf("%s\n", nlohmann::json{{"outcome", outcome},
@@ -396,17 +402,7 @@ int rig_command(const RigCliOptions& o) {
   std::string log_error;
   if (logged) {
     log_error = logged->error;
-    if (log_error.empty() && !o.mat.empty()) {
-      try {
-        hw::export_mat(hw::read_bench_csv(o.log), o.mat);
-      } catch (const IoError& e) {
-        log_error = e.what();
-      }
-    }
-    if (!log_error.empty()) {
-      std::fprintf(stderr, "vsa-sim rig: %s\n", log_error.c_str());
-      if (rc == 0) rc = kExitIoError;
-    }
+    finish_log(o, log_error, rc);
   }
   std::printf("%s\n", nlohmann::json{{"outcome", outcome},
                                      {"port", where},

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "variant_choice.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/core/sweep.hpp"
 #include "vsa/core/sweep_merge.hpp"
@@ -70,27 +71,6 @@ std::string fnv1a_hex(std::string_view bytes) {
   return buf;
 }
 
-// The variant swept: the only one, or --variant of a study with more.
-std::size_t pick_variant(const Study& study, const SweepOptions& o) {
-  if (o.variant) {
-    if (*o.variant >= study.variants.size()) {
-      throw std::runtime_error("--variant " + std::to_string(*o.variant) + ": " + o.file + " has " +
-                               std::to_string(study.variants.size()) +
-                               " variant(s), numbered from 0");
-    }
-    return *o.variant;
-  }
-  if (study.variants.size() > 1) {
-    std::string labels;
-    for (std::size_t v = 0; v < study.variants.size(); ++v) {
-      labels += "\n  " + std::to_string(v) + ": " + study.variants[v].label;
-    }
-    throw std::runtime_error(o.file + " is a study of " + std::to_string(study.variants.size()) +
-                             " variants: choose one with --variant N" + labels);
-  }
-  return 0;
-}
-
 // "[#####.....] 37/100 points, 1 invalid, 0 diverged", redrawn in place at most 10 times a second.
 class ProgressBar {
  public:
@@ -117,7 +97,7 @@ void sweep_command(const SweepOptions& o) {
                              ": refusing to overwrite it");
   }
   const Study study = load_study(o.file, o.sets);
-  const std::size_t variant = pick_variant(study, o);
+  const std::size_t variant = choose_variant(study, o.variant, o.file);
   const Scenario& base = study.variants[variant].scenario;
   sweep::SweepSpec spec = sweep::make_spec(o.grid, o.random, o.samples, o.seed, o.max_points);
   std::optional<sweep::Shard> part;
