@@ -4,16 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/post.hpp>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "link_peer.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/on_rig.hpp"
 #include "vsa/hardware/transport.hpp"
@@ -32,48 +29,6 @@ vsa::Scenario fig7_at_10kHz_with_encoder_velocity() {
       .variants.at(0)
       .scenario;
 }
-
-// The host's end of the link: every message received, in order, and a way to wait for one.
-class Host {
- public:
-  explicit Host(const std::string& port) : tr_(vsa::hw::make_serial_transport(port, 0)) {
-    tr_->open(io_);
-    tr_->async_read(
-        [this](const proto::Message& m) {
-          std::lock_guard<std::mutex> lock(mu_);
-          got_.push_back(m);
-          cv_.notify_all();
-        },
-        [](const std::string&) {});
-    thread_ = std::thread([this] { io_.run(); });
-  }
-  ~Host() {
-    boost::asio::post(io_, [this] { tr_->close(); });
-    io_.stop();
-    thread_.join();
-  }
-  void send(const proto::Message& m) {
-    boost::asio::post(io_, [this, m] { tr_->write(m); });
-  }
-  // Waits (at most `cap` of wall time, a failure bound only) until pred(messages) holds.
-  template <class P>
-  bool wait(P pred, std::chrono::milliseconds cap = 5000ms) {
-    std::unique_lock<std::mutex> lock(mu_);
-    return cv_.wait_for(lock, cap, [&] { return pred(got_); });
-  }
-  std::vector<proto::Message> messages() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return got_;
-  }
-
- private:
-  boost::asio::io_context io_;
-  std::unique_ptr<vsa::hw::Transport> tr_;
-  std::thread thread_;
-  std::mutex mu_;
-  std::condition_variable cv_;
-  std::vector<proto::Message> got_;
-};
 
 std::size_t count(const std::vector<proto::Message>& v, proto::MsgType t) {
   return static_cast<std::size_t>(
@@ -109,7 +64,7 @@ bool newest_sample(const std::vector<proto::Message>& v, std::uint32_t period_us
 }
 
 // Hello v2, the scenario's uploads (all acknowledged as accepted), then the arming Command.
-void connect_upload_arm(Host& host, const vsa::hw::OnRigUploads& u) {
+void connect_upload_arm(LinkPeer& host, const vsa::hw::OnRigUploads& u) {
   proto::Hello h;
   h.version = proto::kProtocolVersion2;
   host.send(proto::make_message(h));
@@ -135,7 +90,7 @@ void connect_upload_arm(Host& host, const vsa::hw::OnRigUploads& u) {
 }
 
 // Heartbeats every 10 ms of wall time until the newest sample's loop time reaches t_end.
-void run_until(Host& host, double t_end, std::uint32_t period_us, std::uint16_t& hb_seq) {
+void run_until(LinkPeer& host, double t_end, std::uint32_t period_us, std::uint16_t& hb_seq) {
   for (int i = 0; i < 2000; ++i) {
     proto::Heartbeat hb;
     hb.seq = hb_seq++;
@@ -167,7 +122,7 @@ TEST(OnRig, TheFigure7LoopAt10kHzOnTheRigTracksAsTheSimulationAndItsSamplesHaveN
   o.velocity_cutoff_Hz = sc.loop.velocity_cutoff_Hz;
   o.torque_limit_Nm = 0.0;  // the simulation has no drive limit either
   vsa::hw::VirtualRigOnPty rig(sc, o);
-  Host host(rig.port());
+  LinkPeer host(rig.port());
   vsa::hw::OnRigSettings settings;  // 10 kHz, decimation 2: 5 kHz of samples
   const auto u = vsa::hw::on_rig_uploads(sc, settings);
   connect_upload_arm(host, u);
@@ -206,7 +161,7 @@ TEST(OnRig, TheHostFallingSilentDisarmsTheRigWithinItsHeartbeatTimeoutAtZeroTorq
   vsa::hw::RigOptions o;
   o.torque_limit_Nm = 0.0;
   vsa::hw::VirtualRigOnPty rig(sc, o);
-  Host host(rig.port());
+  LinkPeer host(rig.port());
   vsa::hw::OnRigSettings settings;
   settings.heartbeat_ms = 50;
   const auto u = vsa::hw::on_rig_uploads(sc, settings);
@@ -248,7 +203,7 @@ TEST(OnRig, TheHostFallingSilentDisarmsTheRigWithinItsHeartbeatTimeoutAtZeroTorq
 TEST(OnRig, AGainUploadOutsideTheLmiBandIsRejectedAndTheHostCanSayWhy) {
   const vsa::Scenario sc = fig7_at_10kHz_with_encoder_velocity();
   vsa::hw::VirtualRigOnPty rig(sc, {});
-  Host host(rig.port());
+  LinkPeer host(rig.port());
   connect_upload_arm(host, vsa::hw::on_rig_uploads(sc, {}));
   vsa::ControllerGains bad = sc.controller;
   bad.X = 3.96;  // above (1 + √(1 − ξΩ))/ξ = 3.949: the host's check is bypassed on purpose

@@ -10,18 +10,16 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/post.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "link_peer.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/transport.hpp"
@@ -202,38 +200,6 @@ TEST(RigProcess, OnRigAHostStoppedForHalfASecondDoesNotDisturbTheLoopOnTheRig) {
   }
 }
 
-// What the rig sends after the host died: a reader on the pty the host had open (its lock went
-// with it), every message in order.
-class Listener {
- public:
-  explicit Listener(const std::string& port) : tr_(vsa::hw::make_serial_transport(port, 0)) {
-    tr_->open(io_);
-    tr_->async_read(
-        [this](const vsa::proto::Message& m) {
-          std::lock_guard<std::mutex> lock(mu_);
-          got_.push_back(m);
-        },
-        [](const std::string&) {});
-    thread_ = std::thread([this] { io_.run(); });
-  }
-  ~Listener() {
-    boost::asio::post(io_, [this] { tr_->close(); });
-    io_.stop();
-    thread_.join();
-  }
-  std::vector<vsa::proto::Message> messages() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return got_;
-  }
-
- private:
-  boost::asio::io_context io_;
-  std::unique_ptr<vsa::hw::Transport> tr_;
-  std::thread thread_;
-  std::mutex mu_;
-  std::vector<vsa::proto::Message> got_;
-};
-
 TEST(RigProcess, OnRigTheHostKilledLeavesTheRigDisarmedAtZeroTorqueWithinItsHeartbeatTimeout) {
   const std::string csv = "/tmp/vsa_on_rig_kill_" + std::to_string(::getpid()) + ".csv";
   auto rig = fig7_rig();
@@ -245,7 +211,7 @@ TEST(RigProcess, OnRigTheHostKilledLeavesTheRigDisarmedAtZeroTorqueWithinItsHear
   std::string text;
   reap(c, text);
   ASSERT_TRUE(armed) << text;
-  Listener after(rig->port());
+  LinkPeer after(rig->port());
   const auto end = std::chrono::steady_clock::now() + 60s;
   const auto fault_of = [](const std::vector<vsa::proto::Message>& v) {
     return std::find_if(v.begin(), v.end(), [](const vsa::proto::Message& m) {
