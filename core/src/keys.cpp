@@ -324,6 +324,10 @@ const ScenarioKey kKeys[] = {
     {.path = "controller.gravity_compensation", .type = KeyType::kBoolean,
      .doc = "the controller's nominal model includes m·g·L1 (G2 in Eq. 24)", .in_use = always,
      VSA_FIELD(gravity_compensation)},
+    {.path = "controller.model_J_ratio", .type = KeyType::kNumber, .symbol = "J_model/J",
+     .doc = "the controller's nominal J ÷ plant.J, in L1 (Eq. 10) and T_a* (Eq. 24); 1 = exact",
+     .range = {0.1, 10.0}, .slider = {0.25, 4.0, true, 3}, .in_use = closed_loop,
+     VSA_FIELD(model_J_ratio)},
 
     // reference θd (Section 4)
     {.path = "reference.type", .type = KeyType::kChoice, .doc = "desired load angle θd(t)",

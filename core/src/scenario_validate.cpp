@@ -239,7 +239,7 @@ PlantModel plant_model(const Scenario& s) {
 
 ControllerModel controller_model(const Scenario& s) {
   ControllerModel m;
-  m.J = s.plant.J;
+  m.J = s.plant.J * s.model_J_ratio;
   m.C = s.plant.C;
   m.mgL = s.gravity_compensation ? s.plant.m * s.plant.g * s.plant.L1 : 0.0;
   m.K_a = s.plant.K_a;

@@ -62,6 +62,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   phi_ = addSlider("controller.boundary_layer");
   Kp_ = addSlider("controller.Kp");
   Kd_ = addSlider("controller.Kd");
+  addSlider("controller.model_J_ratio");  // a wrong nominal J, for robustness (lesson 7)
   layout_->addStretch(1);
 }
 

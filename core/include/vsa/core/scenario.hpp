@@ -71,6 +71,7 @@ struct Scenario {
   Signal disturbance{};                               // T_dd
   ControllerGains controller{ControllerType::kNone};
   bool gravity_compensation = true;  // the controller's nominal model includes m·g·L1
+  double model_J_ratio = 1.0;  // J_model / J: the controller's nominal load inertia ÷ plant.J
   Reference reference{};
   LoopSettings loop{};
   SimSettings sim{};
@@ -121,7 +122,8 @@ void validate(const Scenario& s, const std::string& origin);
 
 // The plant model of a (valid) scenario.
 PlantModel plant_model(const Scenario& s);
-// The nominal model the controller of a scenario uses: the scenario's own plant parameters.
+// The nominal model the controller of a scenario uses: the scenario's own plant parameters, with
+// the load inertia J scaled by `model_J_ratio` (a model error, for robustness studies).
 ControllerModel controller_model(const Scenario& s);
 
 }  // namespace vsa
