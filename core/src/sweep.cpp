@@ -66,6 +66,33 @@ Scenario point_scenario(const Sweep& sweep, const std::vector<double>& values,
   return s;
 }
 
+// Threads that take the indices 0 … count − 1 in turn, each once, and run body(j) on them until
+// stopped. The destructor stops and joins them, on every way out (a throwing sink included).
+class Workers {
+ public:
+  Workers(std::size_t count, unsigned threads, std::function<void(std::size_t)> body)
+      : body_(std::move(body)) {
+    const std::size_t n = std::min<std::size_t>(std::max(threads, 1u), count);
+    for (std::size_t t = 0; t < n; ++t) {
+      pool_.emplace_back([this, count] {
+        for (std::size_t j; !stop_ && (j = next_++) < count;) body_(j);
+      });
+    }
+  }
+  Workers(const Workers&) = delete;
+  Workers& operator=(const Workers&) = delete;
+  ~Workers() {
+    stop_ = true;
+    pool_.clear();
+  }
+
+ private:
+  std::function<void(std::size_t)> body_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> stop_{false};
+  std::vector<std::jthread> pool_;
+};
+
 std::string without_origin(const std::string& what) {
   const std::string prefix = std::string(kOrigin) + ": ";
   return what.starts_with(prefix) ? what.substr(prefix.size()) : what;
@@ -160,34 +187,18 @@ void run_sweep(const Sweep& sweep, const std::optional<Shard>& part, unsigned th
   std::vector<char> bad(count, 0);  // 1 invalid, 2 diverged or failed (for the progress)
   std::mutex mutex;
   std::condition_variable ready;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  auto work = [&] {
-    for (std::size_t j; !stop && (j = next++) < count;) {
-      const std::size_t i = shard.k - 1 + j * shard.n;
-      const PointResult r = run_point(sweep, i);
-      std::string row = row_text(sweep, i, r);
-      const char kind = r.status == "ok" ? 0 : r.status.starts_with("invalid") ? 1 : 2;
-      {
-        const std::lock_guard lock(mutex);
-        rows[j] = std::move(row);
-        bad[j] = kind;
-      }
-      ready.notify_one();
+  const Workers workers(count, threads, [&](std::size_t j) {
+    const std::size_t i = shard.k - 1 + j * shard.n;
+    const PointResult r = run_point(sweep, i);
+    std::string row = row_text(sweep, i, r);
+    const char kind = r.status == "ok" ? 0 : r.status.starts_with("invalid") ? 1 : 2;
+    {
+      const std::lock_guard lock(mutex);
+      rows[j] = std::move(row);
+      bad[j] = kind;
     }
-  };
-  std::vector<std::jthread> pool;
-  // Stops and joins the workers on every way out, a throwing sink included.
-  struct Joiner {
-    std::atomic<bool>& stop;
-    std::vector<std::jthread>& pool;
-    ~Joiner() {
-      stop = true;
-      pool.clear();
-    }
-  } joiner{stop, pool};
-  const std::size_t n_threads = std::min<std::size_t>(std::max(threads, 1u), count);
-  for (std::size_t t = 0; t < n_threads; ++t) pool.emplace_back(work);
+    ready.notify_one();
+  });
   Progress p{0, count, 0, 0};
   std::vector<std::string> batch;
   while (p.done < count) {
@@ -206,6 +217,13 @@ void run_sweep(const Sweep& sweep, const std::optional<Shard>& part, unsigned th
     batch.clear();
     if (progress) progress(p);
   }
+}
+
+void run_points(const Sweep& sweep, unsigned threads, const std::atomic<bool>& cancel,
+                const PointSink& done) {
+  const Workers workers(sweep.spec.points(), threads, [&](std::size_t i) {
+    if (!cancel) done(i, run_point(sweep, i));
+  });
 }
 
 }  // namespace vsa::sweep

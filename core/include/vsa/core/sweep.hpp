@@ -2,6 +2,7 @@
 // The sweep engine (docs/sweeps.md): every point of a SweepSpec run as its own scenario (the base
 // with the point's values set through the key registry), validated per point, on a pool of
 // threads, the CSV rows handed over in point order whatever order the threads finish in.
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -67,5 +68,15 @@ using ProgressSink = std::function<void(const Progress&)>;
 // propagates. `progress` (optional) is called from the calling thread as rows come in.
 void run_sweep(const Sweep& sweep, const std::optional<Shard>& part, unsigned threads,
                const RowSink& sink, const ProgressSink& progress = {});
+
+// A finished point, handed over from the worker thread that ran it.
+using PointSink = std::function<void(std::size_t i, PointResult result)>;
+
+// Runs every point on `threads` threads (≥ 1) and hands each to `done` from its worker thread as it
+// finishes, in any order (`done` must be thread-safe and not throw). Once `cancel` is true no
+// further point starts; the points running then finish and are handed over. Returns when all
+// workers are done.
+void run_points(const Sweep& sweep, unsigned threads, const std::atomic<bool>& cancel,
+                const PointSink& done);
 
 }  // namespace vsa::sweep
