@@ -576,7 +576,8 @@ struct BenchLoop::Impl {
     if (state_ == BenchState::kArmed) {
       disarm_now(why, text);
     } else {
-      set_message(text);
+      // A pending arm request is dropped: the link it was asked on is not believed.
+      set_message(arm_req.exchange(false) ? "arm refused: " + text : text);
     }
     last_T = 0.0;
     send_command(false, 0.0);
@@ -655,6 +656,16 @@ struct BenchLoop::Impl {
       say_gains_refused();
     }
     const bool gains_ok = gains == GainCheckState::kPassed || gains == GainCheckState::kOverridden;
+    // A request the rig's faults keep waiting expires: a fault that clears minutes later must not
+    // arm the motor by surprise. (The wait for the gain check does not count: it ends by itself.)
+    if (!arm_req) {
+      arm_wait_s = 0.0;
+    } else if (gains_ok && (arm_wait_s += dt) > kArmRequestExpiry_s) {
+      arm_req = false;
+      arm_wait_s = 0.0;
+      set_message(tm.faults != 0 ? "arm refused: the rig reports faults " + hex(tm.faults)
+                                 : "arm refused: the link was not believable long enough to arm");
+    }
     if (arm_req && shared_link) {
       arm_req = false;
       set_message("arm refused: another host is on this link");
@@ -662,6 +673,7 @@ struct BenchLoop::Impl {
     if (arm_req && tm.faults == 0 && gains_ok && state_ == BenchState::kDisarmed && !stale &&
         believed_streak >= kArmAfterBelievedFrames) {
       arm_req = false;
+      arm_wait_s = 0.0;
       controller->reset();
       t_arm = rig_time;
       rig_enabled_seen = false;
@@ -878,6 +890,7 @@ struct BenchLoop::Impl {
   double believed_rig_time = 0.0;
   bool have_believed = false;
   int believed_streak = 0;
+  double arm_wait_s = 0.0;  // rig time an arm request has waited with the gains verified
   std::atomic<GainCheckState> gains_state{GainCheckState::kPending};
   std::thread gain_thread;
   std::vector<std::uint8_t> sat_window;

@@ -505,3 +505,182 @@ TEST(BenchSafety, AnotherHostsCommandOnTheCanBusDisarmsAndArmingIsRefused) {
   EXPECT_LE(enabled_after, 1u);
   EXPECT_GT(after, 20u);
 }
+
+// Issue 19, item 5: the bench loop's branches no other test reached.
+namespace {
+
+// Waits (rig-paced, so in rig time) until the rig has received `n` more commands.
+void wait_for_commands(const LyingLink& link, std::size_t n) {
+  const std::size_t target = link.received().size() + n;
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (link.received().size() < target && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+}
+
+std::size_t enabled_after_lie(const std::vector<Received>& rx) {
+  std::size_t n = 0;
+  for (const Received& r : rx) n += r.after_lie && (r.command.flags & proto::kCmdEnable) != 0;
+  return n;
+}
+
+// The host's link with a write that fails on request, as a serial port unplugged mid-write does.
+class FailingWriteLink : public vsa::hw::Transport {
+ public:
+  explicit FailingWriteLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
+  void open(boost::asio::io_context& io) override { inner_->open(io); }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const proto::Message& m) override {
+    if (fail_) throw vsa::hw::TransportError("write to the test port failed: Input/output error");
+    inner_->write(m);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(std::move(on_message), std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+  void fail() { fail_ = true; }
+
+ private:
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  std::atomic<bool> fail_{false};
+};
+
+}  // namespace
+
+TEST(BenchSafety, AFaultMessageFromTheRigDisarms) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  proto::Fault f;
+  f.code = static_cast<std::uint8_t>(proto::FaultCode::kEncoder);
+  f.faults = proto::kFaultEncoder;
+  s.link->inject(proto::make_message(f));  // the telemetry itself stays clean
+  ASSERT_EQ(s.bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
+            BenchState::kDisarmed);
+  const auto st = s.bench->status();
+  EXPECT_EQ(st.reason, DisarmReason::kRigFault) << to_string(st.reason);
+  EXPECT_NE(st.reason_text.find("rig fault code"), std::string::npos) << st.reason_text;
+  wait_for_commands(*s.link, 50);
+  // The reply to the telemetry the Fault followed may still be enabled; none after it.
+  EXPECT_LE(enabled_after_lie(s.link->received()), 1u);
+}
+
+TEST(BenchSafety, TelemetryFaultsDisarmAndAnArmRequestTheyHoldBackExpires) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  const auto st =
+      s.lie_and_wait([](proto::Telemetry& t) { t.faults = proto::kFaultEncoder; });  // latched
+  EXPECT_EQ(st.reason, DisarmReason::kRigFault) << to_string(st.reason);
+  EXPECT_NE(st.reason_text.find("rig reports faults 0x"), std::string::npos) << st.reason_text;
+  // Arm while the rig reports the fault: the request waits, is never granted, and expires.
+  ASSERT_TRUE(s.bench->arm());
+  const double t0 = s.rig->status().rig_time;
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (s.bench->status().message.find("arm refused") == std::string::npos &&
+         std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  EXPECT_NE(s.bench->status().message.find("arm refused: the rig reports faults 0x"),
+            std::string::npos)
+      << s.bench->status().message;
+  EXPECT_GE(s.rig->status().rig_time - t0, vsa::hw::kArmRequestExpiry_s);
+  // The fault clears: the expired request must not arm the motor by surprise.
+  s.link->lie({});
+  wait_for_commands(*s.link, 300);
+  EXPECT_EQ(s.bench->state(), BenchState::kDisarmed);
+  EXPECT_EQ(enabled_after_lie(s.link->received()), 0u);
+}
+
+TEST(BenchSafety, ARigThatDisablesItsDriveWhileArmedDisarms) {
+  expect_lie_disarms([](proto::Telemetry& t) { t.status &= ~proto::kStatusEnabled; },
+                     DisarmReason::kRigFault, "drive disabled");
+}
+
+TEST(BenchSafety, TheHostWatchdogWhileDisarmedTellsTheUserAndRefusesToArm) {
+  LyingBench s;
+  s.bench->start();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
+            BenchState::kDisarmed);
+  s.rig->set_silent(true);  // silence, while disarmed (the port stays open)
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (s.bench->status().message.find("no valid telemetry") == std::string::npos &&
+         std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto st = s.bench->status();
+  EXPECT_NE(st.message.find("no valid telemetry for 400 ms"), std::string::npos) << st.message;
+  EXPECT_EQ(st.state, BenchState::kDisarmed) << "a silent rig while disarmed is not an error";
+  EXPECT_FALSE(s.bench->arm()) << "no arming on a silent link";
+}
+
+TEST(BenchSafety, SamplesNobodyDrainsAreCountedAsDroppedAndTheLoopGoesOn) {
+  auto cfg = config(scenario());
+  cfg.sample_ring = 16;  // nobody pops: the ring is full after 16 cycles
+  LyingBench s({}, true, cfg);
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.5));
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (s.bench->status().samples_dropped < 100 && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto st = s.bench->status();
+  EXPECT_GE(st.samples_dropped, 100u);
+  EXPECT_LE(st.samples_dropped, st.cycles);
+  EXPECT_EQ(st.state, BenchState::kArmed) << "a slow plot never disarms the loop";
+}
+
+TEST(BenchSafety, StopWhileArmedEndsWithZeroTorqueDisabledAndSaysSo) {
+  LyingBench s;
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  {
+    const auto before = s.link->received();
+    ASSERT_FALSE(before.empty());
+    ASSERT_NE(before.back().command.flags & proto::kCmdEnable, 0) << "the loop was driving";
+  }
+  s.bench->stop();
+  const auto st = s.bench->status();
+  EXPECT_EQ(st.state, BenchState::kStopped);
+  EXPECT_EQ(st.reason, DisarmReason::kStopped) << to_string(st.reason);
+  EXPECT_EQ(st.reason_text, "stopped while armed");
+  // The rig reads what the host wrote before closing: the last word is disabled, zero torque.
+  const auto end = std::chrono::steady_clock::now() + 5s;
+  auto last_enabled = [&] {
+    const auto rx = s.link->received();
+    return rx.empty() || (rx.back().command.flags & proto::kCmdEnable) != 0;
+  };
+  while (last_enabled() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto rx = s.link->received();
+  ASSERT_FALSE(rx.empty());
+  EXPECT_EQ(rx.back().command.flags & proto::kCmdEnable, 0);
+  EXPECT_EQ(rx.back().command.torque_pm, 0);
+}
+
+TEST(BenchSafety, AFailedWriteStopsTheLoopWithTheReasonAndTheRigsWatchdogZeroesTheTorque) {
+  FailingWriteLink* host = nullptr;
+  // Real time: the rig's own watchdog (0.5 s) runs on while no command arrives.
+  LyingBench s({}, false, config(scenario()), 0.5,
+               [&host](std::unique_ptr<vsa::hw::Transport> inner) {
+                 auto h = std::make_unique<FailingWriteLink>(std::move(inner));
+                 host = h.get();
+                 return std::unique_ptr<vsa::hw::Transport>(std::move(h));
+               });
+  ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
+  host->fail();
+  ASSERT_EQ(s.bench->wait_for({BenchState::kError}, 10), BenchState::kError);
+  const auto st = s.bench->status();
+  EXPECT_EQ(st.reason, DisarmReason::kLinkError) << to_string(st.reason);
+  EXPECT_NE(st.reason_text.find("write to the test port failed"), std::string::npos)
+      << st.reason_text;
+  EXPECT_FALSE(s.bench->arm());
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (s.rig->status().enabled && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto rig = s.rig->status();
+  EXPECT_FALSE(rig.enabled);
+  EXPECT_EQ(rig.T_pm, 0.0);
+  EXPECT_TRUE(rig.faults & proto::kFaultWatchdog);
+}

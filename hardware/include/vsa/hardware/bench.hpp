@@ -78,6 +78,9 @@ inline constexpr double kSaturationWindowS = 0.25;
 inline constexpr double kSaturationFraction = 0.5;
 // Consecutive believed frames needed before an arm request takes effect.
 inline constexpr int kArmAfterBelievedFrames = 10;
+// An arm request that the rig's faults (or an unbelievable link) keep from being granted for this
+// long, in rig time, is dropped with a message: the user presses Arm again.
+inline constexpr double kArmRequestExpiry_s = 0.5;
 
 // Where the pre-arm gain check (gain_check.hpp) stands.
 enum class GainCheckState : std::uint8_t {
