@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "variant_choice.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
 
@@ -76,14 +77,15 @@ void report(const char* label, const Scenario& s, const Timing& t) {
 
 void bench_command(const BenchOptions& o) {
   const Study study = load_study(o.study);
-  if (o.variant >= study.variants.size()) throw std::runtime_error("--variant out of range");
+  choose_variant(study, o.variant, o.study);  // in range, or a message listing the variants
   const Scenario paper = study.variants[o.variant].scenario;
+  // Checked before the first (seconds long) run: a bad override is refused at once.
+  const Scenario fast = parse_scenario(to_json(paper), "fast setting", o.fast);
   std::printf("study %s, variant \"%s\", %.3g s simulated, best of %d\n", study.name.c_str(),
               study.variants[o.variant].label.c_str(), paper.sim.duration, o.repeat);
   const std::string& label = study.variants[o.variant].label;
   const Timing ref = timed(paper, o.repeat, label + "\", paper setting");
   report("paper", paper, ref);
-  const Scenario fast = parse_scenario(to_json(paper), "fast setting", o.fast);
   const Timing quick = timed(fast, o.repeat, label + "\", fast setting");
   report("fast", fast, quick);
   double err = 0.0;
@@ -102,7 +104,8 @@ void register_bench(CLI::App& app) {
       app.add_subcommand("bench", "throughput of the paper setting and the fast setting");
   cmd->add_option("--study", opts->study, "study or scenario JSON")->check(CLI::ExistingFile);
   cmd->add_option("--variant", opts->variant, "index of the study variant to time");
-  cmd->add_option("--repeat", opts->repeat, "runs per setting (the best is reported)");
+  cmd->add_option("--repeat", opts->repeat, "runs per setting (the best is reported)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--fast", opts->fast, "overrides that make the fast setting");
   cmd->callback([opts] { bench_command(*opts); });
 }

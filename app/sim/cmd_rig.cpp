@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "variant_choice.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/bench.hpp"
@@ -257,7 +258,7 @@ int rig_command(const RigCliOptions& o) {
   const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
   if (kinds != 1) throw std::runtime_error("give exactly one of --port, --can, --virtual");
   const Study study = load_study(o.study, o.overrides);
-  if (o.variant >= study.variants.size()) throw std::runtime_error("--variant out of range");
+  choose_variant(study, o.variant, o.study);  // in range, or a message listing the variants
   const Scenario sc = study.variants[o.variant].scenario;
   if (!sc.closed_loop()) {
     throw std::runtime_error(o.study + ": the scenario has no controller (controller.type)");

@@ -1,5 +1,5 @@
 # The vsa-sim command line end to end (exit codes, messages, CSV layout).
-set(VSA_CLI_CASES bad-scenario csv keys lmi table2 io-errors full-disk diverged same-file bounded-memory)
+set(VSA_CLI_CASES bad-scenario csv summary-values bench keys lmi table2 io-errors full-disk diverged same-file bounded-memory)
 list(APPEND VSA_CLI_CASES sweep-bad-input sweep-io-errors sweep-shard-merge)  # vsa-sim sweep
 if(VSA_BUILD_GUI)
   list(APPEND VSA_CLI_CASES plot-io-errors)  # vsa-sim plot exists only in GUI builds

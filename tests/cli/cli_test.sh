@@ -61,6 +61,50 @@ case "$case" in
     } END { if (!torque) print "T_pm is zero in every row"; if (n != 101) print n " rows"
             exit bad || !torque || n != 101 }' || fail "values of run.csv"
     ;;
+  summary-values)
+    # The summary's metrics are the core's, computed over the same samples: recompute two from the
+    # CSV (the first variant's rows; max |e1| after the summary's own t_skip) and compare.
+    "$sim" run "$res/studies/fig7_tracking_constant_k.json" --set sim.duration=0.01 \
+      --out "$tmp/run.csv" --summary "$tmp/summary.json" 2>/dev/null || fail "run failed"
+    # The first variant's object comes first in the summary; its keys are sorted, so T_pm's "max"
+    # is the first "max" and max_abs_e1/t_skip are in its "tracking".
+    first=$(awk '/"label": "SMC"/ { exit } { print }' "$tmp/summary.json")
+    tpm_max=$(grep -m1 '"max":' <<<"$first" | tr -dc '0-9.eE+-')
+    e1_max=$(grep -m1 '"max_abs_e1":' <<<"$first" | sed 's/.*: //; s/,$//')
+    t_skip=$(grep -m1 '"t_skip":' <<<"$first" | sed 's/.*: //; s/,$//')
+    [ -n "$tpm_max" ] && [ -n "$e1_max" ] && [ -n "$t_skip" ] || fail "summary: $first"
+    grep '^"LMIDOB+SMC",' "$tmp/run.csv" | awk -F, -v tpm="$tpm_max" -v e1="$e1_max" \
+        -v skip="$t_skip" '
+      function abs(x) { return x < 0 ? -x : x }
+      { if ($8 > m) m = $8; if ($2 >= skip - 1e-12 && abs($15) > e) e = abs($15) }
+      END {
+        bad = 0
+        # the CSV writes 10 significant digits
+        if (abs(m - tpm) > 1e-8 * abs(tpm)) { print "T_pm max " m " != summary " tpm; bad = 1 }
+        if (abs(e - e1) > 1e-6 * abs(e1)) { print "max |e1| " e " != summary " e1; bad = 1 }
+        if (e1 <= 0) { print "max |e1| is " e1; bad = 1 }
+        exit bad }' || fail "summary against the CSV"
+    ;;
+  bench)
+    # vsa-sim bench: the paper setting runs every 1 µs step of the study, the fast setting fewer,
+    # and it says how far the fast setting is from the paper's (within 1e-6 rad on Figure 2).
+    out=$("$sim" bench --repeat 1 2>&1) || fail "bench failed: $out"
+    grep -q '^paper  rk4    dt=1e-06   steps=4000000 ' <<<"$out" || fail "paper line: $out"
+    steps=$(grep '^fast  *dopri5 ' <<<"$out" | sed 's/.*steps=\([0-9]*\).*/\1/')
+    [ -n "$steps" ] && [ "$steps" -gt 0 ] && [ "$steps" -lt 400000 ] || fail "fast steps: $out"
+    err=$(grep 'max |dtheta|' <<<"$out" | sed 's/.*= \([^ ]*\) rad over 40001 samples/\1/')
+    awk -v e="$err" 'BEGIN { exit !(e + 0 < 1e-6 && e != "") }' || fail "fast setting error: $out"
+    # Hostile options: a message and exit 1 (105 for CLI11's own checks), never a run.
+    out=$("$sim" bench --repeat 0 2>&1); rc=$?
+    [ "$rc" -eq 105 ] || fail "--repeat 0: exit $rc: $out"
+    grep -q -- "--repeat" <<<"$out" || fail "message: $out"
+    out=$("$sim" bench --variant 9 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "--variant 9: exit $rc: $out"
+    grep -q -- "--variant 9: .* has 2 variant(s)" <<<"$out" || fail "message: $out"
+    out=$(timeout 5 "$sim" bench --fast sim.dt=abc 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "--fast sim.dt=abc: exit $rc (refused before any run?): $out"
+    grep -q "key 'sim.dt': expected a number" <<<"$out" || fail "message: $out"
+    ;;
   keys)
     # Every key `vsa-sim run` accepts, for people and as JSON for tools (the same keys).
     "$sim" keys > "$tmp/keys.txt" || fail "keys failed"

@@ -26,6 +26,10 @@ add_test(NAME vsa_sim_rig_virtual
                  --rate 2000 --watchdog-periods 400 --duration 1 --torque-limit 60
                  --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.csv
                  --mat ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.mat)
+# The same run checked by what it wrote: the log's rows and values, the sidecar and the .mat.
+add_test(NAME vsa_sim_rig_virtual_log_contents
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_cli_log_check.sh $<TARGET_FILE:vsa-sim>
+                 ${VSA_STUDIES}/fig12_experiment.json ${CMAKE_CURRENT_BINARY_DIR}/rig_log_check)
 # Figure 7's gains through a 1 kHz loop saturate 100 N·m in most instants: refused before arming.
 add_test(NAME vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
          COMMAND bash ${VSA_RIG_CLI} 2 "arm refused: the gains saturate the torque limit"
@@ -74,7 +78,8 @@ set_tests_properties(vsa_sim_rig_on_rig_virtual
                      vsa_sim_rig_control_rate_needs_on_rig
                      vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
                      PROPERTIES LABELS hardware TIMEOUT 60)
-set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_unwritable_log_is_an_io_error
+set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_virtual_log_contents
+                     vsa_sim_rig_unwritable_log_is_an_io_error
                      vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate
                      vsa_sim_rig_override_still_disarms_on_sustained_saturation
                      vsa_sim_rig_refuses_a_reference_beyond_the_host_torque_limit
