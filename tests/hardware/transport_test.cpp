@@ -231,3 +231,131 @@ TEST(TransportSlcan, FormatAndParse) {
   EXPECT_FALSE(vsa::hw::slcan_parse("t8003AB01F0", 11, g));  // id > 0x7FF
   EXPECT_FALSE(vsa::hw::slcan_parse("t10A3AB0xF0", 11, g));  // not hex
 }
+
+// Issue 19, item 6: the CAN and SLCAN branches no other test reached.
+
+TEST(TransportCan, RtrErrorOverlongAndTornRecordsAreForeign) {
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  boost::asio::io_context io;
+  auto b = vsa::hw::make_can_fd_transport(sv[1], "can-b");
+  b->open(io);
+  std::size_t got = 0;
+  b->async_read([&](const proto::Message&) { ++got; }, [](const std::string&) {});
+  // Each in the protocol's id range (base + 8·type), so only the flag or the length refuses it.
+  const canid_t id = proto::kDefaultCanBase + 8 * static_cast<canid_t>(proto::MsgType::kTelemetry);
+  can_frame rtr{};
+  rtr.can_id = id | CAN_RTR_FLAG;
+  rtr.can_dlc = 8;
+  can_frame err{};
+  err.can_id = id | CAN_ERR_FLAG;
+  err.can_dlc = 8;
+  can_frame overlong{};
+  overlong.can_id = id;
+  overlong.can_dlc = 9;
+  for (const can_frame* f : {&rtr, &err, &overlong}) {
+    ASSERT_EQ(::write(sv[0], f, sizeof *f), static_cast<ssize_t>(sizeof *f));
+  }
+  const char torn[10] = {};  // not a whole struct can_frame
+  ASSERT_EQ(::write(sv[0], torn, sizeof torn), static_cast<ssize_t>(sizeof torn));
+  ASSERT_TRUE(run_until(io, [&] { return b->counters().foreign >= 4; }));
+  EXPECT_EQ(b->counters().foreign, 4u);
+  EXPECT_EQ(b->counters().decode.rejected(), 0u) << "refused before the decoder";
+  EXPECT_EQ(got, 0u);
+  ::close(sv[0]);
+}
+
+TEST(TransportCan, AFullSocketDropsWholeMessagesAndCountsThem) {
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  const int small = 4096;
+  ASSERT_EQ(::setsockopt(sv[0], SOL_SOCKET, SO_SNDBUF, &small, sizeof small), 0);
+  boost::asio::io_context io;
+  auto a = vsa::hw::make_can_fd_transport(sv[0], "can-a");
+  a->open(io);
+  // Nobody reads sv[1]: the socket fills, and writes are dropped (EAGAIN), never thrown.
+  int written = 0;
+  while (a->counters().tx_dropped == 0 && written < 100000) {
+    ASSERT_NO_THROW(a->write(command(static_cast<std::uint16_t>(written))));
+    ++written;
+  }
+  ASSERT_GT(a->counters().tx_dropped, 0u) << "the socket never filled";
+  // What did get through is whole: the peer decodes every message it finds, with no rejection.
+  auto b = vsa::hw::make_can_fd_transport(sv[1], "can-b");
+  b->open(io);
+  std::vector<proto::Message> at_b;
+  b->async_read([&](const proto::Message& m) { at_b.push_back(m); }, [](const std::string&) {});
+  run_until(
+      io, [&] { return false; }, 200ms);
+  ASSERT_FALSE(at_b.empty());
+  EXPECT_EQ(b->counters().decode.rejected(), 0u);
+  for (std::size_t i = 1; i < at_b.size(); ++i) {
+    EXPECT_GT(at_b[i].command.seq, at_b[i - 1].command.seq);
+  }
+}
+
+TEST(TransportSlcan, ABitRateWithoutAnSlcanCodeIsRefusedAtOpen) {
+  boost::asio::io_context io;
+  vsa::hw::PtyPair pty;
+  auto host = vsa::hw::make_slcan_transport(pty.slave_path(), 0, 300000);
+  try {
+    host->open(io);
+    FAIL() << "opened SLCAN at 300 kbit/s";
+  } catch (const vsa::hw::TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("SLCAN has no code for a CAN bit rate of 300000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TransportSlcan, TheHostsLineParserCountsBellsOverlongAndForeignLines) {
+  boost::asio::io_context io;
+  vsa::hw::PtyPair pty;
+  auto host = vsa::hw::make_slcan_transport(pty.slave_path(), 0);
+  host->open(io);
+  std::size_t got = 0;
+  host->async_read([&](const proto::Message&) { ++got; }, [](const std::string&) {});
+  const int adapter = pty.master_fd();
+  auto say = [&](const std::string& s) {
+    ASSERT_EQ(::write(adapter, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+  };
+  say("t10\a");  // an error answer mid-line: counted, and the line is dropped
+  ASSERT_TRUE(run_until(io, [&] { return host->counters().adapter_errors == 1; }));
+  say(std::string(40, 'A') + "\r");  // longer than any SLCAN line: foreign, not parsed
+  ASSERT_TRUE(run_until(io, [&] { return host->counters().foreign == 1; }));
+  say("z\rZ\r\r");  // transmit acknowledgements and an "ok": nothing to count
+  say("V1013\r");   // a version answer: not a frame
+  ASSERT_TRUE(run_until(io, [&] { return host->counters().foreign == 2; }));
+  say("t10AZZ\r");  // a frame line that does not parse
+  ASSERT_TRUE(run_until(io, [&] { return host->counters().foreign == 3; }));
+  EXPECT_EQ(host->counters().adapter_errors, 1u);
+  EXPECT_EQ(got, 0u);
+}
+
+TEST(TransportSlcan, TheAdapterAnswersVersionSerialAndRefusesUnknownCommands) {
+  boost::asio::io_context io;
+  vsa::hw::PtyPair pty;
+  auto adapter = vsa::hw::make_slcan_fd_transport(pty.release_master(), "slcan-adapter",
+                                                  vsa::hw::SlcanRole::kAdapter);
+  adapter->open(io);
+  adapter->async_read([](const proto::Message&) {}, [](const std::string&) {});
+  const int host = vsa::hw::open_serial_fd(pty.slave_path(), 0);
+  auto ask = [&](const std::string& q) {
+    EXPECT_EQ(::write(host, q.data(), q.size()), static_cast<ssize_t>(q.size()));
+    std::string answer;
+    run_until(io, [&] {
+      char buf[64];
+      const ssize_t n = ::read(host, buf, sizeof buf);
+      if (n > 0) answer.append(buf, static_cast<std::size_t>(n));
+      return !answer.empty() && (answer.back() == '\r' || answer.back() == '\a');
+    });
+    return answer;
+  };
+  EXPECT_EQ(ask("V\r"), "V1013\r");
+  EXPECT_EQ(ask("v\r"), "vSTM32\r");
+  EXPECT_EQ(ask("N\r"), "NVSA0\r");
+  EXPECT_EQ(ask("S8\r"), "\r");
+  EXPECT_EQ(ask("X\r"), "\a");
+  EXPECT_EQ(adapter->counters().foreign, 1u) << "the unknown command";
+  ::close(host);
+}
