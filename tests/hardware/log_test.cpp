@@ -541,3 +541,40 @@ TEST(Log, AMatExportThatFailsNamesThePathAndLeavesThePreviousFile) {
   fs::remove_all(dir);
 }
 #endif
+
+// Issue 19, item 6: the log's branches no other test reached.
+
+TEST(Log, AFullRingDropsAndCountsRowsAndTheFileHoldsTheRest) {
+  // 20 000 rows pushed at once into a ring of 16: the writer cannot keep up, push() says so, the
+  // rows it refused are counted, and the file and the sidecar account for every row pushed.
+  const fs::path csv = temp("vsa_log_overflow.csv");
+  vsa::hw::LogOptions opt;
+  opt.ring = 16;
+  vsa::hw::CsvLogger log(csv, {}, opt);
+  std::uint64_t refused = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) refused += log.push(sample(i)) ? 0 : 1;
+  log.close();
+  EXPECT_GT(log.rows_dropped(), 0u);
+  EXPECT_EQ(log.rows_dropped(), refused);
+  const auto parsed = vsa::hw::read_bench_csv(csv);
+  EXPECT_EQ(parsed.rows.size() + log.rows_dropped(), 20000u);
+  EXPECT_EQ(parsed.rows.size(), log.rows_written());
+  const auto side = read_json(log.sidecar_path());
+  EXPECT_EQ(side.at("rows_dropped").get<std::uint64_t>(), log.rows_dropped());
+  EXPECT_EQ(side.at("rows").get<std::uint64_t>(), log.rows_written());
+  fs::remove(csv);
+  fs::remove(log.sidecar_path());
+}
+
+TEST(Log, AFileWithoutAHeaderIsRefusedWithItsName) {
+  const fs::path csv = temp("vsa_log_empty.csv");
+  { std::ofstream out(csv); }
+  try {
+    vsa::hw::read_bench_csv(csv);
+    ADD_FAILURE() << "an empty file was read as a log";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(csv.string() + ": no header"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(csv);
+}
