@@ -55,7 +55,8 @@ IdentRecord read_run_csv(const std::filesystem::path& csv, const std::string& va
 // How T_pm acts between two rows.
 enum class InputHold {
   kZeroOrder,  // each row's value until the next row (a sampled controller, a rig)
-  kLinear,     // linear between rows (a continuous open-loop signal sampled by the logger)
+  kSmooth,     // a cubic (Catmull–Rom) through the rows: a continuous open-loop signal sampled by
+               // the logger (a straight line would be off by (ω·h)²/8 and bias K_a)
 };
 
 struct IdentifyOptions {
