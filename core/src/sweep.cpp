@@ -85,6 +85,8 @@ class Workers {
     stop_ = true;
     pool_.clear();
   }
+  // Returns when every index has been taken and run.
+  void wait() { pool_.clear(); }
 
  private:
   std::function<void(std::size_t)> body_;
@@ -221,9 +223,10 @@ void run_sweep(const Sweep& sweep, const std::optional<Shard>& part, unsigned th
 
 void run_points(const Sweep& sweep, unsigned threads, const std::atomic<bool>& cancel,
                 const PointSink& done) {
-  const Workers workers(sweep.spec.points(), threads, [&](std::size_t i) {
+  Workers workers(sweep.spec.points(), threads, [&](std::size_t i) {
     if (!cancel) done(i, run_point(sweep, i));
   });
+  workers.wait();
 }
 
 }  // namespace vsa::sweep
