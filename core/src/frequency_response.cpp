@@ -1,16 +1,14 @@
 #include "vsa/core/frequency_response.hpp"
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "fftw_plans.hpp"
 
 namespace vsa {
 
@@ -35,22 +33,6 @@ double bisect(G g, double a, double b) {
   }
   return 0.5 * (a + b);
 }
-
-// FFTW's planner is not thread-safe: plans are made under one lock.
-std::mutex& planner_mutex() {
-  static std::mutex m;
-  return m;
-}
-
-struct PlanDeleter {
-  void operator()(fftw_plan_s* p) const {
-    const std::lock_guard lock(planner_mutex());
-    fftw_destroy_plan(p);
-  }
-};
-struct FftwDeleter {
-  void operator()(void* p) const { fftw_free(p); }
-};
 
 }  // namespace
 
@@ -235,15 +217,7 @@ Frf estimate_frf(const std::vector<double>& u, const std::vector<double>& y, dou
   }
   const std::size_t hop = len / 2;
   const std::size_t bins = len / 2 + 1;
-  std::unique_ptr<double, FftwDeleter> in(static_cast<double*>(fftw_malloc(sizeof(double) * len)));
-  std::unique_ptr<fftw_complex, FftwDeleter> out(
-      static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * bins)));
-  std::unique_ptr<fftw_plan_s, PlanDeleter> plan;
-  {
-    const std::lock_guard lock(planner_mutex());
-    plan.reset(fftw_plan_dft_r2c_1d(static_cast<int>(len), in.get(), out.get(), FFTW_ESTIMATE));
-  }
-  if (!plan) throw std::runtime_error("FFTW could not plan a transform of this length");
+  const fftw::RealTransform fft(len);
   std::vector<double> window(len);
   for (std::size_t i = 0; i < len; ++i) {  // periodic Hann
     window[i] = 0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(i) / static_cast<double>(len));
@@ -252,9 +226,9 @@ Frf estimate_frf(const std::vector<double>& u, const std::vector<double>& y, dou
   std::vector<std::complex<double>> pyu(bins, 0.0), U(bins);
   auto transform = [&](const std::vector<double>& x, std::size_t start, double mean,
                        std::vector<std::complex<double>>& X) {
-    for (std::size_t i = 0; i < len; ++i) in.get()[i] = window[i] * (x[start + i] - mean);
-    fftw_execute(plan.get());
-    for (std::size_t k = 0; k < bins; ++k) X[k] = {out.get()[k][0], out.get()[k][1]};
+    for (std::size_t i = 0; i < len; ++i) fft.in.get()[i] = window[i] * (x[start + i] - mean);
+    fft.execute();
+    for (std::size_t k = 0; k < bins; ++k) X[k] = {fft.out.get()[k][0], fft.out.get()[k][1]};
   };
   std::vector<std::complex<double>> Y(bins);
   int used = 0;
