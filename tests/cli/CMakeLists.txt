@@ -10,7 +10,7 @@ foreach(case ${VSA_CLI_CASES})
   set_tests_properties(VsaSim.${case} PROPERTIES LABELS cli)
 endforeach()
 # vsa-sim bode and frf (issue 14).
-foreach(case bode bode-bad-input frf frf-bad-input)
+foreach(case bode bode-bad-input frf frf-bad-input spectrum spectrum-bad-input)
   add_test(NAME VsaSim.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/freq_cli_test.sh
                                        $<TARGET_FILE:vsa-sim> ${case} ${VSA_RESOURCE_DIR})
   set_tests_properties(VsaSim.${case} PROPERTIES LABELS cli)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `vsa-sim bode` and `vsa-sim frf` (issue 14): vsa-sim path, case, resources.
+# End-to-end checks of `vsa-sim bode` and `vsa-sim frf` (issue 14) and `vsa-sim spectrum` (16): vsa-sim path, case, resources.
 set -uo pipefail
 sim=$1
 case=$2
@@ -24,6 +24,53 @@ cell() {
 }
 
 case "$case" in
+  spectrum)
+    # vsa-sim spectrum (issue 16): a 137 Hz sine (amplitude 0.8) on a 3 Hz one (amplitude 2) with
+    # pseudo-noise, 10 kHz for 2 s; the peak from 50 Hz up is at 137 Hz within one bin, and the
+    # flat-top window reads its amplitude.
+    awk 'BEGIN { pi = 3.141592653589793; srand(5); print "t,T_pm"
+      for (i = 0; i < 20000; i++) { t = i * 1e-4
+        printf "%.4f,%.12g\n", t, 2 * sin(2 * pi * 3 * t) + 0.8 * sin(2 * pi * 137 * t) + 0.2 * (rand() - 0.5) } }' \
+      > "$tmp/sig.csv"
+    out=$("$sim" spectrum "$tmp/sig.csv" --column T_pm --window flattop --segments 4 \
+      --peak-from 50 --out "$tmp/spec.csv") || fail "spectrum failed: $out"
+    peak=$(sed 's/.*peak at \([^ ]*\) Hz.*/\1/' <<<"$out")
+    res=$(sed 's/.*, \([^ ]*\) Hz resolution/\1/' <<<"$out")
+    amp=$(sed 's/.*amplitude \([^;]*\);.*/\1/' <<<"$out")
+    awk -v p="$peak" -v r="$res" -v a="$amp" 'BEGIN { d = p - 137; if (d < 0) d = -d
+      exit !(d <= r && a > 0.79 && a < 0.81) }' || fail "peak: $out"
+    head -1 "$tmp/spec.csv" | grep -qx 'f_hz,amplitude' || fail "header: $(head -1 "$tmp/spec.csv")"
+    # Without --peak-from the 3 Hz component is the peak; the window [0.5, 1.5] s is what is used.
+    out=$("$sim" spectrum "$tmp/sig.csv" --column T_pm --from 0.5 --to 1.5 --out "$tmp/s2.csv") \
+      || fail "windowed spectrum failed: $out"
+    grep -q "peak at 2.9997 Hz" <<<"$out" || fail "low peak (bin 3 of 10001 samples): $out"
+    grep -q "1 segment(s) of 10001 samples" <<<"$out" || fail "window: $out"
+    "$sim" spectrum "$tmp/sig.csv" --column T_pm --scaling psd --out "$tmp/psd.csv" >/dev/null \
+      || fail "psd failed"
+    head -1 "$tmp/psd.csv" | grep -qx 'f_hz,psd' || fail "psd header"
+    ;;
+  spectrum-bad-input)
+    printf 't,T_pm\n0,1\n0.001,2\n0.002,1\n' > "$tmp/short.csv"
+    awk 'BEGIN { print "t,T_pm"; for (i = 0; i < 200; i++) printf "%.3f,%d\n", i * 1e-3, i % 2 }' \
+      > "$tmp/ok.csv"
+    out=$("$sim" spectrum "$tmp/short.csv" --column T_pm --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] || fail "3 rows: exit $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --column nope --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] && grep -q "nope" <<<"$out" || fail "unknown column: exit $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --window kaiser --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] && grep -q "one of rectangular, hann" <<<"$out" || fail "window: $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --from 0.1 --to 0.1 --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] && grep -q "before --to" <<<"$out" || fail "from = to: exit $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --from 0.1 --to 0.105 --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] && grep -q "at least 16 are needed" <<<"$out" || fail "6 samples: $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --segments 0 --out "$tmp/x.csv" 2>&1); rc=$?
+    [ "$rc" -eq 105 ] || fail "--segments 0: exit $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --out /dev/full 2>&1); rc=$?
+    [ "$rc" -eq 4 ] || fail "--out /dev/full: exit $rc: $out"
+    out=$("$sim" spectrum "$tmp/ok.csv" --out "$tmp/ok.csv" 2>&1); rc=$?
+    [ "$rc" -eq 1 ] && grep -q "refusing to overwrite" <<<"$out" || fail "out = in: $rc: $out"
+    [ ! -e "$tmp/x.csv" ] || fail "a refused run left $tmp/x.csv"
+    ;;
   bode)
     "$sim" bode "$fig7" --variant 0 --loop --set loop.sample_period=5e-4 --from 1 --to 999 \
       --points 200 --out "$tmp/bode.csv" --summary "$tmp/bode.json" || fail "bode failed"
