@@ -135,7 +135,7 @@ TEST(IdentifyJob, ABenchLogIsReadOverTheRigClockWithTheAppliedTorque) {
     csv += std::to_string(t) + ',' + std::to_string(5.0 + t) + ",0," + std::to_string(0.1 * t) +
            ",0.1," + std::to_string(0.2 * t) + ",0.2,1.5,1.25,0\n";
   }
-  const IdentifySource src = parse_identify_csv(csv, "bench.csv", InputHold::kLinear);
+  const IdentifySource src = parse_identify_csv(csv, "bench.csv", InputHold::kSmooth);
   EXPECT_TRUE(src.bench_log);
   EXPECT_EQ(src.hold, InputHold::kZeroOrder);
   ASSERT_EQ(src.record.size(), 60u);
@@ -149,15 +149,15 @@ TEST(IdentifyJob, ARunCsvKeepsItsColumnsAndTheGivenHold) {
   for (int i = 0; i < 60; ++i) {
     csv += "a," + std::to_string(1e-3 * i) + ",0.1,0.2,0.3,0.4,2.5\n";
   }
-  const IdentifySource src = parse_identify_csv(csv, "run.csv", InputHold::kLinear);
+  const IdentifySource src = parse_identify_csv(csv, "run.csv", InputHold::kSmooth);
   EXPECT_FALSE(src.bench_log);
-  EXPECT_EQ(src.hold, InputHold::kLinear);
+  EXPECT_EQ(src.hold, InputHold::kSmooth);
   EXPECT_DOUBLE_EQ(src.record.T_pm_Nm[59], 2.5);
 }
 
 TEST(IdentifyJob, AFileWithoutTheColumnsNamesTheMissingOne) {
   try {
-    (void)parse_identify_csv("t,theta,T_pm\n0,0,0\n", "x.csv", InputHold::kLinear);
+    (void)parse_identify_csv("t,theta,T_pm\n0,0,0\n", "x.csv", InputHold::kSmooth);
     FAIL();
   } catch (const IdentifyError& e) {
     EXPECT_NE(std::string(e.what()).find("theta_pm"), std::string::npos) << e.what();

@@ -35,7 +35,7 @@ void rename(std::vector<std::string>& header, std::string_view from, std::string
 }  // namespace
 
 InputHold hold_for(const Scenario& s) {
-  return s.closed_loop() ? InputHold::kZeroOrder : InputHold::kLinear;
+  return s.closed_loop() ? InputHold::kZeroOrder : InputHold::kSmooth;
 }
 
 IdentifySource record_from_samples(const SampleLog& samples, const Scenario& s,

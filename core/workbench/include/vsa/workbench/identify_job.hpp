@@ -27,7 +27,7 @@ struct IdentifySource {
 };
 
 // How T_pm of a run of `s` acts between output rows: an open-loop input is a continuous signal
-// sampled by the output (linear between rows), a closed loop holds each command (zero order).
+// sampled by the output (a smooth curve through the rows), a closed loop holds each command.
 InputHold hold_for(const Scenario& s);
 
 // The record of a finished run: t, θ, θ_pm, T_pm, θ̇, θ̇_pm of every sample, the hold of `s`.
