@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -136,8 +137,14 @@ TEST(IdentifyDialog, FitsTheFinishedRunShowsEstimateAndErrorAndAppliesToEveryVar
     d->grab().save(QString::fromLocal8Bit(dir));  // docs/screenshots/identify.png, under Xvfb
   }
 
+  QSignalSpy applied(d, &IdentifyDialog::applied);
   click(button(*d, "identify.apply"));
   EXPECT_EQ(w.model().scenario().plant.J, p.value);
+  ASSERT_EQ(applied.count(), 1);  // the values the bench replay's overlay takes
+  const auto values = applied.at(0).at(0).value<std::vector<FittedValue>>();
+  ASSERT_EQ(values.size(), 1u);
+  EXPECT_EQ(values[0].key, "plant.J");
+  EXPECT_EQ(values[0].value, p.value);
   for (const Variant& v : w.model().document().study().variants) {
     EXPECT_EQ(v.scenario.plant.J, p.value) << v.label;
   }

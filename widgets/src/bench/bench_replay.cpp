@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "vsa/core/keys.hpp"
 #include "vsa/hardware/log.hpp"
 
 namespace vsa::widgets {
@@ -13,12 +14,13 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-BenchReplay load_bench_replay(const std::string& csv) {
+BenchReplay load_bench_replay(const std::string& csv, const std::vector<FittedValue>& fitted) {
   const hw::BenchLog log = hw::read_bench_csv(csv);
   std::ifstream sidecar(csv + ".json");
   if (!sidecar) throw std::runtime_error("no sidecar " + csv + ".json");
   const nlohmann::json meta = nlohmann::json::parse(sidecar);
-  const Scenario sc = parse_scenario(meta.at("scenario"), csv + ".json");
+  Scenario sc = parse_scenario(meta.at("scenario"), csv + ".json");
+  for (const FittedValue& f : fitted) scenario_key(f.key).set(sc, f.value);
   BenchReplay r;
   r.overlay = hw::overlay_simulation(log, sc);
 

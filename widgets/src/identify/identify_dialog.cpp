@@ -348,11 +348,13 @@ void IdentifyDialog::showResult(const IdentifyResult& r) {
 void IdentifyDialog::apply() {
   if (!result_) return;
   std::vector<std::pair<const ScenarioKey*, double>> values;
+  std::vector<FittedValue> fitted;
   bool restart = false;
   QStringList what;
   for (const FittedParameter& p : result_->parameters) {
     const ScenarioKey& k = scenario_key(p.key);
     values.emplace_back(&k, p.value);
+    fitted.push_back({p.key, p.value});
     restart = restart || k.restarts_run;
     what << QStringLiteral("%1 = %2").arg(utf8(k.symbol.empty() ? k.path : k.symbol),
                                           number(p.value));
@@ -369,7 +371,7 @@ void IdentifyDialog::apply() {
     return;
   }
   showMessage(tr("Applied to the model and every study variant: %1").arg(what.join(", ")), false);
-  emit applied();
+  emit applied(fitted);
 }
 
 QString IdentifyDialog::resultText() const {

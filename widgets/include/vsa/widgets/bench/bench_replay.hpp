@@ -16,8 +16,17 @@ struct BenchReplay {
   hw::Overlay overlay;
 };
 
-// Reads `csv` and its sidecar (<csv>.json, for the scenario) and simulates the scenario over it.
-// Throws std::runtime_error (the file, a column, the sidecar) or what the core throws.
-BenchReplay load_bench_replay(const std::string& csv);
+// A value applied to the model by Identify… → Apply to model: the key (kIdentifiableKeys) and
+// its estimate in the key's unit.
+struct FittedValue {
+  std::string key;
+  double value = 0.0;
+};
+
+// Reads `csv` and its sidecar (<csv>.json, for the scenario) and simulates the scenario over it,
+// with the `fitted` values in place of the sidecar's (the identified model against the rig).
+// Throws std::runtime_error (the file, a column, the sidecar), std::logic_error for a key that
+// is not a scenario key, or what the core throws (a fitted value out of its range).
+BenchReplay load_bench_replay(const std::string& csv, const std::vector<FittedValue>& fitted = {});
 
 }  // namespace vsa::widgets

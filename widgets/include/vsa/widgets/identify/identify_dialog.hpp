@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "vsa/widgets/bench/bench_replay.hpp"
 #include "vsa/workbench/identify_job.hpp"
 #include "vsa/workbench/workbench.hpp"
 
@@ -42,7 +43,9 @@ class IdentifyDialog : public QDialog {
 
  signals:
   void fitDone();  // a fit ended: a result, a failure or a cancel is shown
-  void applied();  // the estimates were applied to the model
+  // The estimates were applied to the model: the values, for the bench replay's overlay
+  // (load_bench_replay's `fitted`).
+  void applied(const std::vector<vsa::widgets::FittedValue>& values);
 
  private:
   void buildKeys();
