@@ -26,14 +26,13 @@
 namespace vsa::widgets {
 namespace {
 
-// The window on Figure 2 without friction, shown and active.
+// The window on Figure 2 without friction, shown.
 void show_active(MainWindow& w) {
   const auto fig2 = resource_dir() / "studies" / "fig2_friction_constant_k.json";
   ASSERT_TRUE(w.model().open_study(fig2));
   w.model().select_variant(1);  // "without friction": an open-loop sine through K alone
   w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));  // no shortcut is used: exposed is enough
 }
 
 // Set-up shortcuts (not the behaviour under test): a 0.2 s run at 1 ms rows made with J × 1.3,

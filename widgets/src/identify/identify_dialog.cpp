@@ -82,7 +82,7 @@ IdentifyDialog::IdentifyDialog(workbench::Workbench& model, QWidget* parent)
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     grid->addWidget(keys_[i], static_cast<int>(i / 5), static_cast<int>(i % 5));
   }
-  velocities_ = new QCheckBox(tr("Fit the velocities θ̇, θ̇_pm too"));
+  velocities_ = new QCheckBox(tr("Fit the velocities dθ/dt, dθ_pm/dt too"));
   velocities_->setObjectName(QStringLiteral("identify.velocities"));
   grid->addWidget(velocities_, grid->rowCount(), 0, 1, 5);
   layout->addWidget(keys);
@@ -284,7 +284,7 @@ void IdentifyDialog::poll() {
   if (!job_) return;
   const workbench::IdentifyJobStatus st = job_->status();
   progress_->setValue(std::min(st.progress.iteration, progress_->maximum()));
-  if (st.progress.iteration > 0) cost_->setText(tr("cost %1").arg(number(st.progress.cost)));
+  if (st.progress.iteration > 0) cost_->setText(tr("cost %1").arg(st.progress.cost, 0, 'g', 3));
   if (st.state == workbench::IdentifyJobState::kRunning) return;
   poll_->stop();
   std::optional<IdentifyResult> r = job_->result();
