@@ -25,6 +25,8 @@ void register_keys(CLI::App& app);    // vsa-sim keys [--json | --markdown]
 void register_sweep(CLI::App& app);   // vsa-sim sweep FILE --grid … and sweep-merge PART.csv…
 void register_bode(CLI::App& app);    // vsa-sim bode FILE [--loop] --out bode.csv (issue 14)
 void register_frf(CLI::App& app);     // vsa-sim frf LOG.csv --input … --output … --out frf.csv
+void register_spectrum(CLI::App& app);  // vsa-sim spectrum LOG.csv --column … --out (issue 16)
+void register_identify(CLI::App& app);  // vsa-sim identify LOG.csv --fit … --out fitted.json
 #ifdef VSA_SIM_PLOT
 void register_plot(CLI::App& app);  // vsa-sim plot STUDY.json --out fig.png|svg|pdf (GUI builds)
 #endif

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   register_sweep(app);
   register_bode(app);
   register_frf(app);
+  register_spectrum(app);
+  register_identify(app);
 #ifdef VSA_SIM_PLOT
   register_plot(app);
 #endif

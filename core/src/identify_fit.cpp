@@ -53,7 +53,8 @@ struct FitContext {
 
   double input(std::size_t row, double t) const {
     const IdentRecord& r = *record;
-    if (options.hold == InputHold::kZeroOrder || row + 1 >= r.size()) return r.T_pm_Nm[row];
+    if (row + 1 >= r.size()) return r.T_pm_Nm[row];
+    if (options.hold == InputHold::kZeroOrder) return r.T_pm_Nm[row + 1];
     // Catmull–Rom through the rows k−1 … k+2 (one-sided at the ends): a sampled smooth signal
     // with an error of O(h⁴), where a straight line between rows is off by (ω·h)²/8.
     const std::vector<double>& u = r.T_pm_Nm;
@@ -297,13 +298,16 @@ double correlation_time(const std::vector<double>& e, std::size_t batch) {
   return var > 0.0 ? std::max(1.0, static_cast<double>(batch) * var_means / var) : 1.0;
 }
 
+// θ̇ goes both ways by more than ten Stribeck velocities and 1 % of its largest magnitude (the
+// transmission's ringing at a start is no reversal).
 bool reverses(const std::vector<double>& omega, double v_s) {
-  bool up = false, down = false;
+  double hi = 0.0, lo = 0.0;
   for (const double w : omega) {
-    up = up || w > v_s;
-    down = down || w < -v_s;
+    hi = std::max(hi, w);
+    lo = std::min(lo, w);
   }
-  return up && down;
+  const double threshold = std::max(10.0 * v_s, 0.01 * std::max(hi, -lo));
+  return hi > threshold && -lo > threshold;
 }
 
 }  // namespace
@@ -379,9 +383,11 @@ IdentifyResult identify(const IdentifyRequest& q) {
   if (have_cov) have_cov = covariance.GetCovarianceBlock(ratio.data(), ratio.data(), cov.data());
   double sigma2 = 2.0 * summary.final_cost / static_cast<double>(n_residuals - n_unknowns);
   if (!have_cov) {
-    res.warnings.push_back(
-        "the record does not identify the parameters together (rank-deficient Jacobian: no "
-        "covariance); fit fewer of them or excite the rig more");
+    std::string names;
+    for (const std::string& k : q.keys) names += (names.empty() ? "" : ", ") + k;
+    res.warnings.push_back("the record does not identify " + names +
+                           " together (rank-deficient Jacobian: no covariance); fit fewer of "
+                           "them or excite the rig more");
     std::fill(cov.begin(), cov.end(), std::numeric_limits<double>::quiet_NaN());
   }
 

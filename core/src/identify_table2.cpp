@@ -14,7 +14,12 @@ double response_time_s(const Scenario& base, double J_kgm2) {
   Scenario s = base;
   s.plant.J = J_kgm2;
   RunSummary acc(s);
-  run_streamed(s, [&acc](const Sample& x) { acc.add(x); });
+  try {
+    run_streamed(s, [&acc](const Sample& x) { acc.add(x); });
+  } catch (const DivergenceError& e) {
+    throw IdentifyError("the Table 2 step diverges at J = " + std::to_string(J_kgm2) +
+                        " kg·m²: " + e.what());
+  }
   return acc.result().at("step").at("response_time_s").get<double>();
 }
 

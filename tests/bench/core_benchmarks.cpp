@@ -7,6 +7,7 @@
 #include "vsa/control/controller.hpp"
 #include "vsa/control/reference.hpp"
 #include "vsa/core/frequency_response.hpp"
+#include "vsa/core/identify.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/core/sweep.hpp"
@@ -161,6 +162,35 @@ void BM_Frf10sLogAt10kHz(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(vsa::estimate_frf(u, y, 1e-4, 8));
 }
 BENCHMARK(BM_Frf10sLogAt10kHz)->Unit(benchmark::kMillisecond);
+
+// Issue 15: four parameters (J, C, K_a, T_c) fitted to a 10 s record at 1 kHz of the
+// identification study's closed-loop variant (the Figure 7 controller, held commands), on 2
+// threads; target < 30 s.
+void BM_Identify4Params10sAt1kHz(benchmark::State& state) {
+  vsa::Scenario truth = study_variant("identification.json", 1);
+  truth.plant.J *= 1.3;
+  truth.plant.C *= 2.0;
+  truth.friction.T_c *= 0.6;
+  vsa::IdentifyRequest q;
+  q.base = study_variant("identification.json", 1);
+  q.keys = {"plant.J", "plant.C", "plant.K_a", "friction.T_c"};
+  q.options.threads = 2;
+  for (const vsa::Sample& x : vsa::run(truth)) {
+    q.record.t_s.push_back(x.t);
+    q.record.theta_rad.push_back(x.theta);
+    q.record.theta_pm_rad.push_back(x.theta_pm);
+    q.record.T_pm_Nm.push_back(x.T_pm);
+  }
+  q.record.origin = "closed-loop record";
+  int iterations = 0;
+  for (auto _ : state) {
+    const vsa::IdentifyResult r = vsa::identify(q);
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r.final_cost);
+  }
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_Identify4Params10sAt1kHz)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

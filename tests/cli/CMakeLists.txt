@@ -15,3 +15,9 @@ foreach(case bode bode-bad-input frf frf-bad-input spectrum spectrum-bad-input)
                                        $<TARGET_FILE:vsa-sim> ${case} ${VSA_RESOURCE_DIR})
   set_tests_properties(VsaSim.${case} PROPERTIES LABELS cli)
 endforeach()
+# vsa-sim identify (issue 15).
+foreach(case identify identify-bad-input)
+  add_test(NAME VsaSim.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/identify_cli_test.sh
+                                       $<TARGET_FILE:vsa-sim> ${case} ${VSA_RESOURCE_DIR})
+  set_tests_properties(VsaSim.${case} PROPERTIES LABELS cli)
+endforeach()

@@ -29,7 +29,7 @@ struct IdentRecord {
   std::vector<double> t_s;           // s
   std::vector<double> theta_rad;     // θ
   std::vector<double> theta_pm_rad;  // θ_pm
-  std::vector<double> T_pm_Nm;       // T_pm, held over each row's interval (IdentifyOptions::hold)
+  std::vector<double> T_pm_Nm;       // T_pm, between rows as IdentifyOptions::hold says
   // θ̇ and θ̇_pm when the record has them (else empty): fitted as extra channels when
   // IdentifyOptions::fit_velocities is set, and the segments' starting velocity either way.
   std::vector<double> omega_rad_s;
@@ -54,9 +54,11 @@ IdentRecord read_run_csv(const std::filesystem::path& csv, const std::string& va
 
 // How T_pm acts between two rows.
 enum class InputHold {
-  kZeroOrder,  // each row's value until the next row (a sampled controller, a rig)
-  kSmooth,     // a cubic (Catmull–Rom) through the rows: a continuous open-loop signal sampled by
-               // the logger (a straight line would be off by (ω·h)²/8 and bias K_a)
+  // Held: a row's T_pm is the torque applied over the interval that ends at that row (a sampled
+  // command logged with the state it produced: `vsa-sim run` in closed loop, a rig's T_meas).
+  kZeroOrder,
+  kSmooth,  // a cubic (Catmull–Rom) through the rows: a continuous open-loop signal sampled by
+            // the logger (a straight line would be off by (ω·h)²/8 and bias K_a)
 };
 
 struct IdentifyOptions {
