@@ -1,6 +1,6 @@
 #include "vsa/workbench/csv_export.hpp"
 
-#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -15,12 +15,16 @@ void write_csv(const std::filesystem::path& file, const std::vector<RunResult>& 
   const bool with_variant = runs.size() > 1;
   write_csv_header(out, closed_loop, with_variant);
   for (const RunResult& r : runs) {
-    const auto first = std::lower_bound(r.samples.begin(), r.samples.end(), t0,
-                                        [](const Sample& s, double t) { return s.t < t; });
-    const auto last = std::upper_bound(first, r.samples.end(), t1,
-                                       [](double t, const Sample& s) { return t < s.t; });
-    write_csv_rows(out, std::span<const Sample>(first, last), closed_loop,
-                   with_variant ? r.label : std::string{});
+    if (!r.samples.raw_available()) {
+      throw std::runtime_error(file.string() + ": " + r.label + ": " + r.samples.error());
+    }
+    // Past t1: the first sample after it (t1 may be +inf).
+    const std::size_t first = r.samples.lower_bound(t0);
+    std::size_t last = r.samples.size();
+    if (std::isfinite(t1)) last = r.samples.lower_bound(std::nextafter(t1, INFINITY));
+    r.samples.for_each_piece(first, last, [&](std::span<const Sample> piece) {
+      write_csv_rows(out, piece, closed_loop, with_variant ? r.label : std::string{});
+    });
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }

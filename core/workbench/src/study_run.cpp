@@ -14,15 +14,21 @@ RunResult simulate(const Variant& v, const std::atomic<bool>& cancel) {
   r.label = v.label;
   try {
     Simulation sim(v.scenario);
-    r.samples.push_back(sim.current());
+    // Summarised as the samples stream into the store: an every-step run is never held whole.
+    RunSummary summary(v.scenario);
+    const auto keep = [&](const Sample& s) {
+      r.samples.append(s);
+      summary.add(s);
+    };
+    keep(sim.current());
     while (!sim.finished()) {
       if (cancel.load(std::memory_order_relaxed)) {
         r.error = "cancelled";
         return r;
       }
-      r.samples.push_back(sim.advance());
+      keep(sim.advance());
     }
-    r.summary = summarize(v.scenario, r.samples);
+    r.summary = summary.result();
   } catch (const std::exception& e) {
     r.error = e.what();
   }

@@ -115,8 +115,10 @@ void Workbench::take_results() {
   doc_.set_results(std::move(*results));
   std::string errors;
   for (const RunResult& r : doc_.results()) {
-    if (r.error.empty()) continue;
-    errors += (errors.empty() ? "" : "; ") + r.label + ": " + r.error;
+    // A run whose spill file failed is complete but drawn from its envelope only.
+    const std::string& why = r.error.empty() ? r.samples.error() : r.error;
+    if (why.empty()) continue;
+    errors += (errors.empty() ? "" : "; ") + r.label + ": " + why;
   }
   if (!errors.empty()) say(errors);
   if (observer_ != nullptr) observer_->results_changed();
@@ -154,7 +156,8 @@ bool Workbench::pin_reference() {
     say("Nothing to pin yet: run the simulation first");
     return false;
   }
-  doc_.pin_reference(RunResult{"reference", live_samples_.to_vector(), std::string(), nullptr});
+  doc_.pin_reference(
+      RunResult{"reference", TraceStore::from(live_samples_.to_vector()), std::string(), nullptr});
   if (observer_ != nullptr) observer_->reference_pinned();
   std::ostringstream msg;
   msg << "Pinned the run up to t = " << live_samples_.back().t << " s as the reference";
@@ -197,9 +200,10 @@ void Workbench::write_csv(const std::filesystem::path& file, bool study, double 
   if (study) {
     workbench::write_csv(file, doc_.results(), closed_loop, t0, t1);
   } else {
-    workbench::write_csv(file,
-                         {RunResult{"live", live_samples_.to_vector(), std::string(), nullptr}},
-                         closed_loop, t0, t1);
+    workbench::write_csv(
+        file,
+        {RunResult{"live", TraceStore::from(live_samples_.to_vector()), std::string(), nullptr}},
+        closed_loop, t0, t1);
   }
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <qcustomplot.h>
+
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -22,9 +24,14 @@ Study short_study(const char* file) {
 TEST(StudyFigure, OverlaysEveryVariantUnderTheStudyTitle) {
   const Study st = short_study("fig2_friction_constant_k.json");
   std::vector<workbench::RunResult> runs;
-  for (const Variant& v : st.variants) runs.push_back({v.label, run(v.scenario), {}});
+  for (const Variant& v : st.variants) {
+    runs.push_back({v.label, workbench::TraceStore::from(run(v.scenario)), {}});
+  }
   PlotView view;
   show_study(view, st, runs);
+  view.resize(800, 600);
+  view.show();
+  view.customPlot()->replot();  // a stored run's traces hold what the frame shows
   EXPECT_EQ(view.panelCount(), st.plots.size());
   EXPECT_EQ(view.seriesCount(), static_cast<int>(st.variants.size()));
   EXPECT_EQ(view.title(), QString::fromStdString(st.title));

@@ -48,7 +48,7 @@ BenchPlot::BenchPlot() : view_(new PlotView) {
 void BenchPlot::clear() {
   view_->removeSeries(SeriesRole::kReference);  // a replayed log's simulation
   window_.clear();
-  view_->setSeriesData(series_, {});
+  view_->setSeriesData(series_, std::span<const Sample>());
   view_->setTimeRange(0.0, kWindowS);
   rig_t0_ = 0.0;
   samples_received_ = 0;

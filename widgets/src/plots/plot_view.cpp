@@ -93,7 +93,10 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new Canvas(this)) {
   connect(plot_, &QCustomPlot::mouseMove, this, &PlotView::onMouseMove);
   connect(plot_, &QCustomPlot::legendClick, this,
           [this](QCPLegend*, QCPAbstractLegendItem* item) { toggleTrace(item); });
-  connect(plot_, &QCustomPlot::afterLayout, this, &PlotView::fitLayout);
+  connect(plot_, &QCustomPlot::afterLayout, this, [this] {
+    fitLayout();
+    fillStored();  // after the layout: the axis rects have their final width
+  });
   applyPalette();
 }
 
@@ -371,6 +374,7 @@ void PlotView::reserveSeries(int series, int points) {
 }
 
 void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
+  series_.at(static_cast<std::size_t>(series)).store.reset();
   for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
     for (Trace& trace : panel) {
       if (trace.curve) {
@@ -383,7 +387,108 @@ void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
     }
   }
   appendSeriesData(series, samples);
+  hideZeroTraces(series_.at(static_cast<std::size_t>(series)));
+}
+
+void PlotView::setSeriesData(int series, const workbench::TraceStore& samples) {
   Series& s = series_.at(static_cast<std::size_t>(series));
+  s.store = samples;
+  const std::size_t n = samples.size();
+  // X–Y traces: every n-th raw sample (a decimated curve; the envelope pairs no x with y).
+  std::vector<Sample> every_nth;
+  const std::size_t stride = std::max<std::size_t>(1, (n + kCurvePoints - 1) / kCurvePoints);
+  samples.for_each_piece(0, n, [&, i = std::size_t{0}](std::span<const Sample> piece) mutable {
+    for (const Sample& x : piece) {
+      if (i++ % stride == 0) every_nth.push_back(x);
+    }
+  });
+  for (auto& panel : s.traces) {
+    for (Trace& trace : panel) {
+      trace.x_lo = trace.y_lo = 1.0;
+      trace.x_hi = trace.y_hi = 0.0;
+      if (trace.curve) {
+        static_cast<QCPCurve*>(trace.plottable)->data()->clear();
+        appendTrace(trace, every_nth);
+        continue;
+      }
+      static_cast<QCPGraph*>(trace.plottable)->data()->clear();
+      // Autoscale's bounds from the envelope's top: the whole run without reading it.
+      const workbench::MinMaxPyramid::Bin all = samples.envelope(trace.y).query(0, n);
+      if (n == 0 || all.empty()) continue;
+      trace.x_lo = samples.front().t;
+      trace.x_hi = samples.back().t;
+      trace.y_lo = all.lo;
+      trace.y_hi = all.hi;
+    }
+  }
+  hideZeroTraces(s);
+  filled_.reset();
+}
+
+void PlotView::fillStored() {
+  const auto time =
+      std::find_if(panels_.begin(), panels_.end(), [](const Panel& p) { return p.time_axis; });
+  if (time == panels_.end()) return;
+  const QCPRange range = time->rect->axis(QCPAxis::atBottom)->range();
+  const Fill now{range.lower, range.upper, time->rect->width()};
+  if (filled_ == now) return;
+  filled_ = now;
+  for (Series& s : series_) {
+    if (s.store) fillWindow(s, range, now.width_px);
+  }
+}
+
+void PlotView::fillWindow(Series& s, const QCPRange& range, int width_px) {
+  const workbench::TraceStore& store = *s.store;
+  const std::size_t n = store.size();
+  if (n == 0 || width_px <= 0 || range.size() <= 0.0) return;
+  // One sample beyond each end of the range, so that the lines run to the edges.
+  std::size_t first = store.lower_bound(range.lower);
+  first = first > 0 ? first - 1 : 0;
+  const std::size_t last = std::min(n, store.lower_bound(range.upper) + 1);
+  const bool raw = store.raw_available() &&
+                   last - first <= static_cast<std::size_t>(kRawSamplesPerPixel) * width_px;
+  std::vector<Sample> window;
+  if (raw) window = store.read(first, last - first);
+  // Envelope: pixel column k reads the level-0 bins from the one holding its left edge to the
+  // one holding its right edge (neighbours share a bin: no sample falls between two columns).
+  const double px_s = range.size() / width_px;
+  std::vector<std::size_t> edges;
+  if (!raw) {
+    const std::vector<double>& bin_t = store.bin_start_t();
+    for (int k = 0; k <= width_px; ++k) {
+      const auto after = std::upper_bound(bin_t.begin(), bin_t.end(), range.lower + k * px_s);
+      edges.push_back(after == bin_t.begin() ? 0
+                                             : static_cast<std::size_t>(after - bin_t.begin()) - 1);
+    }
+  }
+  for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
+    if (!panels_[pi].time_axis) continue;
+    for (Trace& trace : s.traces[pi]) {
+      QVector<QCPGraphData> points;
+      if (raw) {
+        points.reserve(static_cast<qsizetype>(window.size()));
+        for (const Sample& x : window) points.append(QCPGraphData(x.t, x.*trace.y));
+      } else {
+        const workbench::MinMaxPyramid& envelope = store.envelope(trace.y);
+        points.reserve(2 * width_px);
+        for (int k = 0; k < width_px; ++k) {
+          const double left = range.lower + k * px_s;
+          if (left + px_s < store.front().t || left > store.back().t) continue;  // no data there
+          const workbench::MinMaxPyramid::Bin b = envelope.query_bins(edges[k], edges[k + 1] + 1);
+          if (b.empty()) continue;
+          // Min then max at the column's centre: a vertical stroke per column, a band overall.
+          const double t = left + 0.5 * px_s;
+          points.append(QCPGraphData(t, b.lo));
+          points.append(QCPGraphData(t, b.hi));
+        }
+      }
+      static_cast<QCPGraph*>(trace.plottable)->data()->set(points, true);
+    }
+  }
+}
+
+void PlotView::hideZeroTraces(Series& s) {
   for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
     for (Trace& trace : s.traces[pi]) {
       // Zero throughout says nothing (no observer, no friction) and would cover the axis line.
@@ -403,29 +508,32 @@ void PlotView::setSeriesData(int series, std::span<const Sample> samples) {
 
 void PlotView::appendSeriesData(int series, std::span<const Sample> samples) {
   if (samples.empty()) return;
-  QVector<double> xs(static_cast<int>(samples.size())), ys(static_cast<int>(samples.size()));
   for (auto& panel : series_.at(static_cast<std::size_t>(series)).traces) {
-    for (Trace& trace : panel) {
-      for (std::size_t i = 0; i < samples.size(); ++i) {
-        const double x = trace.x_minus != nullptr ? samples[i].*trace.x - samples[i].*trace.x_minus
-                                                  : samples[i].*trace.x;
-        const double y = samples[i].*trace.y;
-        xs[static_cast<int>(i)] = x;
-        ys[static_cast<int>(i)] = y;
-        if (!std::isfinite(x) || !std::isfinite(y)) continue;  // QCustomPlot draws a gap
-        if (trace.x_lo > trace.x_hi) {
-          trace.x_lo = trace.x_hi = x;
-          trace.y_lo = trace.y_hi = y;
-        } else {
-          trace.x_lo = std::min(trace.x_lo, x);
-          trace.x_hi = std::max(trace.x_hi, x);
-          trace.y_lo = std::min(trace.y_lo, y);
-          trace.y_hi = std::max(trace.y_hi, y);
-        }
-      }
-      appendPoints(trace, xs, ys);
+    for (Trace& trace : panel) appendTrace(trace, samples);
+  }
+}
+
+void PlotView::appendTrace(Trace& trace, std::span<const Sample> samples) {
+  if (samples.empty()) return;
+  QVector<double> xs(static_cast<int>(samples.size())), ys(static_cast<int>(samples.size()));
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double x = trace.x_minus != nullptr ? samples[i].*trace.x - samples[i].*trace.x_minus
+                                              : samples[i].*trace.x;
+    const double y = samples[i].*trace.y;
+    xs[static_cast<int>(i)] = x;
+    ys[static_cast<int>(i)] = y;
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;  // QCustomPlot draws a gap
+    if (trace.x_lo > trace.x_hi) {
+      trace.x_lo = trace.x_hi = x;
+      trace.y_lo = trace.y_hi = y;
+    } else {
+      trace.x_lo = std::min(trace.x_lo, x);
+      trace.x_hi = std::max(trace.x_hi, x);
+      trace.y_lo = std::min(trace.y_lo, y);
+      trace.y_hi = std::max(trace.y_hi, y);
     }
   }
+  appendPoints(trace, xs, ys);
 }
 
 void PlotView::appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys) {

@@ -48,7 +48,7 @@ bool render_study(const Study& study, const QString& path, int width, int height
   std::vector<workbench::RunResult> runs;
   for (const Variant& v : study.variants) {
     try {
-      runs.push_back({v.label, run(v.scenario), {}});
+      runs.push_back({v.label, workbench::TraceStore::from(run(v.scenario)), {}});
     } catch (const DivergenceError& e) {
       // Its own kind (vsa-sim exits 3 for it), with the variant named.
       throw DivergenceError("variant \"" + v.label + "\": " + e.what());

@@ -5,12 +5,15 @@
 #include <vector>
 
 #include "vsa/core/sample.hpp"
+#include "vsa/workbench/trace_store.hpp"
 
 namespace vsa::workbench {
 
 struct RunResult {
   std::string label;
-  std::vector<Sample> samples;
+  // The run's samples: its envelope, and the raw samples in memory or in a temporary file for a
+  // long run (a study recorded at every step). Copies of the result share them.
+  TraceStore samples;
   std::string error;  // empty when the run completed
   // vsa::summarize of the run, made where the run was (on a study thread), so that the view does
   // not scan the samples again; null when not made.

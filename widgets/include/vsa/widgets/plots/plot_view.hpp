@@ -4,12 +4,14 @@
 // study variant, the pinned reference or the faint ghost of the previous result.
 #include <QString>
 #include <QWidget>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
+#include "vsa/workbench/trace_store.hpp"
 
 class QCustomPlot;
 class QCPAbstractPlottable;
@@ -18,6 +20,7 @@ class QCPAbstractLegendItem;
 class QCPItemStraightLine;
 class QCPItemText;
 class QCPLegend;
+class QCPRange;
 class QCPTextElement;
 class QMouseEvent;
 
@@ -48,6 +51,14 @@ class PlotView : public QWidget {
   // A complete run. A trace that is zero throughout (T̂d of a law without an observer) is not
   // drawn and has no legend entry.
   void setSeriesData(int series, std::span<const Sample> samples);
+  // A complete run kept in a TraceStore (shared, not copied). Its time traces hold only what the
+  // visible range needs, re-read just before a frame whose range or width changed: the raw
+  // samples when the range holds at most kRawSamplesPerPixel per pixel column, else one min and
+  // one max per pixel column from the store's envelope (a chattering torque is drawn as its band
+  // at any zoom). X–Y traces get every n-th raw sample, at most kCurvePoints.
+  void setSeriesData(int series, const workbench::TraceStore& samples);
+  static constexpr int kRawSamplesPerPixel = 4;
+  static constexpr int kCurvePoints = 20000;
   // More samples of a streaming run (every trace stays drawn).
   void appendSeriesData(int series, std::span<const Sample> samples);
   void removeSeries(SeriesRole role);
@@ -114,7 +125,15 @@ class PlotView : public QWidget {
   };
   struct Series {
     SeriesRole role = SeriesRole::kRun;
-    std::vector<std::vector<Trace>> traces;  // [panel][column]
+    std::vector<std::vector<Trace>> traces;      // [panel][column]
+    std::optional<workbench::TraceStore> store;  // set: the time traces are filled from it
+  };
+  // What the stored series' time traces were filled for: a frame with another range or width
+  // fills them again.
+  struct Fill {
+    double t0 = 0.0, t1 = 0.0;
+    int width_px = 0;
+    bool operator==(const Fill&) const = default;
   };
   struct Panel {
     PlotSpec spec;
@@ -126,6 +145,9 @@ class PlotView : public QWidget {
   };
 
   void fitValues();
+  void fillStored();
+  void fillWindow(Series& s, const QCPRange& range, int width_px);
+  void hideZeroTraces(Series& s);
   void fitLayout();
   void applyPalette();
   void onMouseMove(QMouseEvent* event);
@@ -133,6 +155,7 @@ class PlotView : public QWidget {
   void toggleTrace(QCPAbstractLegendItem* item);
   void dimHiddenEntries();
   void dropTraces(Series& series);
+  static void appendTrace(Trace& trace, std::span<const Sample> samples);
   static void appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys);
   void syncTimeAxes(QCPAxisRect* source);
 
@@ -145,7 +168,8 @@ class PlotView : public QWidget {
   double span_t0_s_ = 0.0, span_t1_s_ = 0.0;  // the time span (empty: the axis as it is)
   QPoint press_pos_;                          // where the mouse went down (drag or click)
   bool syncing_ = false;
-  bool stale_ = false;  // data changed while hidden
+  bool stale_ = false;          // data changed while hidden
+  std::optional<Fill> filled_;  // empty: the stored series must be filled at the next frame
   int color_cursor_ = 0;
 };
 

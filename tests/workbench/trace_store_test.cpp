@@ -1,0 +1,118 @@
+// The trace store: the raw samples read back equal those appended, in memory and spilled to its
+// temporary file; the envelope is the columns' min/max; a failing write gives a message and an
+// envelope-only store, not a crash.
+#include "vsa/workbench/trace_store.hpp"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <vector>
+
+namespace vsa::workbench {
+namespace {
+
+Sample numbered(std::size_t i) {
+  Sample s;
+  s.t = 1e-6 * static_cast<double>(i);
+  s.theta = std::sin(static_cast<double>(i));
+  s.T_pm = (i % 2) != 0 ? 1.0 : -1.0;  // switching every sample, like the SMC torque
+  s.theta1 = static_cast<double>(i);
+  return s;
+}
+
+std::vector<Sample> run(std::size_t first, std::size_t n) {
+  std::vector<Sample> out;
+  for (std::size_t i = first; i < first + n; ++i) out.push_back(numbered(i));
+  return out;
+}
+
+void expect_equal(const std::vector<Sample>& got, const std::vector<Sample>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    for (const SampleColumn& c : kSampleColumns) {
+      ASSERT_EQ(got[i].*c.member, want[i].*c.member) << c.name << " of sample " << i;
+    }
+  }
+}
+
+TEST(TraceStore, ARawWindowReadBackEqualsWhatWasAppendedWithAndWithoutSpill) {
+  for (const std::size_t memory : {std::size_t{1} << 20, std::size_t{1000}}) {
+    TraceStore::Options options;
+    options.memory_samples = memory;
+    TraceStore store(options);
+    const std::size_t n = 50000;
+    // Odd batch sizes: windows straddle the file and the write buffer.
+    for (std::size_t i = 0; i < n;) {
+      const std::size_t batch = std::min<std::size_t>(1 + i % 777, n - i);
+      store.append(run(i, batch));
+      i += batch;
+    }
+    ASSERT_EQ(store.spilled(), memory < n);
+    ASSERT_TRUE(store.raw_available()) << store.error();
+    ASSERT_EQ(store.size(), n);
+    expect_equal(store.read(0, n), run(0, n));
+    expect_equal(store.read(12345, 1000), run(12345, 1000));
+    expect_equal(store.read(n - 10, 100), run(n - 10, 10));  // clamped at the end
+    EXPECT_TRUE(store.read(n, 5).empty());
+    EXPECT_EQ(store.back().t, numbered(n - 1).t);
+    EXPECT_EQ(store.lower_bound(numbered(31415).t), 31415u);
+    EXPECT_EQ(store.lower_bound(numbered(31415).t - 0.5e-6), 31415u);
+    EXPECT_EQ(store.lower_bound(-1.0), 0u);
+    EXPECT_EQ(store.lower_bound(1.0), n);
+  }
+}
+
+TEST(TraceStore, ASpilledRunKeepsOnlyItsEnvelopeAndABufferInMemory) {
+  TraceStore::Options options;
+  options.memory_samples = 4096;
+  TraceStore store(options);
+  const std::size_t n = 400000;  // 57.6 MB of samples
+  for (std::size_t i = 0; i < n; ++i) store.append(numbered(i));
+  ASSERT_TRUE(store.spilled());
+  // Envelopes: 18 columns × 8 B per 64 samples (+ a third) ≈ 0.9 MB; buffer ≤ 4096 samples.
+  EXPECT_LT(store.bytes(), std::size_t{3} << 20);
+  const MinMaxPyramid& torque = store.envelope(&Sample::T_pm);
+  EXPECT_EQ(torque.query(0, n).lo, -1.0f);
+  EXPECT_EQ(torque.query(0, n).hi, 1.0f);
+  EXPECT_EQ(store.envelope(&Sample::theta1).query(0, n).hi, static_cast<float>(n - 1));
+  expect_equal(store.read(n - 5000, 5000), run(n - 5000, 5000));
+}
+
+TEST(TraceStore, CopiesShareTheSamples) {
+  TraceStore a;
+  a.append(run(0, 10));
+  const TraceStore b = a;  // a pin or a ghost: no copy of the samples
+  a.append(numbered(10));
+  EXPECT_EQ(b.size(), 11u);
+}
+
+TEST(TraceStore, AFullDiskGivesAMessageAndTheEnvelopeNotACrash) {
+  const int full = ::open("/dev/full", O_WRONLY | O_CLOEXEC);
+  ASSERT_GE(full, 0);
+  TraceStore::Options options;
+  options.memory_samples = 100;
+  options.spill_fd = full;  // every write: ENOSPC
+  TraceStore store(options);
+  store.append(run(0, 1000));
+  EXPECT_FALSE(store.raw_available());
+  EXPECT_NE(store.error().find("No space left"), std::string::npos) << store.error();
+  EXPECT_TRUE(store.read(0, 10).empty());
+  EXPECT_EQ(store.size(), 1000u);
+  EXPECT_EQ(store.envelope(&Sample::T_pm).query(0, 1000).hi, 1.0f);
+  EXPECT_EQ(store.back().t, numbered(999).t);
+}
+
+TEST(TraceStore, AFolderThatCannotHoldTheFileGivesAMessage) {
+  TraceStore::Options options;
+  options.memory_samples = 10;
+  options.spill_dir = "/nonexistent/folder";
+  TraceStore store(options);
+  store.append(run(0, 100));
+  EXPECT_FALSE(store.raw_available());
+  EXPECT_NE(store.error().find("/nonexistent/folder"), std::string::npos) << store.error();
+}
+
+}  // namespace
+}  // namespace vsa::workbench
