@@ -16,7 +16,12 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "vsa/core/resources.hpp"
@@ -207,6 +212,56 @@ BENCHMARK(BM_EventLoopLatencyBenchArmedWithPlotsAndLog)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
+
+// Issue 13: /proc/self/status's VmHWM or VmRSS in MB (0 when not found).
+double status_mb(const char* field) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind(field, 0) == 0) return std::stod(line.substr(std::strlen(field) + 1)) / 1024.0;
+  }
+  return 0.0;
+}
+
+// Issue 13: the Figure 7 study's first two variants recorded at every step (sim.output_dt =
+// sim.dt = 1 µs: 4 M samples each), shown in the Study tab; each iteration redraws it at full
+// view (range 0) or zoomed to 1 ms (range 1) as a wheel or the zoom box would, and waits for the
+// frame. The counters are the process's resident memory with the study shown.
+void BM_EveryStepStudyRedraw(benchmark::State& state) {
+  const QTemporaryDir dir;
+  std::ifstream in(resource_dir() / "studies" / "fig7_tracking_constant_k.json");
+  nlohmann::json study = nlohmann::json::parse(in);
+  study["variants"].erase(2);  // two variants
+  const std::filesystem::path file = dir.filePath(QStringLiteral("fig7_two.json")).toStdString();
+  std::ofstream(file) << study.dump();
+  MainWindow w;
+  w.resize(1400, 900);
+  w.show();
+  QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
+  w.model().open_study(file);
+  spy.wait(60000);
+  spy.clear();
+  w.model().apply_edit(
+      {"record every step", [](Scenario& s) { s.sim.output_dt = s.sim.dt; }, true});
+  spy.wait(600000);
+  auto* study_view = w.findChild<PlotView*>(QStringLiteral("plot.study"));
+  w.tabs()->setCurrentWidget(study_view);
+  QApplication::processEvents();
+  const bool zoomed = state.range(0) == 1;
+  for (auto _ : state) {
+    if (zoomed) {
+      study_view->zoomTime(2.0, 2.001);
+    } else {
+      study_view->setAutoscale(true);
+    }
+    study_view->redraw();
+    QApplication::processEvents();
+    study_view->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  }
+  state.counters["VmHWM_MB"] = status_mb("VmHWM:");
+  state.counters["VmRSS_MB"] = status_mb("VmRSS:");
+}
+BENCHMARK(BM_EveryStepStudyRedraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StartupToFirstFrame(benchmark::State& state) {
   for (auto _ : state) {

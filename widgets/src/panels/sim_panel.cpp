@@ -1,5 +1,6 @@
 #include "vsa/widgets/panels/sim_panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -35,6 +36,7 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Integrator"), integrator_);
   connect(integrator_, &QComboBox::activated, this, [this] {
     const auto i = static_cast<IntegratorType>(integrator_->currentData().toInt());
+    showIntegrator(i);
     emit edited({tr("integrator: %1").arg(integrator_->currentText()),
                  [i](Scenario& s) { s.sim.integrator = i; }, true});
   });
@@ -51,6 +53,7 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
   presets->addWidget(fast);
   layout->addLayout(presets);
   connect(paper, &QPushButton::clicked, this, [this] {
+    showIntegrator(IntegratorType::kRk4);
     emit edited({tr("paper setting"),
                  [](Scenario& s) {
                    s.sim.integrator = IntegratorType::kRk4;
@@ -58,7 +61,10 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
                  },
                  true});
   });
-  connect(fast, &QPushButton::clicked, this, [this] { emit edited(fastSetting()); });
+  connect(fast, &QPushButton::clicked, this, [this] {
+    showIntegrator(IntegratorType::kDopri5);
+    emit edited(fastSetting());
+  });
 
   for (auto [slider, path] :
        {std::pair{&dt_, "sim.dt"}, {&output_dt_, "sim.output_dt"}, {&duration_, "sim.duration"}}) {
@@ -66,6 +72,17 @@ SimPanel::SimPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(*slider);
     connect(*slider, &KeySlider::edited, this, &SimPanel::edited);
   }
+  every_step_ = new QCheckBox(tr("Record every step"), this);
+  every_step_->setObjectName(QStringLiteral("sim.every_step"));
+  layout->addWidget(every_step_);
+  // Through the output step's own edit (sim.output_dt = sim.dt): one sample per RK4 step, so the
+  // plots show the SMC torque switching at 1 µs instead of aliasing it away at 10 kHz.
+  connect(every_step_, &QCheckBox::clicked, this, [this](bool every) {
+    const double coarse = coarse_output_dt_s_;
+    emit edited({every ? tr("record every step") : tr("output step %1 s").arg(coarse),
+                 [every, coarse](Scenario& s) { s.sim.output_dt = every ? s.sim.dt : coarse; },
+                 true});
+  });
   layout->addStretch(1);
 }
 
@@ -89,6 +106,22 @@ ParamSlider* SimPanel::duration() const {
 void SimPanel::setScenario(const Scenario& s) {
   integrator_->setCurrentIndex(integrator_->findData(static_cast<int>(s.sim.integrator)));
   for (KeySlider* slider : {dt_, output_dt_, duration_}) slider->setValue(slider->key().get(s));
+  if (s.sim.output_dt != s.sim.dt) coarse_output_dt_s_ = s.sim.output_dt;
+  every_step_->setChecked(s.sim.output_dt == s.sim.dt);
+  showIntegrator(s.sim.integrator);
+}
+
+void SimPanel::showIntegrator(IntegratorType integrator) {
+  // The window shows the scenario again only on loads and refusals: the panel's own edits of the
+  // integrator (the box, the two settings) update the check box here.
+  const bool fixed_step = integrator == IntegratorType::kRk4;
+  if (!fixed_step) every_step_->setChecked(false);
+  every_step_->setEnabled(fixed_step);
+  every_step_->setToolTip(
+      fixed_step ? tr("One sample per integration step (output step = step): the plots draw the "
+                      "band of a chattering torque and show the raw samples when zoomed in; a "
+                      "long run keeps its raw samples in a temporary file")
+                 : tr("Only for the fixed-step RK4 integrator: DOPRI5's step changes as it goes"));
 }
 
 void SimPanel::setSpeed(double realtime_factor) {

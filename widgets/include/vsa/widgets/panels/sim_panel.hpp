@@ -1,11 +1,13 @@
 #pragma once
 // Simulation panel: integrator, step, output spacing, duration (these restart the run) and the
-// speed of the live run, from slow motion to as fast as possible (this does not).
+// speed of the live run, from slow motion to as fast as possible (this does not), and "record
+// every step" (the output step set to the integration step, for the SMC torque's chattering).
 #include <QWidget>
 
 #include "vsa/core/scenario.hpp"
 #include "vsa/widgets/panels/scenario_edit.hpp"
 
+class QCheckBox;
 class QComboBox;
 
 namespace vsa::widgets {
@@ -25,17 +27,22 @@ class SimPanel : public QWidget {
   static ScenarioEdit fastSetting();
   QComboBox* speedBox() const { return speed_; }
   ParamSlider* duration() const;
+  QCheckBox* everyStep() const { return every_step_; }
 
  signals:
   void edited(const vsa::widgets::ScenarioEdit& edit);
   void speedChanged(double realtime_factor);
 
  private:
+  void showIntegrator(IntegratorType integrator);
+
   QComboBox* integrator_ = nullptr;
   QComboBox* speed_ = nullptr;
   KeySlider* dt_ = nullptr;
   KeySlider* output_dt_ = nullptr;
   KeySlider* duration_ = nullptr;
+  QCheckBox* every_step_ = nullptr;
+  double coarse_output_dt_s_ = 1e-4;  // the output step to go back to when unchecked
 };
 
 }  // namespace vsa::widgets
