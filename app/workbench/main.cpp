@@ -18,9 +18,10 @@
 
 namespace {
 
-// In the order of PlotTabs (the Frequency tab came last, so saved sessions keep their indices).
-const QStringList kTabs = {QStringLiteral("live"), QStringLiteral("study"), QStringLiteral("xy"),
-                           QStringLiteral("bench"), QStringLiteral("frequency")};
+// In the order of PlotTabs (new tabs come last, so saved sessions keep their indices).
+const QStringList kTabs = {QStringLiteral("live"),      QStringLiteral("study"),
+                           QStringLiteral("xy"),        QStringLiteral("bench"),
+                           QStringLiteral("frequency"), QStringLiteral("sweep")};
 
 // QGuiApplication takes some options for itself and removes them from argv, with one dash or
 // two: "--session FILE" went to Qt's session manager and never reached the parser ("--session=F"
@@ -114,7 +115,8 @@ int main(int argc, char** argv) {
       QStringLiteral("session"), QStringLiteral("Open this session file."), QStringLiteral("FILE"));
   const QCommandLineOption run(QStringLiteral("run"), QStringLiteral("Start the run at once."));
   const QCommandLineOption tab(
-      QStringLiteral("tab"), QStringLiteral("Show this tab: live, study, xy, bench or frequency."),
+      QStringLiteral("tab"),
+      QStringLiteral("Show this tab: live, study, xy, bench, frequency or sweep."),
       QStringLiteral("TAB"), QStringLiteral("live"));
   const QCommandLineOption bench_arm(
       QStringLiteral("bench-arm"),
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
   const qsizetype tab_index = kTabs.indexOf(cli.value(tab).toLower());
   if (tab_index < 0) {
     std::fprintf(stderr,
-                 "vsa-workbench: unknown tab \"%s\" (live, study, xy, bench or frequency)\n",
+                 "vsa-workbench: unknown tab \"%s\" (live, study, xy, bench, frequency or sweep)\n",
                  qPrintable(cli.value(tab)));
     return 2;
   }

@@ -42,6 +42,7 @@ vsa_workbench_start_test(session_and_qt_option "session: [^\n]*start_session.vsa
 vsa_workbench_start_test(tab_space "tab: xy\n" --tab xy)
 vsa_workbench_start_test(tab_equals "tab: bench\n" --tab=bench)
 vsa_workbench_start_test(tab_frequency "tab: frequency\n" --tab frequency)
+vsa_workbench_start_test(tab_sweep "tab: sweep\n" --tab sweep)
 vsa_workbench_start_test(run "running: yes\n" --run)
 vsa_workbench_start_test(bench_arm "bench: connected\n" --bench-arm)
 vsa_workbench_start_test(default "study: [^\n]*fig7_tracking_constant_k.json\nvariants: [1-9][^\n]*\nvariant: [^\n]+\nsession: \\(none\\)\ntab: live\nrunning: no\n")

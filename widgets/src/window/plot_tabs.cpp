@@ -10,6 +10,7 @@
 #include "vsa/widgets/plots/plot_style.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/plots/study_figure.hpp"
+#include "vsa/widgets/sweep/sweep_tab.hpp"
 
 namespace vsa::widgets {
 
@@ -31,6 +32,10 @@ PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
   frequency_ = new FrequencyTab(model_, this);
   addTab(frequency_, tr("Frequency"));
   connect(frequency_, &FrequencyTab::message, this, &PlotTabs::message);
+  sweep_ = new SweepTab(model_, this);
+  addTab(sweep_, tr("Sweep"));
+  connect(sweep_, &SweepTab::message, this, &PlotTabs::message);
+  connect(sweep_, &SweepTab::showLive, this, [this] { setCurrentWidget(live_); });
   // Each torque against the deflection that makes it (Eq. 1): the mechanism's T_vs = ∫K dθ against
   // θ, the transmission's T_a = K_a(θ_pm − θ) + … against θ_pm − θ.
   xy_->setPanels({PlotSpec{"T_vs (mechanism)", {"T_vs"}, "theta"},
@@ -125,6 +130,7 @@ void PlotTabs::drain() {
 }
 
 bool PlotTabs::exportTo(const QString& path) {
+  if (currentWidget() == sweep_) return sweep_->exportCsv(path);
   if (currentWidget() == frequency_) {
     if (QFileInfo(path).suffix().toLower() == QStringLiteral("csv")) {
       return frequency_->exportCsv(path);
@@ -140,9 +146,10 @@ bool PlotTabs::exportTo(const QString& path) {
   }
   auto* view = qobject_cast<PlotView*>(currentWidget());
   if (view == nullptr) {
-    emit message(tr("Export works on the Live, Study, X–Y and Frequency tabs (the bench panel logs "
-                    "to CSV)"),
-                 true);
+    emit message(
+        tr("Export works on the Live, Study, X–Y, Frequency and Sweep tabs (the bench panel "
+           "logs to CSV)"),
+        true);
     return false;
   }
   if (QFileInfo(path).suffix().toLower() == QStringLiteral("csv")) {

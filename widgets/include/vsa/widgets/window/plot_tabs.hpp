@@ -1,8 +1,8 @@
 #pragma once
 // The window's central tabs: the live plots of the running simulation (time and X–Y), the study
 // with every variant and the ghost of its previous result, the bench, and the frequency response
-// of the current scenario's linear model (issue 14). Draws what the model
-// holds; the live plots take the new samples from the model on a timer.
+// of the current scenario's linear model (issue 14), and a sweep of two keys (issue 13). Draws what
+// the model holds; the live plots take the new samples from the model on a timer.
 #include <QString>
 #include <QTabWidget>
 #include <QTimer>
@@ -16,6 +16,7 @@ namespace vsa::widgets {
 class BenchPanel;
 class FrequencyTab;
 class PlotView;
+class SweepTab;
 
 class PlotTabs : public QTabWidget {
   Q_OBJECT
@@ -26,6 +27,7 @@ class PlotTabs : public QTabWidget {
 
   BenchPanel* bench() const { return bench_; }
   FrequencyTab* frequency() const { return frequency_; }
+  SweepTab* sweep() const { return sweep_; }
   // The scenario was loaded or edited: the Frequency tab recomputes its curves.
   void scenarioChanged();
   // The study's layout and title, without runs yet.
@@ -58,6 +60,7 @@ class PlotTabs : public QTabWidget {
   PlotView* xy_ = nullptr;
   BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
   FrequencyTab* frequency_ = nullptr;
+  SweepTab* sweep_ = nullptr;
   QTimer drain_timer_;
   long long frames_ = 0;
   bool live_running_ = false;  // as of the last drain: Run turns autoscale back on

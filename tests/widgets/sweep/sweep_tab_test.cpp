@@ -1,0 +1,245 @@
+// The Sweep tab (issue 13) as a user meets it in the window: two keys chosen and their ranges
+// typed, Run with progress and Cancel, the heat map's cells equal to the CLI engine's metrics,
+// refused ranges and refused points, hovering and clicking a cell, Export.
+#include <gtest/gtest.h>
+
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTabBar>
+#include <QTemporaryDir>
+#include <cmath>
+#include <string>
+
+#include "test_support.hpp"
+#include "vsa/core/sweep.hpp"
+#include "vsa/widgets/sweep/sweep_tab.hpp"
+#include "vsa/widgets/window/main_window.hpp"
+#include "vsa/widgets/window/plot_tabs.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+// Figure 7's DOB-SMC (the window's default study), short and coarse: a point takes a few ms.
+void make_fast(MainWindow& w) {
+  ASSERT_TRUE(test::applied(w.model(), {"fast",
+                                        [](Scenario& s) {
+                                          s.sim.dt = 2e-5;
+                                          s.sim.duration = 0.05;
+                                          s.sim.output_dt = 1e-3;
+                                        },
+                                        true}));
+}
+
+SweepTab* show_sweep_tab(MainWindow& w) {
+  w.resize(1400, 900);
+  w.show();
+  QApplication::setActiveWindow(&w);
+  EXPECT_TRUE(QTest::qWaitForWindowActive(&w));
+  auto* tabs = test::find<PlotTabs>(w);
+  auto* tab = test::find<SweepTab>(w);
+  const int index = tabs->indexOf(tab);
+  QTest::mouseClick(tabs->tabBar(), Qt::LeftButton, {}, tabs->tabBar()->tabRect(index).center());
+  EXPECT_EQ(tabs->currentIndex(), index);
+  return tab;
+}
+
+// Types `text` into a field as a user does (the old text selected first).
+void type(const MainWindow& w, const char* name, const QString& text) {
+  auto* e = test::find<QLineEdit>(w, name);
+  ASSERT_NE(e, nullptr) << name;
+  e->setFocus();
+  e->selectAll();
+  QTest::keyClicks(e, text);
+}
+
+// Chooses a key with the keyboard, as a user without a mouse does: Home, then Down to it.
+void choose_key(const MainWindow& w, const char* name, const char* path) {
+  auto* box = test::find<QComboBox>(w, name);
+  ASSERT_NE(box, nullptr) << name;
+  const int index = box->findData(QLatin1String(path));
+  ASSERT_GE(index, 0) << path;
+  box->setFocus();
+  QTest::keyClick(box, Qt::Key_Home);
+  for (int k = 0; k < index; ++k) QTest::keyClick(box, Qt::Key_Down);
+  ASSERT_EQ(box->currentData().toString(), QLatin1String(path));
+}
+
+void set_axis(const MainWindow& w, const char* axis, const char* path, const char* from,
+              const char* to, const char* n) {
+  const std::string a = axis;
+  choose_key(w, (a + ".key").c_str(), path);
+  type(w, (a + ".from").c_str(), QLatin1String(from));
+  type(w, (a + ".to").c_str(), QLatin1String(to));
+  type(w, (a + ".n").c_str(), QLatin1String(n));
+}
+
+QPushButton* button(const MainWindow& w, const char* name) {
+  return test::find<QPushButton>(w, name);
+}
+
+// Clicks Run and waits (on the Run button coming back) until the sweep has finished.
+bool run_to_the_end(const MainWindow& w) {
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  return test::wait_until([&] { return button(w, "sweep.run")->isEnabled(); }, 30000);
+}
+
+QString message(const MainWindow& w) {
+  return test::find<QLabel>(w, "sweep.message")->text();
+}
+
+// The pixel of the centre of the cell of grid values (x, y).
+QPoint cell_pixel(const SweepTab& tab, double x, double y) {
+  return {static_cast<int>(std::lround(tab.plot()->xAxis->coordToPixel(x))),
+          static_cast<int>(std::lround(tab.plot()->yAxis->coordToPixel(y)))};
+}
+
+TEST(SweepTab, AGridSweepDrawsTheEnginesMetricInEveryCell) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp2", "30", "70", "3");
+  set_axis(w, "sweep.y", "controller.model_J_ratio", "0.5", "2", "3");
+  test::find<QComboBox>(w, "sweep.metric")->setCurrentText(QStringLiteral("rms_e1"));
+  ASSERT_TRUE(run_to_the_end(w));
+  ASSERT_NE(tab->job(), nullptr);
+  const sweep::Sweep& sw = tab->job()->sweep();
+  EXPECT_EQ(sw.base.sim.duration, 0.05);  // the live scenario is the base
+  EXPECT_EQ(test::find<QProgressBar>(w, "sweep.progress")->value(), 9);
+  QCPColorMapData* data = tab->map()->data();
+  ASSERT_EQ(data->keySize(), 3);
+  ASSERT_EQ(data->valueSize(), 3);
+  const std::size_t metric = static_cast<std::size_t>(
+      std::ranges::find(sw.metrics, std::string("rms_e1")) - sw.metrics.begin());
+  ASSERT_LT(metric, sw.metrics.size());
+  for (std::size_t i = 0; i < 9; ++i) {
+    const sweep::PointResult cli = sweep::run_point(sw, i);
+    ASSERT_EQ(cli.status, "ok") << i;
+    EXPECT_EQ(data->cell(static_cast<int>(i / 3), static_cast<int>(i % 3)),
+              std::stod(cli.metrics[metric]))
+        << "point " << i;
+  }
+  EXPECT_TRUE(tab->plot()->xAxis->label().contains(QStringLiteral("controller.kp2")));
+  EXPECT_TRUE(tab->plot()->xAxis->label().contains(QStringLiteral("[N·m·s/rad]")));
+  EXPECT_TRUE(tab->plot()->yAxis->label().contains(QStringLiteral("controller.model_J_ratio")));
+  EXPECT_TRUE(message(w).startsWith(QStringLiteral("Sweep done: 9 points")))
+      << message(w).toStdString();
+
+  // Another metric redraws the same sweep.
+  test::find<QComboBox>(w, "sweep.metric")->setCurrentText(QStringLiteral("max_abs_e1"));
+  const std::size_t max_e1 = static_cast<std::size_t>(
+      std::ranges::find(sw.metrics, std::string("max_abs_e1")) - sw.metrics.begin());
+  EXPECT_EQ(data->cell(2, 1), std::stod(sweep::run_point(sw, 7).metrics[max_e1]));
+
+  // Hovering a cell reads it out.
+  QTest::mouseMove(tab->plot(), cell_pixel(*tab, 70.0, 1.25));
+  ASSERT_TRUE(test::wait_until([&] {
+    return test::find<QLabel>(w, "sweep.readout")->text().contains(QStringLiteral("point 7"));
+  }));
+  const QString readout = test::find<QLabel>(w, "sweep.readout")->text();
+  EXPECT_TRUE(readout.contains(QStringLiteral("controller.kp2 = 70"))) << readout.toStdString();
+  EXPECT_TRUE(readout.contains(QStringLiteral("status: ok")));
+
+  // Export writes the CLI's CSV; a path that cannot be written is reported.
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("sweep.csv"));
+  ASSERT_TRUE(tab->exportCsv(path));
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  EXPECT_EQ(file.readAll().toStdString(), tab->job()->csv_text());
+  EXPECT_FALSE(tab->exportCsv(dir.filePath(QStringLiteral("missing/sweep.csv"))));
+  EXPECT_TRUE(message(w).startsWith(QStringLiteral("Could not write"))) << message(w).toStdString();
+}
+
+TEST(SweepTab, ClickingACellRunsItsValuesInTheLiveTab) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp1", "1000", "2000", "3");
+  set_axis(w, "sweep.y", "controller.model_J_ratio", "0.5", "2", "3");
+  ASSERT_TRUE(run_to_the_end(w));
+  QTest::mouseClick(tab->plot(), Qt::LeftButton, {}, cell_pixel(*tab, 1500.0, 2.0));
+  EXPECT_EQ(w.model().scenario().controller.kp1, 1500.0);
+  EXPECT_EQ(w.model().scenario().model_J_ratio, 2.0);
+  EXPECT_EQ(w.tabs()->currentIndex(), 0);  // Live
+  EXPECT_EQ(w.tabs()->tabText(0), QStringLiteral("Live"));
+}
+
+TEST(SweepTab, AnInvalidRangeIsRefusedWithAVisibleMessage) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp1", "1000", "lots", "3");
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  EXPECT_EQ(tab->job(), nullptr);
+  EXPECT_TRUE(test::find<QLabel>(w, "sweep.message")->isVisible());
+  EXPECT_TRUE(message(w).startsWith(QStringLiteral("Sweep not started")));
+  // Which field and what is wrong with it: "x axis: --grid: TO 'lots' is not a number".
+  EXPECT_TRUE(message(w).contains(QStringLiteral("x axis"))) << message(w).toStdString();
+  EXPECT_TRUE(message(w).contains(QStringLiteral("'lots'"))) << message(w).toStdString();
+  EXPECT_TRUE(button(w, "sweep.run")->isEnabled());
+  type(w, "sweep.x.from", QStringLiteral("2000"));
+  type(w, "sweep.x.to", QStringLiteral("2000"));
+  type(w, "sweep.x.n", QStringLiteral("1"));  // one value (the CLI takes it) draws no map
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  EXPECT_EQ(tab->job(), nullptr);
+  EXPECT_TRUE(message(w).contains(QStringLiteral("N must be at least 2")))
+      << message(w).toStdString();
+}
+
+TEST(SweepTab, CancelStopsTheSweepAndKeepsWhatRan) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp1", "1000", "2000", "60");
+  set_axis(w, "sweep.y", "controller.eta1", "0.05", "0.3", "50");
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  auto* progress = test::find<QProgressBar>(w, "sweep.progress");
+  ASSERT_TRUE(test::wait_until([&] { return progress->value() > 0; }, 30000));
+  QTest::mouseClick(button(w, "sweep.cancel"), Qt::LeftButton);
+  ASSERT_TRUE(test::wait_until([&] { return button(w, "sweep.run")->isEnabled(); }, 30000));
+  EXPECT_LT(progress->value(), 3000);
+  EXPECT_EQ(static_cast<std::size_t>(progress->value()), tab->job()->progress().done);
+  EXPECT_TRUE(message(w).startsWith(QStringLiteral("Sweep cancelled"))) << message(w).toStdString();
+  EXPECT_FALSE(button(w, "sweep.cancel")->isEnabled());
+}
+
+TEST(SweepTab, ARefusedPointIsAGreyCellWithACross) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp1", "1000", "2000", "3");
+  set_axis(w, "sweep.y", "controller.eta1", "-0.1", "0.1", "3");  // η1 < 0 is refused
+  ASSERT_TRUE(run_to_the_end(w));
+  EXPECT_TRUE(
+      test::find<QLabel>(w, "sweep.counts")->text().startsWith(QStringLiteral("3 refused")));
+  QCPColorMapData* data = tab->map()->data();
+  for (int kx = 0; kx < 3; ++kx) {
+    EXPECT_TRUE(std::isnan(data->cell(kx, 0))) << kx;  // no colour of the scale
+    EXPECT_FALSE(std::isnan(data->cell(kx, 1))) << kx;
+  }
+  auto* crosses = test::find<QCPGraph>(*tab->plot(), "sweep.invalid");
+  ASSERT_EQ(crosses->dataCount(), 3);
+  EXPECT_EQ(crosses->data()->at(1)->key, 1500.0);
+  EXPECT_EQ(crosses->data()->at(1)->value, -0.1);
+  EXPECT_EQ(crosses->scatterStyle().shape(), QCPScatterStyle::ssCross);
+  // What the user sees: the refused cell is grey beside its cross, the others are not.
+  const QImage image = tab->plot()->grab().toImage();
+  const QPoint refused = cell_pixel(*tab, 1500.0, -0.1);
+  const QPoint ok = cell_pixel(*tab, 1500.0, 0.0);
+  const int off = (cell_pixel(*tab, 2000.0, 0.0).x() - ok.x()) / 3;  // a third of a cell
+  EXPECT_EQ(image.pixelColor(refused + QPoint(off, 0)), QColor(190, 190, 190));
+  EXPECT_NE(image.pixelColor(ok + QPoint(off, 0)), QColor(190, 190, 190));
+  QTest::mouseMove(tab->plot(), refused);
+  ASSERT_TRUE(test::wait_until([&] {
+    return test::find<QLabel>(w, "sweep.readout")
+        ->text()
+        .contains(QStringLiteral("status: invalid"));
+  }));
+}
+
+}  // namespace
+}  // namespace vsa::widgets
