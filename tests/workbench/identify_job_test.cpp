@@ -127,7 +127,7 @@ TEST(IdentifyJob, AnEngineRefusalOnTheThreadIsReportedAsFailed) {
   EXPECT_FALSE(job.result().has_value());
 }
 
-TEST(IdentifyJob, ABenchLogIsReadOverTheRigClockWithTheAppliedTorque) {
+TEST(IdentifyJob, ABenchLogIsReadOverTheRigClockWithTheAppliedTorqueWithoutVelocities) {
   // The bench log's columns (hardware/log.hpp), t = 0 while disarmed; T_meas differs from T_cmd.
   std::string csv = "host_time,rig_time,t,theta,omega,theta_pm,omega_pm,T_cmd,T_meas,armed\n";
   for (int i = 0; i < 60; ++i) {
@@ -141,7 +141,7 @@ TEST(IdentifyJob, ABenchLogIsReadOverTheRigClockWithTheAppliedTorque) {
   ASSERT_EQ(src.record.size(), 60u);
   EXPECT_DOUBLE_EQ(src.record.t_s[1], 5.001);
   EXPECT_DOUBLE_EQ(src.record.T_pm_Nm[0], 1.25);
-  EXPECT_TRUE(src.record.has_velocities());
+  EXPECT_FALSE(src.record.has_velocities());  // the rig's filtered θ̇ lag: left out
 }
 
 TEST(IdentifyJob, ARunCsvKeepsItsColumnsAndTheGivenHold) {

@@ -77,6 +77,10 @@ IdentifySource parse_identify_csv(std::string_view text, const std::string& orig
     rename(header, "rig_time", "t");
   }
   rename(header, has(header, "T_meas") ? "T_meas" : "T_cmd", "T_pm");
+  // The logged velocities are the rig's filtered estimates, which lag: as segment starts they
+  // would bias the fit, so the record leaves them out (as hw::record_from_bench_log does).
+  rename(header, "omega", "omega_estimated");
+  rename(header, "omega_pm", "omega_pm_estimated");
   std::string renamed;
   for (const std::string& h : header) renamed += h + ',';
   renamed.back() = '\n';

@@ -38,8 +38,9 @@ IdentifySource record_from_samples(std::span<const Sample> samples, const Scenar
                                    const std::string& origin);
 
 // A record from CSV text, told apart by its header. A bench log (hardware/log.hpp: columns
-// rig_time, theta, theta_pm, omega, omega_pm and T_meas, the torque the rig applied, else T_cmd)
-// is read over the rig's clock, every row, with a zero-order hold; anything else is read as a
+// rig_time, theta, theta_pm and T_meas, the torque the rig applied, else T_cmd) is read over the
+// rig's clock, every row, with a zero-order hold and without the logged velocities (filtered
+// estimates that lag); anything else is read as a
 // `vsa-sim run` CSV (parse_run_csv: t, theta, theta_pm, T_pm, …, of `variant`) with `run_hold`.
 // Throws IdentifyError naming the file and the missing column or bad row.
 IdentifySource parse_identify_csv(std::string_view text, const std::string& origin,
