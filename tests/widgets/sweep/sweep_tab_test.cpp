@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QTabBar>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -221,6 +222,10 @@ TEST(SweepTab, ARefusedPointIsAGreyCellWithACross) {
     EXPECT_TRUE(std::isnan(data->cell(kx, 0))) << kx;  // no colour of the scale
     EXPECT_FALSE(std::isnan(data->cell(kx, 1))) << kx;
   }
+  // The scale spans the metric's values, the refused cells aside.
+  const QCPRange scale = tab->map()->dataRange();
+  EXPECT_EQ(scale.lower, std::min({data->cell(0, 1), data->cell(1, 1), data->cell(2, 1),
+                                   data->cell(0, 2), data->cell(1, 2), data->cell(2, 2)}));
   auto* crosses = test::find<QCPGraph>(*tab->plot(), "sweep.invalid");
   ASSERT_EQ(crosses->dataCount(), 3);
   EXPECT_EQ(crosses->data()->at(1)->key, 1500.0);

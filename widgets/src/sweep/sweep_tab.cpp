@@ -312,6 +312,8 @@ void SweepTab::draw() {
   const std::size_t metric = static_cast<std::size_t>(m - sw.metrics.begin());
   const std::size_t ny = rows();
   QVector<double> ix, iy, dx, dy;
+  // The scale spans the metric's values (rescaleDataRange would start from cell 0, NaN if refused).
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const int kx = static_cast<int>(i / ny), ky = static_cast<int>(i % ny);
     double v = std::numeric_limits<double>::quiet_NaN();
@@ -322,10 +324,11 @@ void SweepTab::draw() {
       if (p->status == workbench::PointStatus::kDiverged) dx << p->values[0], dy << y;
     }
     map_->data()->setCell(kx, ky, v);
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
   invalid_->setData(ix, iy, true);
   diverged_->setData(dx, dy, true);
-  map_->rescaleDataRange(true);
+  if (lo <= hi) map_->setDataRange(lo < hi ? QCPRange(lo, hi) : QCPRange(lo - 0.5, hi + 0.5));
   scale_->axis()->setLabel(
       shown ? metric_->currentText()
             : tr("%1 (not in this sweep: Run again)").arg(metric_->currentText()));
