@@ -422,7 +422,10 @@ void PlotView::setSeriesData(int series, const workbench::TraceStore& samples) {
     }
   }
   hideZeroTraces(s);
+  // Filled now for the range and width shown (a test or a read-out sees the points before the
+  // next frame); the frame refills when either has changed.
   filled_.reset();
+  fillStored();
 }
 
 void PlotView::fillStored() {
@@ -430,7 +433,9 @@ void PlotView::fillStored() {
       std::find_if(panels_.begin(), panels_.end(), [](const Panel& p) { return p.time_axis; });
   if (time == panels_.end()) return;
   const QCPRange range = time->rect->axis(QCPAxis::atBottom)->range();
-  const Fill now{range.lower, range.upper, time->rect->width()};
+  // A view never laid out (hidden, not shown yet) has no axis width: the canvas's stands in.
+  const int width_px = time->rect->width() > 0 ? time->rect->width() : plot_->width();
+  const Fill now{range.lower, range.upper, width_px};
   if (filled_ == now) return;
   filled_ = now;
   for (Series& s : series_) {
