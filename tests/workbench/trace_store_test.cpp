@@ -8,7 +8,12 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
+
+#include "vsa/workbench/csv_export.hpp"
 
 namespace vsa::workbench {
 namespace {
@@ -112,6 +117,39 @@ TEST(TraceStore, AFolderThatCannotHoldTheFileGivesAMessage) {
   store.append(run(0, 100));
   EXPECT_FALSE(store.raw_available());
   EXPECT_NE(store.error().find("/nonexistent/folder"), std::string::npos) << store.error();
+}
+
+TEST(TraceStore, CsvExportOfASpilledRunWritesEverySampleInTheRange) {
+  TraceStore::Options options;
+  options.memory_samples = 1000;
+  RunResult r;
+  r.label = "every step";
+  r.samples = TraceStore(options);
+  r.samples.append(run(0, 200000));  // 0 … 0.199999 s
+  ASSERT_TRUE(r.samples.spilled());
+  const auto file = std::filesystem::temp_directory_path() / "vsa_trace_store_export.csv";
+  write_csv(file, {r}, false, 0.1, 0.15);
+  std::size_t in_range = 0;  // counted on the samples themselves (1e-6 · i is not exact)
+  for (const Sample& x : run(0, 200000)) in_range += x.t >= 0.1 && x.t <= 0.15 ? 1 : 0;
+  ASSERT_GT(in_range, 49990u);
+  std::ifstream in(file);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 1 + in_range);  // the header and every sample
+  std::filesystem::remove(file);
+}
+
+TEST(TraceStore, CsvExportOfARunWhoseRawSamplesAreGoneSaysWhy) {
+  TraceStore::Options options;
+  options.memory_samples = 10;
+  options.spill_dir = "/nonexistent/folder";
+  RunResult r;
+  r.label = "lost";
+  r.samples = TraceStore(options);
+  r.samples.append(run(0, 100));
+  const auto file = std::filesystem::temp_directory_path() / "vsa_trace_store_lost.csv";
+  EXPECT_THROW(write_csv(file, {r}, false), std::runtime_error);
+  std::filesystem::remove(file);
 }
 
 }  // namespace
