@@ -8,6 +8,7 @@
 #include <QStatusBar>
 #include <algorithm>
 
+#include "vsa/widgets/identify/identify_menu.hpp"
 #include "vsa/widgets/window/file_actions.hpp"
 #include "vsa/widgets/window/help_menu.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -32,6 +33,7 @@ MainWindow::MainWindow(QWidget* parent)
   status_ = new StatusLine(statusBar());
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  addIdentifyMenu(this, model_);
   addHelpMenu(this);
 
   connect(run_, &RunControls::autoscaleRequested, tabs_, &PlotTabs::autoscale);
