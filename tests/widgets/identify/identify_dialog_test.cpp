@@ -20,6 +20,7 @@
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
+#include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/identify/identify_dialog.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 
@@ -144,6 +145,8 @@ TEST(IdentifyDialog, FitsTheFinishedRunShowsEstimateAndErrorAndAppliesToEveryVar
   ASSERT_EQ(values.size(), 1u);
   EXPECT_EQ(values[0].key, "plant.J");
   EXPECT_EQ(values[0].value, p.value);
+  ASSERT_EQ(w.benchPanel()->fittedModel().size(), 1u) << "the bench replay takes the model";
+  EXPECT_EQ(w.benchPanel()->fittedModel()[0].value, p.value);
   for (const Variant& v : w.model().document().study().variants) {
     EXPECT_EQ(v.scenario.plant.J, p.value) << v.label;
   }

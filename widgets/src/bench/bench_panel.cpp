@@ -241,15 +241,18 @@ bool BenchPanel::openLog(const QString& csv) {
     return false;
   }
   try {
-    const BenchReplay replay = load_bench_replay(csv.toStdString());
+    const BenchReplay replay = load_bench_replay(csv.toStdString(), fitted_);
     plot_.showReplay(replay);
     replay_overlay_ = replay.overlay;
-    log_->showText(tr("Replay of %1: %2 armed rows. Simulation of the same scenario and gains "
+    log_->showText(tr("Replay of %1: %2 armed rows. Simulation of the same scenario and gains%5 "
                       "(dashed): θ residual rms %3 mrad, max %4 mrad")
                        .arg(csv)
                        .arg(replay.rig.size())
                        .arg(replay.overlay.rms * 1e3, 0, 'g', 3)
-                       .arg(replay.overlay.max_abs * 1e3, 0, 'g', 3));
+                       .arg(replay.overlay.max_abs * 1e3, 0, 'g', 3)
+                       .arg(fitted_.empty() ? QString()
+                                            : tr(", with the %n identified value(s)", "",
+                                                 static_cast<int>(fitted_.size()))));
     showBanner(QString(), false);
     return true;
   } catch (const std::exception& e) {

@@ -33,7 +33,9 @@ MainWindow::MainWindow(QWidget* parent)
   status_ = new StatusLine(statusBar());
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
-  addIdentifyMenu(this, model_);
+  addIdentifyMenu(this, model_, [this](const std::vector<FittedValue>& values) {
+    tabs_->bench()->setFittedModel(values);  // the bench replay's overlay with the fitted model
+  });
   addHelpMenu(this);
 
   connect(run_, &RunControls::autoscaleRequested, tabs_, &PlotTabs::autoscale);

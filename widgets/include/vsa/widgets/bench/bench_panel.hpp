@@ -23,6 +23,7 @@
 #include "vsa/widgets/bench/bench_link_box.hpp"
 #include "vsa/widgets/bench/bench_log_box.hpp"
 #include "vsa/widgets/bench/bench_plot.hpp"
+#include "vsa/widgets/bench/bench_replay.hpp"
 #include "vsa/widgets/bench/bench_session.hpp"
 #include "vsa/widgets/bench/bench_status_box.hpp"
 
@@ -74,6 +75,10 @@ class BenchPanel : public QWidget {
   // disconnected. False with the reason in the banner.
   bool openLog(const QString& csv);
   const hw::Overlay& replayOverlay() const { return replay_overlay_; }
+  // The values Identify… → Apply to model put in: the replay's simulation uses them in place of
+  // the sidecar's (the identified model against the rig's log); empty: the sidecar's scenario.
+  void setFittedModel(std::vector<FittedValue> values) { fitted_ = std::move(values); }
+  const std::vector<FittedValue>& fittedModel() const { return fitted_; }
 
   // State, for the window and the tests.
   bool connected() const { return session_.live(); }
@@ -143,6 +148,7 @@ class BenchPanel : public QWidget {
   bool on_rig_estopped_ = false;
   bool gains_pending_ = false;
   hw::Overlay replay_overlay_{};
+  std::vector<FittedValue> fitted_;
   BenchPlot plot_;
   BenchLinkBox* link_ = nullptr;
   BenchStatusBox* status_box_ = nullptr;
