@@ -8,6 +8,7 @@
 #include <QStatusBar>
 #include <algorithm>
 
+#include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/identify/identify_menu.hpp"
 #include "vsa/widgets/window/file_actions.hpp"
 #include "vsa/widgets/window/help_menu.hpp"
