@@ -1,12 +1,16 @@
 #pragma once
-// FFTW3 plans and buffers for the core's transforms (the measured FRF, the spectra): FFTW's
-// planner is not thread-safe, so every plan is made and destroyed under one process-wide lock.
-// Private to core/src: no public header names FFTW.
+// What the core's transforms (the measured FRF, the spectra) share: FFTW3 plans and buffers
+// (FFTW's planner is not thread-safe, so every plan is made and destroyed under one process-wide
+// lock), the Welch segment length and the window functions. Private to core/src: no public
+// header names FFTW.
 #include <fftw3.h>
 
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <vector>
+
+#include "vsa/core/measure.hpp"
 
 namespace vsa::fftw {
 
@@ -32,5 +36,12 @@ struct RealTransform {
   Plan plan;
   void execute() const { fftw_execute(plan.get()); }
 };
+
+// Welch with 50 % overlap: `segments` (≥ 1) segments of the returned length cover
+// (segments + 1)·len/2 of the n samples. Throws std::invalid_argument below 16 per segment.
+std::size_t welch_segment_length(std::size_t n, int segments);
+
+// The window's len values, periodic (a sine on a bin reads exactly).
+std::vector<double> window_values(measure::Window w, std::size_t len);
 
 }  // namespace vsa::fftw

@@ -209,19 +209,11 @@ Frf estimate_frf(const std::vector<double>& u, const std::vector<double>& y, dou
     }
   }
   const std::size_t n = u.size();
-  const std::size_t len = 2 * n / (static_cast<std::size_t>(segments) + 1);
-  if (len < 16) {
-    throw std::invalid_argument(std::to_string(n) + " samples in " + std::to_string(segments) +
-                                " segments are " + std::to_string(len) +
-                                " per segment; at least 16 are needed");
-  }
+  const std::size_t len = fftw::welch_segment_length(n, segments);
   const std::size_t hop = len / 2;
   const std::size_t bins = len / 2 + 1;
   const fftw::RealTransform fft(len);
-  std::vector<double> window(len);
-  for (std::size_t i = 0; i < len; ++i) {  // periodic Hann
-    window[i] = 0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(i) / static_cast<double>(len));
-  }
+  const std::vector<double> window = fftw::window_values(measure::Window::kHann, len);
   std::vector<double> puu(bins, 0.0), pyy(bins, 0.0);
   std::vector<std::complex<double>> pyu(bins, 0.0), U(bins);
   auto transform = [&](const std::vector<double>& x, std::size_t start, double mean,

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -8,44 +7,6 @@
 #include "vsa/core/measure.hpp"
 
 namespace vsa::measure {
-
-namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-// Periodic windows (the DFT's period: a sine on a bin reads exactly), as sums of cosines.
-std::vector<double> window_values(Window w, std::size_t len) {
-  std::vector<double> a;  // w[i] = Σ_k (−1)^k a_k cos(2πk·i/len)
-  switch (w) {
-    case Window::kRectangular:
-      a = {1.0};
-      break;
-    case Window::kHann:
-      a = {0.5, 0.5};
-      break;
-    case Window::kHamming:
-      a = {0.54, 0.46};
-      break;
-    case Window::kBlackmanHarris:  // 4-term, −92 dB side lobes
-      a = {0.35875, 0.48829, 0.14128, 0.01168};
-      break;
-    case Window::kFlatTop:  // the 5-term flat-top of ISO 18431-2 / MATLAB's flattopwin
-      a = {0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368};
-      break;
-  }
-  std::vector<double> v(len);
-  for (std::size_t i = 0; i < len; ++i) {
-    double x = 0.0;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      const double sign = k % 2 == 0 ? 1.0 : -1.0;
-      x += sign * a[k] * std::cos(kTwoPi * static_cast<double>(k * i) / static_cast<double>(len));
-    }
-    v[i] = x;
-  }
-  return v;
-}
-
-}  // namespace
 
 std::string_view to_string(Window w) {
   switch (w) {
@@ -80,17 +41,10 @@ Spectrum spectrum(std::span<const double> y, double dt_s, const SpectrumOptions&
     }
   }
   const std::size_t n = y.size();
-  const auto segments = static_cast<std::size_t>(options.segments);
-  // Welch with 50 % overlap: `segments` segments of len cover (segments + 1)·len/2 samples.
-  const std::size_t len = segments == 1 ? n : 2 * n / (segments + 1);
-  if (len < 16) {
-    throw std::invalid_argument(std::to_string(n) + " samples in " + std::to_string(segments) +
-                                " segments are " + std::to_string(len) +
-                                " per segment; at least 16 are needed");
-  }
+  const std::size_t len = fftw::welch_segment_length(n, options.segments);
   const std::size_t hop = len / 2;
   const std::size_t bins = len / 2 + 1;
-  const std::vector<double> w = window_values(options.window, len);
+  const std::vector<double> w = fftw::window_values(options.window, len);
   double sum_w = 0.0, sum_w2 = 0.0;
   for (double v : w) {
     sum_w += v;
