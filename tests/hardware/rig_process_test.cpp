@@ -101,8 +101,14 @@ TEST(RigProcess, BenchAgainstVsaRigSimAndTheRigProcessDying) {
 // Runs vsa-sim rig against its virtual rig, sends `sig` once it runs armed, and checks the exit
 // code, the outcome's words and a log that ends disarmed with zero torque commanded.
 void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string& words) {
+  // A name no earlier run can have left behind: a stale log from a test process that had the
+  // same pid (CI runs thousands of processes, pids wrap) and failed before removing it looked
+  // "running" at once, and the signal killed the child before it had installed its handler.
   const std::string csv =
-      "/tmp/vsa_sig_" + std::to_string(sig) + "_" + std::to_string(::getpid()) + ".csv";
+      "/tmp/vsa_sig_" + std::to_string(sig) + "_" + std::to_string(::getpid()) + "_" +
+      std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".csv";
+  std::remove(csv.c_str());
+  std::remove((csv + ".json").c_str());
   int out[2];
   ASSERT_EQ(::pipe(out), 0);
   const pid_t pid = ::fork();
@@ -127,7 +133,13 @@ void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string
   while (std::chrono::steady_clock::now() < end && !running) {
     std::this_thread::sleep_for(50ms);
     try {
-      running = vsa::hw::read_bench_csv(csv).rows.size() > 400;
+      // Armed rows: the child arms only after it has installed its signal handlers.
+      const auto log = vsa::hw::read_bench_csv(csv);
+      const auto a = std::find(log.columns.begin(), log.columns.end(), "armed");
+      const auto ai = static_cast<std::size_t>(a - log.columns.begin());
+      running = a != log.columns.end() && log.rows.size() > 400 &&
+                std::any_of(log.rows.begin(), log.rows.end(),
+                            [&](const auto& r) { return r.size() > ai && r[ai] == 1.0; });
     } catch (const std::exception&) {
     }
   }
