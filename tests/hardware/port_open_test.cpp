@@ -67,13 +67,21 @@ TEST(PortOpen, APortThatDoesNotExistSaysSo) {
   EXPECT_NE(what.find("no such port"), std::string::npos) << what;
 }
 
-TEST(PortOpen, APermissionDeniedNamesTheDialoutGroup) {
+TEST(PortOpen, APermissionDeniedNamesTheGroupToJoin) {
   const fs::path dir = scratch_dir("vsa_port_open_");
   const std::string denied = path_denied(dir);
   if (denied.empty()) GTEST_SKIP() << "no path this process is refused (EACCES) on this machine";
   const std::string what = open_failure(denied);
   EXPECT_NE(what.find("cannot open " + denied + ": Permission denied"), std::string::npos) << what;
-  EXPECT_NE(what.find("usermod -aG dialout"), std::string::npos) << what;
+  // The group that owns the refused path, or dialout for a root-owned one (as root the path is
+  // a sysfs file of group root; as a user, a mode-000 file of the user's own group — run as a
+  // non-root user on 2026-12-17, this test expected dialout there and was wrong, not the code).
+  struct stat st {};
+  ASSERT_EQ(::stat(denied.c_str(), &st), 0);
+  const group* g = ::getgrgid(st.st_gid);
+  const std::string owner = g == nullptr ? std::string() : g->gr_name;
+  const std::string join = owner.empty() || owner == "root" ? "dialout" : owner;
+  EXPECT_NE(what.find("usermod -aG " + join + " $USER"), std::string::npos) << what;
   fs::remove_all(dir);
 }
 
