@@ -103,7 +103,10 @@ LinearPlant linearise_plant(const Scenario& s, const OperatingPoint& point) {
 }
 
 std::vector<Root> plant_poles(const LinearPlant& p) {
-  Eigen::EigenSolver<Eigen::Matrix4d> es(p.A, false);
+  // Dynamic size on purpose, here and in discretise(): one EigenSolver / matrix exponential
+  // instantiation for the whole file instead of one per fixed size (this file took minutes
+  // to compile, in each of CI's three builds).
+  Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(p.A), false);
   std::vector<Root> out;
   for (int i = 0; i < 4; ++i) out.push_back(make_root(es.eigenvalues()(i)));
   sort_roots(out);
@@ -215,10 +218,10 @@ LinearController linearise_controller(const Scenario& s, const OperatingPoint& p
 
 DiscretePlant discretise(const LinearPlant& p, double sample_period_s) {
   if (!(sample_period_s > 0.0)) throw std::invalid_argument("sample period must be > 0");
-  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(5, 5);
   M.topLeftCorner<4, 4>() = p.A * sample_period_s;
   M.topRightCorner<4, 1>() = p.B * sample_period_s;
-  const Eigen::Matrix<double, 5, 5> E = M.exp();  // [Ad Bd; 0 1]
+  const Eigen::MatrixXd E = M.exp();  // [Ad Bd; 0 1]
   DiscretePlant d;
   d.Ad = E.topLeftCorner<4, 4>();
   d.Bd = E.topRightCorner<4, 1>();
