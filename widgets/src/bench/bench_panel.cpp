@@ -55,7 +55,7 @@ BenchPanel::BenchPanel(QWidget* parent)
   scroll->setMinimumWidth(controls->sizeHint().width() + 24);
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(scroll);
-  split->addWidget(plot_.view());
+  split->addWidget(plot_.widget());
   split->setStretchFactor(1, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

@@ -1,7 +1,9 @@
 #include "vsa/widgets/bench/bench_plot.hpp"
 
 #include <qcustomplot.h>
-
+#include <QHBoxLayout>
+#include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "vsa/widgets/bench/bench_replay.hpp"
@@ -10,11 +12,77 @@
 namespace vsa::widgets {
 
 namespace {
-constexpr int kMaxSamplesPerDrain = 50000;  // bounds the work of one timer tick
+constexpr int kBandAlpha = 150;  // of 255: the envelope is drawn fainter than the raw traces
 
-Sample plot_sample(const hw::BenchSample& b, double t0) {
+// T_meas rides in Sample::T_a (the plot column is renamed below): what the rig reports applying.
+const std::vector<PlotSpec>& bench_panels() {
+  static const std::vector<PlotSpec> panels = {{"Load angle", {"theta", "theta_d"}},
+                                               {"Tracking error", {"e1"}},
+                                               {"Torque", {"T_pm", "T_a", "T_d_hat"}}};
+  return panels;
+}
+
+std::vector<double Sample::*> plotted_columns() {
+  std::vector<double Sample::*> columns;
+  for (const PlotSpec& p : bench_panels()) {
+    for (const std::string& y : p.y) columns.push_back(find_sample_column(y)->member);
+  }
+  return columns;
+}
+}  // namespace
+
+BenchPlot::BenchPlot()
+    : widget_(new QWidget),
+      view_(new PlotView),
+      whole_session_(new QToolButton),
+      history_(plotted_columns()) {
+  view_->setPanels(bench_panels());
+  series_ = view_->addSeries(QString(), SeriesRole::kRun);
+  QCustomPlot* cp = view_->customPlot();
+  for (int i = 0; i < cp->plottableCount(); ++i) {
+    QCPAbstractPlottable* p = cp->plottable(i);
+    if (p->name() == QStringLiteral("T_pm")) p->setName(QStringLiteral("T_cmd"));
+    if (p->name() == QStringLiteral("T_a")) p->setName(QStringLiteral("T_meas"));
+  }
+  view_->setTimeRange(0.0, kWindowS);
+
+  whole_session_->setObjectName(QStringLiteral("bench.wholeSession"));
+  whole_session_->setText(tr("Whole session"));
+  whole_session_->setToolTip(
+      tr("Show the whole session (before the last %1 s as its min/max band) instead of the last "
+         "%1 s")
+          .arg(kWindowS));
+  whole_session_->setCheckable(true);
+  whole_session_->setAutoRaise(true);
+  auto* row = new QHBoxLayout;
+  row->setContentsMargins(0, 0, 0, 0);
+  row->addStretch(1);
+  row->addWidget(whole_session_);
+  auto* col = new QVBoxLayout(widget_);
+  col->setContentsMargins(0, 0, 0, 0);
+  col->setSpacing(0);
+  col->addLayout(row);
+  col->addWidget(view_, 1);
+  QObject::connect(whole_session_, &QToolButton::toggled, view_, [this] {
+    view_->setAutoscale(true);
+    followLive();
+    view_->redraw();
+  });
+  // The view has just shown or hidden the clicked live trace: its band follows.
+  QObject::connect(cp, &QCustomPlot::legendClick, view_, [this] {
+    if (history_series_ < 0) return;
+    drawHistory();
+    view_->redraw();
+  });
+}
+
+BenchPlot::~BenchPlot() {
+  if (widget_->parent() == nullptr) delete widget_;  // never laid out; else its parent owns it
+}
+
+Sample BenchPlot::plotSample(const hw::BenchSample& b) const {
   Sample s;
-  s.t = b.rig_time - t0;
+  s.t = b.rig_time - rig_t0_;
   s.theta = b.theta;
   s.omega = b.omega;
   s.theta_pm = b.theta_pm;
@@ -28,25 +96,12 @@ Sample plot_sample(const hw::BenchSample& b, double t0) {
   s.T_d_hat = b.T_d_hat;
   return s;
 }
-}  // namespace
-
-BenchPlot::BenchPlot() : view_(new PlotView) {
-  // T_meas rides in Sample::T_a (the plot column is renamed below): what the rig reports applying.
-  view_->setPanels({{"Load angle", {"theta", "theta_d"}},
-                    {"Tracking error", {"e1"}},
-                    {"Torque", {"T_pm", "T_a", "T_d_hat"}}});
-  series_ = view_->addSeries(QString(), SeriesRole::kRun);
-  QCustomPlot* cp = view_->customPlot();
-  for (int i = 0; i < cp->plottableCount(); ++i) {
-    QCPAbstractPlottable* p = cp->plottable(i);
-    if (p->name() == QStringLiteral("T_pm")) p->setName(QStringLiteral("T_cmd"));
-    if (p->name() == QStringLiteral("T_a")) p->setName(QStringLiteral("T_meas"));
-  }
-  view_->setTimeRange(0.0, kWindowS);
-}
 
 void BenchPlot::clear() {
   view_->removeSeries(SeriesRole::kReference);  // a replayed log's simulation
+  view_->removeSeries(SeriesRole::kGhost);      // the last session's envelope
+  history_series_ = -1;
+  history_.clear();
   window_.clear();
   view_->setSeriesData(series_, std::span<const Sample>());
   view_->setTimeRange(0.0, kWindowS);
@@ -55,44 +110,66 @@ void BenchPlot::clear() {
   last_sample_ = {};
 }
 
-void BenchPlot::drain(hw::BenchLoop& loop) {
-  drainFrom(loop);
-}
-
-void BenchPlot::drain(hw::OnRigSession& session) {
-  drainFrom(session);
-}
-
-template <class Source>
-void BenchPlot::drainFrom(Source& source) {
-  std::vector<Sample> fresh;
-  hw::BenchSample b;
-  while (static_cast<int>(fresh.size()) < kMaxSamplesPerDrain && source.pop_sample(b)) {
-    if (samples_received_ == 0 && fresh.empty()) rig_t0_ = b.rig_time;
-    fresh.push_back(plot_sample(b, rig_t0_));
-    last_sample_ = b;
-  }
+void BenchPlot::show(const std::vector<Sample>& fresh) {
   if (fresh.empty()) return;
   samples_received_ += fresh.size();
+  history_.append(fresh);
   window_.insert(window_.end(), fresh.begin(), fresh.end());
   const double now = window_.back().t;
   if (window_.front().t < now - 2.0 * kWindowS) {
-    // Keep the last window: one rebuild every kWindowS seconds, appends in between.
+    // Keep the last window raw: one rebuild every kWindowS seconds, with the envelope of what
+    // came before it, and appends in between.
     const auto first = std::lower_bound(window_.begin(), window_.end(), now - kWindowS,
                                         [](const Sample& s, double t) { return s.t < t; });
     window_.erase(window_.begin(), first);
     view_->setSeriesData(series_, window_);
+    drawHistory();
   } else {
     view_->appendSeriesData(series_, fresh);
   }
-  if (view_->autoscale())
-    view_->setTimeRange(std::max(0.0, now - kWindowS), std::max(now, kWindowS));
+  if (view_->autoscale()) followLive();
   view_->redraw();
+}
+
+void BenchPlot::drawHistory() {
+  const std::vector<PlotSpec>& panels = bench_panels();
+  const bool added = history_series_ < 0;
+  if (added) history_series_ = view_->addSeries(QString(), SeriesRole::kGhost);
+  // Every bucket that starts before the raw samples: the one they start in overlaps them, so no
+  // sample falls between the band and the raw traces.
+  view_->setSeriesData(history_series_, history_.band(window_.front().t));
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    for (std::size_t c = 0; c < panels[p].y.size(); ++c) {
+      const QCPAbstractPlottable* live =
+          view_->plottable(series_, static_cast<int>(p), static_cast<int>(c));
+      QCPAbstractPlottable* band =
+          view_->plottable(history_series_, static_cast<int>(p), static_cast<int>(c));
+      if (added) {
+        QColor colour = live->pen().color();
+        colour.setAlpha(kBandAlpha);
+        band->setPen(QPen(colour, 1.0));  // width 1: see PlotView::addSeries
+      }
+      // Zero throughout (hidden by the view) or hidden by the user with its live trace.
+      band->setVisible(band->visible() && live->visible());
+    }
+  }
+}
+
+void BenchPlot::followLive() {
+  const double start = !history_.empty() ? history_.bucket(0).t0
+                       : window_.empty() ? 0.0
+                                         : window_.front().t;
+  const double now = window_.empty() ? start : window_.back().t;
+  const double from = whole_session_->isChecked() ? start : std::max(start, now - kWindowS);
+  view_->setTimeRange(from, std::max(now, start + kWindowS));
 }
 
 void BenchPlot::showReplay(const BenchReplay& replay) {
   window_ = replay.rig;
   view_->removeSeries(SeriesRole::kReference);
+  view_->removeSeries(SeriesRole::kGhost);  // the log is drawn whole, raw
+  history_series_ = -1;
+  history_.clear();
   view_->setSeriesData(series_, replay.rig);
   const int sim_series = view_->addSeries(tr("simulation"), SeriesRole::kReference);
   view_->setSeriesData(sim_series, replay.sim);
