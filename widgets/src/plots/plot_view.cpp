@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 #include <QApplication>
 #include <QFontMetrics>
+#include <QKeyEvent>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -83,8 +84,12 @@ PlotView::PlotView(QWidget* parent) : QWidget(parent), plot_(new Canvas(this)) {
   plot_->setAutoAddPlottableToLegend(false);
   // A zoom or pan by the user ends autoscale (a wheel turn, or a drag beyond the drag distance:
   // a click is neither); a double click brings it back.
-  connect(plot_, &QCustomPlot::mousePress, this,
-          [this](QMouseEvent* event) { press_pos_ = event->position().toPoint(); });
+  connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* event) {
+    press_pos_ = event->position().toPoint();
+    grabMeasureCursor(press_pos_);
+  });
+  connect(plot_, &QCustomPlot::mouseRelease, this,
+          [this](QMouseEvent* event) { releaseMeasureCursor(event->position().toPoint()); });
   connect(plot_, &QCustomPlot::mouseWheel, this, [this] { autoscale_ = false; });
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] {
     setAutoscale(true);
@@ -118,7 +123,12 @@ void PlotView::leaveEvent(QEvent* event) {
 void PlotView::applyPalette() {
   // Follow the system light/dark palette: background, axes, grid and legends.
   plot_->setBackground(palette().color(QPalette::Base));
-  for (const Panel& p : panels_) style_panel({p.rect, p.legend}, p.cursor, hover_, palette());
+  for (const Panel& p : panels_) {
+    style_panel({p.rect, p.legend}, p.cursor, hover_, palette());
+    // A solid, B dashed: told apart without colour, and neither is the hover cursor's colour.
+    if (p.measure[0] != nullptr) p.measure[0]->setPen(QPen(QColor(214, 96, 0), 0));
+    if (p.measure[1] != nullptr) p.measure[1]->setPen(QPen(QColor(214, 96, 0), 0, Qt::DashLine));
+  }
   if (title_ != nullptr) title_->setTextColor(palette().color(QPalette::Text));
   dimHiddenEntries();
   plot_->replot(QCustomPlot::rpQueuedReplot);
@@ -162,6 +172,13 @@ void PlotView::fitLayout() {
 
 void PlotView::onMouseMove(QMouseEvent* event) {
   const QPoint pos = event->position().toPoint();
+  if (dragged_cursor_ >= 0) {
+    // The panel it was grabbed in gives the time, beside the panels too: they share the axis.
+    const Panel* grabbed = timePanelAt(press_pos_);
+    setMeasureCursor(dragged_cursor_,
+                     grabbed->rect->axis(QCPAxis::atBottom)->pixelToCoord(pos.x()));
+    return;
+  }
   if (event->buttons() != Qt::NoButton &&
       (pos - press_pos_).manhattanLength() >= QApplication::startDragDistance()) {
     autoscale_ = false;  // a drag pans the view
@@ -272,10 +289,12 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
               [this, rect = p.rect] { syncTimeAxes(rect); });
     }
     if (p.time_axis) p.cursor = add_cursor(plot_, p.rect);
+    if (p.time_axis) p.measure = {add_cursor(plot_, p.rect), add_cursor(plot_, p.rect)};
     panels_.push_back(p);
   }
   hover_ = add_hover_label(plot_, font().family());
   applyPalette();
+  showMeasureCursors();
 }
 
 void PlotView::setTitle(const QString& title) {
@@ -743,6 +762,177 @@ void PlotView::dimHiddenEntries() {
       auto* entry = qobject_cast<QCPPlottableLegendItem*>(p.legend->item(i));
       if (entry != nullptr) entry->setTextColor(entry->plottable()->visible() ? shown : hidden);
     }
+  }
+}
+
+// Measure: the two cursors. -----------------------------------------------------------------
+
+void PlotView::setMeasuring(bool on) {
+  measuring_ = on;
+  // Keyboard focus only while measuring: the cursor keys then need it, and otherwise the plot
+  // stays out of the Tab order.
+  setFocusPolicy(on ? Qt::StrongFocus : Qt::NoFocus);
+  if (on) {
+    // Cursors outside the view (or never placed) start at a quarter and three quarters of it.
+    const auto [t0, t1] = timeRange();
+    const auto outside = [&](double t) { return !(t >= t0 && t <= t1); };
+    if (outside(measure_t_s_[0]) || outside(measure_t_s_[1]) ||
+        measure_t_s_[0] == measure_t_s_[1]) {
+      measure_t_s_ = {t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)};
+    }
+    setFocus();
+  }
+  dragged_cursor_ = -1;
+  showMeasureCursors();
+  emit measureCursorsChanged();
+}
+
+void PlotView::setMeasureCursor(int which, double t_s) {
+  measure_t_s_.at(static_cast<std::size_t>(which)) = t_s;
+  selected_cursor_ = which;
+  showMeasureCursors();
+  emit measureCursorsChanged();
+}
+
+void PlotView::showMeasureCursors() {
+  for (const Panel& p : panels_) {
+    for (std::size_t k = 0; k < p.measure.size(); ++k) {
+      if (p.measure[k] == nullptr) continue;
+      p.measure[k]->setVisible(measuring_);
+      p.measure[k]->point1->setCoords(measure_t_s_[k], 0.0);
+      p.measure[k]->point2->setCoords(measure_t_s_[k], 1.0);
+      // The selected cursor drawn thicker: the one the keys move.
+      QPen pen = p.measure[k]->pen();
+      pen.setWidthF(static_cast<int>(k) == selected_cursor_ ? 2.0 : 0.0);
+      p.measure[k]->setPen(pen);
+    }
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+const PlotView::Panel* PlotView::timePanelAt(const QPoint& pos) const {
+  for (const Panel& p : panels_) {
+    if (p.time_axis && p.rect->rect().contains(pos)) return &p;
+  }
+  return nullptr;
+}
+
+bool PlotView::grabMeasureCursor(const QPoint& pos) {
+  const Panel* p = measuring_ ? timePanelAt(pos) : nullptr;
+  if (p == nullptr) return false;
+  const QCPAxis* t_axis = p->rect->axis(QCPAxis::atBottom);
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(t_axis->coordToPixel(measure_t_s_[static_cast<std::size_t>(k)]) - pos.x()) >
+        kGrabPx) {
+      continue;
+    }
+    dragged_cursor_ = k;
+    selected_cursor_ = k;
+    // Emitted before the axis rect sees the press: the drag moves the cursor, not the view.
+    plot_->setInteraction(QCP::iRangeDrag, false);
+    showMeasureCursors();
+    emit measureCursorsChanged();
+    return true;
+  }
+  return false;
+}
+
+void PlotView::releaseMeasureCursor(const QPoint& pos) {
+  if (dragged_cursor_ >= 0) {
+    dragged_cursor_ = -1;
+    plot_->setInteraction(QCP::iRangeDrag, true);
+    return;
+  }
+  // A click (not a pan) places the selected cursor where it was made.
+  const Panel* p = measuring_ ? timePanelAt(pos) : nullptr;
+  if (p == nullptr || (pos - press_pos_).manhattanLength() >= QApplication::startDragDistance()) {
+    return;
+  }
+  setMeasureCursor(selected_cursor_, p->rect->axis(QCPAxis::atBottom)->pixelToCoord(pos.x()));
+}
+
+void PlotView::keyPressEvent(QKeyEvent* event) {
+  const auto time =
+      std::find_if(panels_.begin(), panels_.end(), [](const Panel& p) { return p.time_axis; });
+  if (!measuring_ || time == panels_.end()) {
+    QWidget::keyPressEvent(event);
+    return;
+  }
+  const QCPRange range = time->rect->axis(QCPAxis::atBottom)->range();
+  const double pixel_s = range.size() / std::max(1, time->rect->width());
+  const double step_s = (event->modifiers() & Qt::ShiftModifier) ? 10.0 * pixel_s : pixel_s;
+  const std::size_t k = static_cast<std::size_t>(selected_cursor_);
+  switch (event->key()) {
+    case Qt::Key_BracketLeft:
+      selected_cursor_ = 0;
+      showMeasureCursors();
+      emit measureCursorsChanged();
+      break;
+    case Qt::Key_BracketRight:
+      selected_cursor_ = 1;
+      showMeasureCursors();
+      emit measureCursorsChanged();
+      break;
+    // The keys keep the cursor in view, where the user sees it.
+    case Qt::Key_Left:
+      setMeasureCursor(selected_cursor_, std::max(range.lower, measure_t_s_[k] - step_s));
+      break;
+    case Qt::Key_Right:
+      setMeasureCursor(selected_cursor_, std::min(range.upper, measure_t_s_[k] + step_s));
+      break;
+    default:
+      QWidget::keyPressEvent(event);
+  }
+}
+
+std::vector<PlotView::TraceRef> PlotView::measurableTraces() const {
+  std::vector<TraceRef> traces;
+  for (std::size_t si = 0; si < series_.size(); ++si) {
+    const Series& s = series_[si];
+    if (s.role == SeriesRole::kGhost) continue;
+    for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
+      if (!panels_[pi].time_axis) continue;
+      for (std::size_t ci = 0; ci < s.traces[pi].size(); ++ci) {
+        const Trace& trace = s.traces[pi][ci];
+        if (!trace.plottable->visible()) continue;
+        const SampleColumn* column = nullptr;
+        for (const SampleColumn& c : kSampleColumns) {
+          if (c.member == trace.y) column = &c;
+        }
+        traces.push_back({static_cast<int>(si), static_cast<int>(pi), static_cast<int>(ci),
+                          trace.plottable->name(),
+                          column != nullptr ? utf8(column->unit) : QString(),
+                          column != nullptr ? utf8(column->name) : QString()});
+      }
+    }
+  }
+  return traces;
+}
+
+void PlotView::rawWindow(const TraceRef& ref, double t0_s, double t1_s, std::vector<double>& t_s,
+                         std::vector<double>& y) const {
+  t_s.clear();
+  y.clear();
+  const Series& s = series_.at(static_cast<std::size_t>(ref.series));
+  const Trace& trace =
+      s.traces.at(static_cast<std::size_t>(ref.panel)).at(static_cast<std::size_t>(ref.column));
+  const auto keep = [&](double t, double v) {
+    if (!std::isfinite(v)) return;  // drawn as a gap; not a value to measure
+    t_s.push_back(t);
+    y.push_back(v);
+  };
+  if (s.store) {
+    const std::size_t first = s.store->lower_bound(t0_s);
+    const std::size_t last = s.store->lower_bound(std::nextafter(t1_s, INFINITY));
+    s.store->for_each_piece(first, last, [&](std::span<const Sample> piece) {
+      for (const Sample& x : piece) keep(x.t, x.*trace.y);
+    });
+    return;
+  }
+  const auto* graph = static_cast<const QCPGraph*>(trace.plottable);
+  for (auto it = graph->data()->findBegin(t0_s, false);
+       it != graph->data()->constEnd() && it->key <= t1_s; ++it) {
+    keep(it->key, it->value);
   }
 }
 

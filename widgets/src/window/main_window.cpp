@@ -6,10 +6,13 @@
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
 #include <algorithm>
 
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/identify/identify_menu.hpp"
+#include "vsa/widgets/plots/measure_panel.hpp"
+#include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/window/file_actions.hpp"
 #include "vsa/widgets/window/help_menu.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -32,6 +35,7 @@ MainWindow::MainWindow(QWidget* parent)
   docks_ = new WindowDocks(model_, this,
                            [this](const QString& action) { return files_->mayDiscard(action); });
   status_ = new StatusLine(statusBar());
+  addMeasure();
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
   addIdentifyMenu(this, model_, [this](const std::vector<FittedValue>& values) {
@@ -49,6 +53,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int tab) {
     model_.set_tab(tab);
     status_->clearReadout();  // it read another tab's plot
+    measureShownTab();
   });
   docks_->loadLessons();
 
@@ -143,11 +148,49 @@ void MainWindow::results_changed() {
   tabs_->showResults(runs);
   status_->clearReadout();  // it read the previous results
   docks_->showResults(runs);
+  measure_->refresh();  // the study's runs between the cursors are new
   emit studyResultsChanged();
 }
 
 void MainWindow::reference_pinned() {
   tabs_->showReference();
+  measure_->scheduleRefresh();  // a row for the reference's traces
+}
+
+void MainWindow::addMeasure() {
+  // Below the plots, hidden until asked for: the table and the spectrum do not cover the data,
+  // and the toolbars and docks beside the plots keep their places.
+  measure_ = new MeasurePanel(this);
+  measure_dock_ = new QDockWidget(tr("Measure"), this);
+  measure_dock_->setObjectName(QStringLiteral("dock.measure"));
+  measure_dock_->setWidget(measure_);
+  addDockWidget(Qt::BottomDockWidgetArea, measure_dock_);
+  measure_dock_->hide();
+  QAction* toggle = measure_dock_->toggleViewAction();
+  toggle->setObjectName(QStringLiteral("action.measure"));
+  toggle->setText(tr("Measure"));
+  toggle->setShortcut(Qt::Key_M);
+  toggle->setShortcutContext(Qt::WindowShortcut);
+  toggle->setToolTip(
+      tr("Two cursors on the Live or Study plot, the statistics between them and a spectrum (M)"));
+  auto* bar = addToolBar(tr("Measure"));
+  bar->setObjectName(QStringLiteral("toolbar.measure"));
+  bar->addAction(toggle);
+  connect(measure_dock_, &QDockWidget::visibilityChanged, this, [this] { measureShownTab(); });
+  // A live run's new samples between the cursors: measured again, at most once per event pass.
+  connect(tabs_, &PlotTabs::drained, this, [this] {
+    if (measure_->view() == tabs_->live() && model_.run_state() == workbench::RunState::kRunning) {
+      measure_->scheduleRefresh(MeasurePanel::kLiveRefreshMs);
+    }
+  });
+}
+
+void MainWindow::measureShownTab() {
+  PlotView* shown = measure_dock_->isVisible() ? tabs_->measurableView() : nullptr;
+  for (PlotView* v : {tabs_->live(), tabs_->study()}) {
+    if (v->measuring() != (v == shown)) v->setMeasuring(v == shown);
+  }
+  measure_->setView(shown);
 }
 
 void MainWindow::speed_changed() {

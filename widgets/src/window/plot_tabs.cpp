@@ -93,6 +93,12 @@ void PlotTabs::showReference() {
   }
 }
 
+PlotView* PlotTabs::measurableView() const {
+  if (currentWidget() == live_) return live_;
+  if (currentWidget() == study_) return study_;
+  return nullptr;
+}
+
 void PlotTabs::scenarioChanged() {
   frequency_->scenarioChanged();
 }

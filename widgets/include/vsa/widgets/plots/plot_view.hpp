@@ -4,6 +4,7 @@
 // study variant, the pinned reference or the faint ghost of the previous result.
 #include <QString>
 #include <QWidget>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,6 +23,7 @@ class QCPItemText;
 class QCPLegend;
 class QCPRange;
 class QCPTextElement;
+class QKeyEvent;
 class QMouseEvent;
 
 namespace vsa::widgets {
@@ -103,14 +105,38 @@ class PlotView : public QWidget {
   // The box beside the cursor with the hovered panel's values (one line per trace).
   QCPItemText* hoverLabel() const { return hover_; }
 
+  // Measure (issue 16): two cursors, A and B, across every time panel. A press within kGrabPx of
+  // one drags it; a click places the selected one; [ selects A, ] selects B, ← and → move the
+  // selected one by a pixel column (with Shift by ten). MeasurePanel reads the window between.
+  static constexpr int kGrabPx = 5;
+  void setMeasuring(bool on);
+  bool measuring() const { return measuring_; }
+  void setMeasureCursor(int which, double t_s);  // which: 0 is A, 1 is B
+  double measureCursor(int which) const { return measure_t_s_.at(static_cast<std::size_t>(which)); }
+  int selectedCursor() const { return selected_cursor_; }
+  // A drawn time trace of a run or the reference (ghosts and hidden traces are left out).
+  struct TraceRef {
+    int series = 0, panel = 0, column = 0;
+    QString name, unit;
+    QString sample_column;  // its name in the CSV, e.g. "T_pm"
+  };
+  std::vector<TraceRef> measurableTraces() const;
+  // The raw samples of a trace with t0 ≤ t ≤ t1: a stored run's read from its TraceStore (never
+  // the envelope drawn), else the trace's points, which are every sample appended.
+  void rawWindow(const TraceRef& trace, double t0_s, double t1_s, std::vector<double>& t_s,
+                 std::vector<double>& y) const;
+
  signals:
   // The cursor read-out while the mouse moves over a panel.
   void readout(const QString& text);
+  // A measure cursor moved, was selected, or Measure was switched on or off.
+  void measureCursorsChanged();
 
  protected:
   void changeEvent(QEvent* event) override;
   void showEvent(QShowEvent* event) override;
   void leaveEvent(QEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   struct Trace {
@@ -140,6 +166,7 @@ class PlotView : public QWidget {
     QCPAxisRect* rect = nullptr;
     QCPLegend* legend = nullptr;
     QCPItemStraightLine* cursor = nullptr;
+    std::array<QCPItemStraightLine*, 2> measure{};  // cursors A and B
     QString label, short_label;  // the y label, and the one for a panel too short for it
     bool time_axis = true;
   };
@@ -158,6 +185,10 @@ class PlotView : public QWidget {
   static void appendTrace(Trace& trace, std::span<const Sample> samples);
   static void appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys);
   void syncTimeAxes(QCPAxisRect* source);
+  void showMeasureCursors();
+  bool grabMeasureCursor(const QPoint& pos);
+  void releaseMeasureCursor(const QPoint& pos);
+  const Panel* timePanelAt(const QPoint& pos) const;
 
   QCustomPlot* plot_ = nullptr;
   QCPTextElement* title_ = nullptr;
@@ -171,6 +202,10 @@ class PlotView : public QWidget {
   bool stale_ = false;          // data changed while hidden
   std::optional<Fill> filled_;  // empty: the stored series must be filled at the next frame
   int color_cursor_ = 0;
+  bool measuring_ = false;
+  std::array<double, 2> measure_t_s_{0.0, 0.0};
+  int selected_cursor_ = 0;
+  int dragged_cursor_ = -1;  // the cursor the mouse holds, or -1
 };
 
 }  // namespace vsa::widgets

@@ -6,12 +6,14 @@
 
 #include "vsa/workbench/workbench.hpp"
 
+class QDockWidget;
 class QTabWidget;
 
 namespace vsa::widgets {
 
 class BenchPanel;
 class FileActions;
+class MeasurePanel;
 class PlotTabs;
 class RunControls;
 class StatusLine;
@@ -53,6 +55,8 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   void session_opened() override;
   void file_used(const std::string& path) override;
   void message(const std::string& text, bool error) override;
+  void addMeasure();
+  void measureShownTab();
 
   workbench::Workbench model_;  // first: the parts below use it
   PlotTabs* tabs_ = nullptr;
@@ -60,6 +64,8 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   WindowDocks* docks_ = nullptr;
   FileActions* files_ = nullptr;
   StatusLine* status_ = nullptr;
+  MeasurePanel* measure_ = nullptr;  // the Measure dock: cursors, statistics, spectrum
+  QDockWidget* measure_dock_ = nullptr;
 };
 
 }  // namespace vsa::widgets

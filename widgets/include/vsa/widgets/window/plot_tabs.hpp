@@ -28,6 +28,10 @@ class PlotTabs : public QTabWidget {
   BenchPanel* bench() const { return bench_; }
   FrequencyTab* frequency() const { return frequency_; }
   SweepTab* sweep() const { return sweep_; }
+  PlotView* live() const { return live_; }
+  PlotView* study() const { return study_; }
+  // The shown tab's plot when Measure can read it (Live or Study), else nullptr.
+  PlotView* measurableView() const;
   // The scenario was loaded or edited: the Frequency tab recomputes its curves.
   void scenarioChanged();
   // The study's layout and title, without runs yet.
