@@ -27,6 +27,7 @@
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/panels/sim_panel.hpp"
+#include "vsa/widgets/plots/measure_panel.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -71,6 +72,51 @@ void BM_LiveRedraw8Traces20000Points(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_LiveRedraw8Traces20000Points)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Issue 16: the same plot with Measure open (cursors A and B, the table, the spectrum of T_pm
+// between them), the plot and the spectrum redrawn every frame. Argument 0: only that; 1: a
+// cursor dragged a pixel column per frame, so that the 8 traces' statistics and the spectrum are
+// measured again every frame too (the worst case). Target: ≥ 60 frames/s.
+void BM_RedrawWithCursorsAndSpectrum(benchmark::State& state) {
+  PlotView view;
+  view.resize(1100, 800);
+  view.show();
+  view.setPanels({PlotSpec{"Angles", {"theta", "theta_pm", "theta_d"}, "t"},
+                  PlotSpec{"Torques", {"T_pm", "T_a"}, "t"}, PlotSpec{"Velocity", {"omega"}, "t"},
+                  PlotSpec{"Errors", {"e1", "s1"}, "t"}});
+  view.addSeries(QString(), SeriesRole::kRun);
+  view.setSeriesData(0, dense_run(20000));
+  view.setTimeRange(0.0, 4.0);
+  MeasurePanel panel;
+  panel.resize(1100, 300);
+  panel.show();
+  view.setMeasuring(true);  // cursors at 1 s and 3 s: 10 000 samples between them
+  panel.setView(&view);
+  // The spectrum of T_pm, the first one shown.
+  QApplication::processEvents();
+  const double pixel_s = 4.0 / view.axisRect(0)->width();
+  double step_s = pixel_s;
+  const bool drag = state.range(0) == 1;
+  for (auto _ : state) {
+    if (drag) {
+      // Back and forth, so that the window stays the same size on average.
+      step_s = -step_s;
+      view.setMeasureCursor(1, view.measureCursor(1) + step_s);
+      panel.refresh();
+    }
+    view.redraw();
+    view.customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+    panel.spectrumPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RedrawWithCursorsAndSpectrum)
+    ->ArgName("drag")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_SliderToRedrawnStudyFastSetting(benchmark::State& state) {
   MainWindow w;

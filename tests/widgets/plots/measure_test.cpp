@@ -14,6 +14,7 @@
 #include <QRegularExpression>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QToolBar>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -67,12 +68,25 @@ TEST(Measure, CursorsDraggedByMouseAndMovedByKeysShowDeltaTAndItsInverse) {
   ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
   QTest::keyClick(&w, Qt::Key_Space);  // Run
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 20000));
+  // Opening Measure moves no button: the toolbars and the side docks keep their places and sizes.
+  QTest::qWait(100);  // the Run button says Run again (the run's end relays the toolbar out)
+  std::map<QWidget*, QRect> before;
+  for (QWidget* bar : w.findChildren<QToolBar*>()) before[bar] = bar->geometry();
+  for (QWidget* dock : w.findChildren<QDockWidget*>()) {
+    if (dock->isVisible()) before[dock] = dock->geometry();
+  }
   QTest::keyClick(&w, Qt::Key_M);  // Measure
   auto* live = test::find<PlotView>(w, "plot.live");
   auto* readout = test::find<QLabel>(w, "measure.readout");
-  ASSERT_TRUE(test::find<QDockWidget>(w, "dock.measure")->isVisible());
+  auto* dock = test::find<QDockWidget>(w, "dock.measure");
+  ASSERT_TRUE(dock->isVisible());
   ASSERT_TRUE(live->measuring());
   QTest::qWait(50);  // laid out and drawn
+  for (const auto& [widget, rect] : before) {
+    EXPECT_EQ(widget->geometry(), rect) << widget->objectName().toStdString();
+  }
+  // The pane lies beside the plot, not over its data.
+  EXPECT_FALSE(dock->geometry().intersects(QRect(live->mapTo(&w, QPoint(0, 0)), live->size())));
 
   // Drag A 120 px to the right.
   QCustomPlot* plot = live->customPlot();

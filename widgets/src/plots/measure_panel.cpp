@@ -11,7 +11,7 @@
 #include <QPushButton>
 #include <QShortcut>
 #include <QSpinBox>
-#include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -44,11 +44,18 @@ QString hertz(double f_hz, double resolution_hz) {
   return QStringLiteral("%1 Hz").arg(f_hz, 0, 'f', decimals);
 }
 
-QTableWidgetItem* value_item(double v) {
-  auto* item = new QTableWidgetItem(QString::number(v, 'g', 6));
-  item->setData(Qt::UserRole, v);  // the full value, for Copy
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
+// A cell's text, and its full value (for Copy) when `full` is valid. The cell's item is kept
+// from one measurement to the next: a drag re-measures every frame, and new items relayout the
+// table.
+void set_cell(QTableWidget& table, int row, int column, const QString& text, const QVariant& full) {
+  QTableWidgetItem* item = table.item(row, column);
+  if (item == nullptr) {
+    item = new QTableWidgetItem;
+    if (column > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table.setItem(row, column, item);
+  }
+  item->setText(text);
+  item->setData(Qt::UserRole, full);
 }
 
 }  // namespace
@@ -73,10 +80,10 @@ MeasurePanel::MeasurePanel(QWidget* parent)
   for (const char* c : kColumns) header << QString::fromUtf8(c);
   table_->setHorizontalHeaderLabels(header);
   table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);  // rows: one line
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   auto* copy_button = new QPushButton(tr("Copy"), this);
   copy_button->setObjectName(QStringLiteral("measure.copy"));
   copy_button->setToolTip(tr("The table as tab-separated text, for a spreadsheet (Ctrl+C)"));
@@ -97,8 +104,7 @@ MeasurePanel::MeasurePanel(QWidget* parent)
   }
   segments_->setObjectName(QStringLiteral("spectrum.segments"));
   segments_->setRange(1, 64);
-  segments_->setPrefix(tr("Welch: "));
-  segments_->setSuffix(tr(" segments"));
+  segments_->setPrefix(tr("Welch segments: "));
   segments_->setToolTip(tr("Segments of the window, 50 % overlapping, whose powers are averaged"));
   from_hz_->setObjectName(QStringLiteral("spectrum.from"));
   from_hz_->setRange(0.0, 1e6);
@@ -126,32 +132,29 @@ MeasurePanel::MeasurePanel(QWidget* parent)
   peak_mark_->setScatterStyle(
       QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(214, 96, 0), 2), Qt::NoBrush, 9));
 
-  auto* left = new QWidget(this);
-  auto* left_layout = new QVBoxLayout(left);
-  left_layout->setContentsMargins(0, 0, 0, 0);
-  auto* top = new QHBoxLayout;
-  top->addWidget(readout_, 1);
-  top->addWidget(copy_button);
-  left_layout->addLayout(top);
-  left_layout->addWidget(table_, 1);
-  auto* right = new QWidget(this);
-  auto* right_layout = new QVBoxLayout(right);
-  right_layout->setContentsMargins(0, 0, 0, 0);
+  // The cursors' read-out and Copy above two pages, so that Δt shows with either; the pages
+  // share the width below the plots.
+  auto* spectrum_page = new QWidget(this);
+  auto* spectrum_layout = new QVBoxLayout(spectrum_page);
+  spectrum_layout->setContentsMargins(0, 0, 0, 0);
   auto* controls = new QHBoxLayout;
   for (QWidget* w : std::initializer_list<QWidget*>{trace_, scaling_, window_, segments_, from_hz_})
     controls->addWidget(w);
   controls->addStretch(1);
-  right_layout->addLayout(controls);
-  right_layout->addWidget(spectrum_, 1);
-  right_layout->addWidget(peak_);
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(left);
-  split->addWidget(right);
-  split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 1);
-  auto* layout = new QHBoxLayout(this);
+  spectrum_layout->addLayout(controls);
+  spectrum_layout->addWidget(spectrum_, 1);
+  spectrum_layout->addWidget(peak_);
+  auto* pages = new QTabWidget(this);
+  pages->setObjectName(QStringLiteral("measure.pages"));
+  pages->addTab(table_, tr("Statistics"));
+  pages->addTab(spectrum_page, tr("Spectrum"));
+  auto* top = new QHBoxLayout;
+  top->addWidget(readout_, 1);
+  top->addWidget(copy_button);
+  auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  layout->addWidget(split);
+  layout->addLayout(top);
+  layout->addWidget(pages, 1);
 
   pending_.setSingleShot(true);
   connect(&pending_, &QTimer::timeout, this, &MeasurePanel::refresh);
@@ -213,21 +216,21 @@ void MeasurePanel::refresh() {
     const QString name =
         ref.unit.isEmpty() ? ref.name : QStringLiteral("%1 [%2]").arg(ref.name, ref.unit);
     names << name;
-    table_->setItem(row, 0, new QTableWidgetItem(name));
+    set_cell(*table_, row, 0, name, QVariant());
     view_->rawWindow(ref, lo, hi, t, y);
     if (y.empty()) {
-      for (int c = 1; c <= kValueColumns; ++c) table_->setItem(row, c, new QTableWidgetItem());
+      for (int c = 1; c <= kValueColumns; ++c) set_cell(*table_, row, c, QString(), QVariant());
       continue;
     }
     const measure::WindowStats s = measure::window_stats(t, y, lo, hi);
     // The samples nearest each cursor inside the window: B's minus A's, whichever is later.
     const double dy = b >= a ? y.back() - y.front() : y.front() - y.back();
     const double values[] = {dy, s.min, s.max, s.mean, s.rms, s.peak_to_peak};
-    for (int c = 0; c < kValueColumns - 1; ++c) table_->setItem(row, 1 + c, value_item(values[c]));
-    auto* count = new QTableWidgetItem(QString::number(s.count));
-    count->setData(Qt::UserRole, static_cast<qulonglong>(s.count));
-    count->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    table_->setItem(row, kValueColumns, count);
+    for (int c = 0; c < kValueColumns - 1; ++c) {
+      set_cell(*table_, row, 1 + c, QString::number(values[c], 'g', 6), values[c]);
+    }
+    set_cell(*table_, row, kValueColumns, QString::number(s.count),
+             static_cast<qulonglong>(s.count));
   }
   // The spectrum's trace stays the one chosen while the rows are the same traces.
   QStringList shown;
@@ -244,6 +247,7 @@ void MeasurePanel::refresh() {
     const int first = torque != traces_.end() ? static_cast<int>(torque - traces_.begin()) : 0;
     const int kept = static_cast<int>(names.indexOf(chosen));
     trace_->setCurrentIndex(kept >= 0 ? kept : first);
+    table_->resizeColumnsToContents();  // once per set of rows, not at every measurement
   }
   measureSpectrum();
 }

@@ -164,6 +164,9 @@ void MainWindow::addMeasure() {
   measure_dock_ = new QDockWidget(tr("Measure"), this);
   measure_dock_->setObjectName(QStringLiteral("dock.measure"));
   measure_dock_->setWidget(measure_);
+  // Under the plots only: the side docks keep their height (their buttons stay where they are).
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   addDockWidget(Qt::BottomDockWidgetArea, measure_dock_);
   measure_dock_->hide();
   QAction* toggle = measure_dock_->toggleViewAction();
