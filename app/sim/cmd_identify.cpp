@@ -26,7 +26,7 @@ struct IdentifyOptionsCli {
   std::string from;
   std::string variant;
   std::string hold = "zoh";
-  double segment_s = 0.5;
+  double segment_s = IdentifyOptions{}.segment_s;
   int iterations = 50;
   std::string out;
   std::string report;

@@ -1,10 +1,11 @@
 // The output-error fit of a record (issue 15): multiple shooting over segments, each simulated
-// open loop from the record's θ, θ_pm and a fitted starting velocity, driven by the recorded
-// T_pm; Ceres Solver minimises the scaled residuals, and its covariance gives the standard errors
-// (docs/model.md, "Identification (issue 15)").
+// open loop from its fitted starting θ, θ_pm and velocity, driven by the recorded T_pm; Ceres
+// Solver minimises the scaled residuals, and a sandwich over the segments around its covariance
+// gives the standard errors (docs/model.md, "Identification (issue 15)").
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -27,8 +28,14 @@ constexpr std::string_view kChannelNames[] = {"theta", "theta_pm", "omega", "ome
 
 struct Segment {
   std::size_t begin = 0;  // row of the starting state
-  std::size_t end = 0;    // last row (inclusive), residuals for begin+1 … end
+  std::size_t end = 0;    // last row (inclusive), residuals for begin … end
+  std::size_t rows() const { return end - begin + 1; }
 };
+
+// A segment's fitted starting state: θ and θ_pm (rad) at its first row, and the velocity of
+// both bodies (rad/s; the transmission's deflection rate is not identifiable from a start).
+constexpr std::size_t kStartSize = 3;
+enum Start : std::size_t { kStartTheta = 0, kStartThetaPm, kStartOmega };
 
 bool is_identifiable(std::string_view key) {
   return std::find(std::begin(kIdentifiableKeys), std::end(kIdentifiableKeys), key) !=
@@ -67,18 +74,19 @@ struct FitContext {
                      a * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + a * (3.0 * (p1 - p2) + p3 - p0)));
   }
 
-  // Simulates `seg` from the record's angles at its start and the starting velocity v0 (both
+  // Simulates `seg` from its fitted starting state `start` (θ, θ_pm and the velocity v0 of both
   // bodies; the LuGre state at its steady state for v0). Writes weighted residuals (rows
-  // begin+1 … end, channels interleaved), and the simulated θ̇ per row if asked. False when the
-  // simulation leaves the finite numbers.
-  bool simulate(const Segment& seg, const double* ratio, double v0, double* residuals,
+  // begin … end, channels interleaved: at the first row the starting state against the record),
+  // and the simulated θ̇ per row if asked. False when the simulation leaves the finite numbers.
+  bool simulate(const Segment& seg, const double* ratio, const double* start, double* residuals,
                 std::vector<double>* omega_out = nullptr) const {
     const IdentRecord& r = *record;
     const Scenario s = scenario_at(ratio);
     const PlantModel m = plant_model(s);
     StateVector x{};
-    x[kTheta] = r.theta_rad[seg.begin];
-    x[kThetaPm] = r.theta_pm_rad[seg.begin];
+    const double v0 = start[kStartOmega];
+    x[kTheta] = start[kStartTheta];
+    x[kThetaPm] = start[kStartThetaPm];
     x[kOmega] = v0;
     x[kOmegaPm] = v0;
     if (m.friction.enabled && v0 != 0.0) {
@@ -88,6 +96,19 @@ struct FitContext {
     const double bristle_rate =
         m.friction.delta0 / std::max(1e-12, std::min(m.friction.T_c, m.friction.T_s));
     std::size_t out = 0;
+    const auto residual_row = [&](std::size_t row) {
+      const double sim[] = {x[kTheta], x[kThetaPm], x[kOmega], x[kOmegaPm]};
+      for (std::size_t c = 0; c < channels.size(); ++c) {
+        const std::size_t ch = channels[c];
+        const double meas = ch == kChTheta     ? r.theta_rad[row]
+                            : ch == kChThetaPm ? r.theta_pm_rad[row]
+                            : ch == kChOmega   ? r.omega_rad_s[row]
+                                               : r.omega_pm_rad_s[row];
+        residuals[out++] = (sim[ch] - meas) * weight[c];
+      }
+      if (omega_out != nullptr) (*omega_out)[row] = x[kOmega];
+    };
+    residual_row(seg.begin);
     for (std::size_t k = seg.begin; k < seg.end; ++k) {
       const double t0 = r.t_s[k], span = r.t_s[k + 1] - t0;
       // The LuGre bristle state relaxes at δ0·|θ̇|/g(θ̇), stiff at speed: the sub-step keeps RK4
@@ -108,17 +129,7 @@ struct FitContext {
             t, x, h);
       }
       if (!std::isfinite(x[kTheta]) || !std::isfinite(x[kThetaPm])) return false;
-      const std::size_t row = k + 1;
-      const double sim[] = {x[kTheta], x[kThetaPm], x[kOmega], x[kOmegaPm]};
-      for (std::size_t c = 0; c < channels.size(); ++c) {
-        const std::size_t ch = channels[c];
-        const double meas = ch == kChTheta     ? r.theta_rad[row]
-                            : ch == kChThetaPm ? r.theta_pm_rad[row]
-                            : ch == kChOmega   ? r.omega_rad_s[row]
-                                               : r.omega_pm_rad_s[row];
-        residuals[out++] = (sim[ch] - meas) * weight[c];
-      }
-      if (omega_out != nullptr) (*omega_out)[row] = x[kOmega];
+      residual_row(k + 1);
     }
     return true;
   }
@@ -128,7 +139,7 @@ struct SegmentResidual {
   const FitContext* context;
   Segment segment;
   bool operator()(double const* const* parameters, double* residuals) const {
-    return context->simulate(segment, parameters[0], parameters[1][0], residuals);
+    return context->simulate(segment, parameters[0], parameters[1], residuals);
   }
 };
 
@@ -277,27 +288,6 @@ FitContext make_context(const IdentifyRequest& q) {
   return c;
 }
 
-// The integrated autocorrelation time τ of a residual series by batch means: the variance of the
-// means of batches of `batch` rows times `batch`, over the variance of the rows (1 for white
-// residuals, never below 1).
-double correlation_time(const std::vector<double>& e, std::size_t batch) {
-  const std::size_t batches = e.size() / batch;
-  if (batch < 2 || batches < 2) return 1.0;
-  double ss = 0.0, mean = 0.0;
-  for (const double x : e) ss += x * x;
-  std::vector<double> means(batches, 0.0);
-  for (std::size_t b = 0; b < batches; ++b) {
-    for (std::size_t i = b * batch; i < (b + 1) * batch; ++i) means[b] += e[i];
-    means[b] /= static_cast<double>(batch);
-    mean += means[b] / static_cast<double>(batches);
-  }
-  double var_means = 0.0;
-  for (const double m : means) var_means += (m - mean) * (m - mean);
-  var_means /= static_cast<double>(batches - 1);
-  const double var = ss / static_cast<double>(e.size());
-  return var > 0.0 ? std::max(1.0, static_cast<double>(batch) * var_means / var) : 1.0;
-}
-
 // θ̇ goes both ways by more than ten Stribeck velocities and 1 % of its largest magnitude (the
 // transmission's ringing at a start is no reversal).
 bool reverses(const std::vector<double>& omega, double v_s) {
@@ -319,26 +309,31 @@ IdentifyResult identify(const IdentifyRequest& q) {
   const std::size_t p = c.keys.size(), nc = c.channels.size();
 
   std::vector<double> ratio(p, 1.0);
-  std::vector<double> v0(segments.size());
+  // The segments' starting states, from the record to begin with: fitted, because a measured
+  // start carries its noise into every row of the segment (docs/model.md, "Standard errors").
+  std::vector<std::array<double, kStartSize>> start(segments.size());
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    v0[i] = r.has_velocities() ? r.omega_rad_s[segments[i].begin] : slope_at(r, segments[i].begin);
+    const std::size_t b = segments[i].begin;
+    start[i] = {r.theta_rad[b], r.theta_pm_rad[b],
+                r.has_velocities() ? r.omega_rad_s[b] : slope_at(r, b)};
   }
   std::size_t n_residuals = 0;
-  for (const Segment& s : segments) n_residuals += (s.end - s.begin) * nc;
-  const std::size_t n_unknowns = p + segments.size();
+  for (const Segment& s : segments) n_residuals += s.rows() * nc;
+  const std::size_t n_unknowns = p + kStartSize * segments.size();
   if (n_residuals <= n_unknowns) {
     throw IdentifyError(r.origin + ": " + std::to_string(n_residuals) + " residuals for " +
                         std::to_string(n_unknowns) + " unknowns: the record is too short");
   }
 
   ceres::Problem problem;
+  std::vector<ceres::ResidualBlockId> blocks(segments.size());
   for (std::size_t i = 0; i < segments.size(); ++i) {
     auto* cost = new ceres::DynamicNumericDiffCostFunction<SegmentResidual, ceres::FORWARD>(
         new SegmentResidual{&c, segments[i]});
     cost->AddParameterBlock(static_cast<int>(p));
-    cost->AddParameterBlock(1);
-    cost->SetNumResiduals(static_cast<int>((segments[i].end - segments[i].begin) * nc));
-    problem.AddResidualBlock(cost, nullptr, ratio.data(), &v0[i]);
+    cost->AddParameterBlock(static_cast<int>(kStartSize));
+    cost->SetNumResiduals(static_cast<int>(segments[i].rows() * nc));
+    blocks[i] = problem.AddResidualBlock(cost, nullptr, ratio.data(), start[i].data());
   }
   for (std::size_t i = 0; i < p; ++i) {
     const ValueRange& range = c.keys[i]->range;
@@ -371,24 +366,69 @@ IdentifyResult identify(const IdentifyRequest& q) {
   res.iterations = static_cast<int>(summary.iterations.size()) - 1;
   res.segments = segments.size();
 
-  // Covariance of the ratios, scaled by the residual variance σ² = 2·cost/(N − P).
+  // The covariance of the ratios: the sandwich H⁻¹·B·H⁻¹ over the segments (docs/model.md,
+  // "Standard errors"). A segment's residuals are not independent (its start is a measured,
+  // noisy state that every row after it carries; quantisation and the starting friction state
+  // are alike row to row), so σ²·H⁻¹ of independent rows is too small; the segments are nearly
+  // independent of each other. H⁻¹ is Ceres' covariance block of the ratios (the segments'
+  // starting states eliminated); B sums the segments' gradients g_s = J_sᵀ·r_s (its part for the
+  // segment's start is 0 at the solution) with neighbours' cross terms at the Bartlett weight ½
+  // (Newey–West, lag 1: neighbours share their boundary row), times G/(G − 1)·(N − 1)/(N − P), the
+  // cluster-robust small-sample factor (CR1).
   std::vector<double> cov(p * p, std::numeric_limits<double>::quiet_NaN());
   ceres::Covariance::Options copt;
   copt.algorithm_type = ceres::DENSE_SVD;
   copt.num_threads = q.options.threads;
   ceres::Covariance covariance(copt);
-  const std::vector<std::pair<const double*, const double*>> blocks = {
+  const std::vector<std::pair<const double*, const double*>> ratio_block = {
       {ratio.data(), ratio.data()}};
-  bool have_cov = covariance.Compute(blocks, &problem);
-  if (have_cov) have_cov = covariance.GetCovarianceBlock(ratio.data(), ratio.data(), cov.data());
-  double sigma2 = 2.0 * summary.final_cost / static_cast<double>(n_residuals - n_unknowns);
-  if (!have_cov) {
+  bool have_cov = covariance.Compute(ratio_block, &problem);
+  std::vector<double> h_inv(p * p);
+  if (have_cov) {
+    have_cov = covariance.GetCovarianceBlock(ratio.data(), ratio.data(), h_inv.data());
+  }
+  if (have_cov) {
+    std::vector<std::vector<double>> g(segments.size());
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      ceres::Problem::EvaluateOptions eopt;
+      eopt.residual_blocks = {blocks[i]};
+      eopt.parameter_blocks = {ratio.data()};
+      eopt.num_threads = q.options.threads;
+      problem.Evaluate(eopt, nullptr, nullptr, &g[i], nullptr);
+    }
+    std::vector<double> b(p * p, 0.0);
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      for (std::size_t j = 0; j < p; ++j) {
+        for (std::size_t k = 0; k < p; ++k) {
+          b[j * p + k] += g[i][j] * g[i][k];
+          if (i + 1 < segments.size()) {
+            b[j * p + k] += 0.5 * (g[i][j] * g[i + 1][k] + g[i + 1][j] * g[i][k]);
+          }
+        }
+      }
+    }
+    const double groups = static_cast<double>(segments.size());
+    const double cr1 = groups / std::max(1.0, groups - 1.0) * static_cast<double>(n_residuals - 1) /
+                       static_cast<double>(n_residuals - n_unknowns);
+    std::vector<double> hb(p * p, 0.0);
+    for (std::size_t j = 0; j < p; ++j) {
+      for (std::size_t k = 0; k < p; ++k) {
+        for (std::size_t l = 0; l < p; ++l) hb[j * p + k] += h_inv[j * p + l] * b[l * p + k];
+      }
+    }
+    for (std::size_t j = 0; j < p; ++j) {
+      for (std::size_t k = 0; k < p; ++k) {
+        double v = 0.0;
+        for (std::size_t l = 0; l < p; ++l) v += hb[j * p + l] * h_inv[l * p + k];
+        cov[j * p + k] = cr1 * v;
+      }
+    }
+  } else {
     std::string names;
     for (const std::string& k : q.keys) names += (names.empty() ? "" : ", ") + k;
     res.warnings.push_back("the record does not identify " + names +
                            " together (rank-deficient Jacobian: no covariance); fit fewer of "
                            "them or excite the rig more");
-    std::fill(cov.begin(), cov.end(), std::numeric_limits<double>::quiet_NaN());
   }
 
   // The residuals per channel and row at the estimate, and the simulated θ̇ for the checks.
@@ -397,29 +437,21 @@ IdentifyResult identify(const IdentifyRequest& q) {
   std::vector<double> omega(r.size(), 0.0);
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i];
-    std::vector<double> e((s.end - s.begin) * nc);
-    c.simulate(s, ratio.data(), v0[i], e.data(), &omega);
-    for (std::size_t row = s.begin + 1; row <= s.end; ++row) {
+    std::vector<double> e(s.rows() * nc);
+    c.simulate(s, ratio.data(), start[i].data(), e.data(), &omega);
+    for (std::size_t row = s.begin; row <= s.end; ++row) {
       for (std::size_t ch = 0; ch < nc; ++ch) {
-        series[ch][row] = e[(row - s.begin - 1) * nc + ch] / c.weight[ch];
+        series[ch][row] = e[(row - s.begin) * nc + ch] / c.weight[ch];
       }
     }
   }
-  // Quantisation and the segments' starting errors make neighbouring residuals alike: N
-  // correlated residuals carry the information of N/τ independent ones, so σ² grows by τ
-  // (batches of a fifth of a segment).
-  double tau = 1.0;
-  const std::size_t batch = std::max<std::size_t>(2, (r.size() / segments.size()) / 5);
-  for (const std::vector<double>& e : series) tau = std::max(tau, correlation_time(e, batch));
-  sigma2 *= tau;
-
   res.fitted = c.scenario_at(ratio.data());
   for (std::size_t i = 0; i < p; ++i) {
     FittedParameter f;
     f.key = q.keys[i];
     f.initial = c.scale[i];
     f.value = ratio[i] * c.scale[i];
-    f.std_error = std::sqrt(cov[i * p + i] * sigma2) * c.scale[i];
+    f.std_error = std::sqrt(cov[i * p + i]) * c.scale[i];
     const ValueRange& range = c.keys[i]->range;
     f.at_bound = f.value <= std::max(range.lo, 1e-3 * c.scale[i]) * (1 + 1e-9) ||
                  f.value >= std::min(range.hi, 1e3 * c.scale[i]) * (1 - 1e-9);

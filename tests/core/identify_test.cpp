@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -67,13 +68,18 @@ const FittedParameter& param(const IdentifyResult& r, std::string_view key) {
   throw std::logic_error("no parameter " + std::string(key));
 }
 
-// The estimate within `rel` of the truth, and the truth within 3 standard errors.
+// The estimate within `rel` of the truth, and the truth within 3 standard errors; prints the row
+// of docs/model.md's table.
 void expect_recovered(const IdentifyResult& r, std::string_view key, double truth, double rel) {
   const FittedParameter& p = param(r, key);
+  const double error = std::abs(p.value - truth);
+  std::printf("  %-14s estimate %.6g truth %.6g se %.3g |err|/se %.2f (%.3f %%)\n",
+              std::string(key).c_str(), p.value, truth, p.std_error, error / p.std_error,
+              100.0 * error / truth);
   SCOPED_TRACE(std::string(key) + ": " + std::to_string(p.value) + " ± " +
                std::to_string(p.std_error) + ", truth " + std::to_string(truth));
   EXPECT_NEAR(p.value, truth, rel * truth);
-  EXPECT_LT(std::abs(p.value - truth), 3.0 * p.std_error);
+  EXPECT_LT(error, 3.0 * p.std_error);
   EXPECT_GT(p.std_error, 0.0);
 }
 
@@ -93,7 +99,7 @@ TEST(Identify, OpenLoopStudyRecordRecoversJCKaAndCoulombFriction) {
   expect_recovered(r, "plant.J", truth.plant.J, 0.03);
   expect_recovered(r, "plant.C", truth.plant.C, 0.03);
   expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
-  EXPECT_NEAR(param(r, "friction.T_c").value, truth.friction.T_c, 0.10 * truth.friction.T_c);
+  expect_recovered(r, "friction.T_c", truth.friction.T_c, 0.10);
   EXPECT_EQ(param(r, "plant.J").initial, q.base.plant.J);
   EXPECT_DOUBLE_EQ(r.fitted.plant.J, param(r, "plant.J").value);
   EXPECT_LT(r.final_cost, 1e-3 * r.initial_cost);
@@ -119,10 +125,8 @@ TEST(Identify, ClosedLoopFigure7RecordRecoversJKaCpmAndCoulombFriction) {
   const IdentifyResult r = identify(q);
   expect_recovered(r, "plant.J", truth.plant.J, 0.03);
   expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
-  // C_pm: 1.1 % low, 5 standard errors from the truth (docs/model.md: the std errors do not
-  // cover the model error of the segments' starts).
-  EXPECT_NEAR(param(r, "plant.C_pm").value, truth.plant.C_pm, 0.03 * truth.plant.C_pm);
-  EXPECT_NEAR(param(r, "friction.T_c").value, truth.friction.T_c, 0.10 * truth.friction.T_c);
+  expect_recovered(r, "plant.C_pm", truth.plant.C_pm, 0.03);
+  expect_recovered(r, "friction.T_c", truth.friction.T_c, 0.10);
 }
 
 IdentRecord small_record() {
@@ -288,6 +292,27 @@ TEST(Identify, Table2InertiaGivesThePapersResponseTime) {
   const double measured = acc.result().at("step").at("response_time_s").get<double>();
   EXPECT_NEAR(measured, target, 2e-5);
   EXPECT_EQ(measured, f.response_time_s);
+}
+
+// Item 5: the shipped Table 2 study at that inertia (J = 0.0375 kg·m², the default J is not
+// changed: docs/model.md) has the paper's response time in all four conditions, and the paper's
+// gains stay stable there: every step settles into its 2 % band with a stationary error well
+// below the paper's.
+TEST(Identify, Table2StudyAtTheMatchedInertiaHasThePapersResponseTimeAndIsStable) {
+  const Study t2 = load_study(test::study_path("table2_step_response_table2_J.json"));
+  ASSERT_EQ(t2.variants.size(), std::size(kPaperTable2));
+  for (std::size_t i = 0; i < t2.variants.size(); ++i) {
+    const Scenario& s = t2.variants[i].scenario;
+    SCOPED_TRACE(t2.variants[i].label);
+    EXPECT_EQ(s.plant.J, 0.0375);
+    RunSummary acc(s);
+    run_streamed(s, [&acc](const Sample& x) { acc.add(x); });
+    const nlohmann::json step = acc.result().at("step");
+    EXPECT_NEAR(step.at("response_time_s").get<double>(), kPaperTable2[i].response_time_s,
+                s.sim.output_dt);
+    EXPECT_LT(std::abs(step.at("stationary_error_pct").get<double>()),
+              kPaperTable2[i].stationary_error_pct);
+  }
 }
 
 }  // namespace

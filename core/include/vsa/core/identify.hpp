@@ -1,6 +1,7 @@
 #pragma once
 // Identification of the rig (issue 15): fit a chosen subset of scenario keys to a record of θ,
 // θ_pm (and θ̇ where present) driven by the recorded T_pm, by output error with multiple shooting
+// (each segment's starting state fitted) and a cluster-robust covariance over the segments
 // (docs/model.md, "Identification (issue 15)"). Qt-free; Ceres stays behind this header.
 #include <atomic>
 #include <cstddef>
@@ -31,7 +32,8 @@ struct IdentRecord {
   std::vector<double> theta_pm_rad;  // θ_pm
   std::vector<double> T_pm_Nm;       // T_pm, between rows as IdentifyOptions::hold says
   // θ̇ and θ̇_pm when the record has them (else empty): fitted as extra channels when
-  // IdentifyOptions::fit_velocities is set, and the segments' starting velocity either way.
+  // IdentifyOptions::fit_velocities is set, and the segments' first guess of their starting
+  // velocity either way.
   std::vector<double> omega_rad_s;
   std::vector<double> omega_pm_rad_s;
 
@@ -62,7 +64,7 @@ enum class InputHold {
 };
 
 struct IdentifyOptions {
-  double segment_s = 0.5;   // s, multiple-shooting segment length (each starts from the record)
+  double segment_s = 0.1;   // s, multiple-shooting segment length (docs/model.md: why 0.1)
   double substep_s = 2e-5;  // s, RK4 step inside a row (stable for the transmission mode)
   InputHold hold = InputHold::kZeroOrder;
   bool fit_velocities = false;  // fit θ̇, θ̇_pm too (only when the record has them)
@@ -97,7 +99,8 @@ inline constexpr std::string_view kIdentifiableKeys[] = {
 struct FittedParameter {
   std::string key;
   double value = 0.0;      // the estimate, in the key's unit
-  double std_error = 0.0;  // from Ceres' covariance (docs/model.md); NaN when not identifiable
+  double std_error = 0.0;  // the sandwich over the segments (docs/model.md); NaN when not
+                           // identifiable
   double initial = 0.0;    // the base scenario's value
   bool at_bound = false;   // the estimate sits on the key's range limit
 };
@@ -105,7 +108,8 @@ struct FittedParameter {
 struct ChannelFit {
   std::string channel;           // "theta", "theta_pm", "omega", "omega_pm"
   double nrmse = 0.0;            // rms(sim − measured) / std(measured)
-  std::vector<double> residual;  // sim − measured per row, in the channel's unit (0 at starts)
+  std::vector<double> residual;  // sim − measured per row, in the channel's unit (at a segment's
+                                 // first row its fitted start)
 };
 
 struct IdentifyResult {
