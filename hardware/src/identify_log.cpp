@@ -24,12 +24,22 @@ std::vector<double> column_of(const BenchLog& log, std::string_view name,
 }  // namespace
 
 IdentRecord record_from_bench_log(const BenchLog& log, const std::string& origin) {
+  const std::vector<double> t = column_of(log, "rig_time", origin);
+  const std::vector<double> seq = column_of(log, "seq", origin);
+  const std::vector<double> theta = column_of(log, "theta", origin);
+  const std::vector<double> theta_pm = column_of(log, "theta_pm", origin);
+  const std::vector<double> T_meas = column_of(log, "T_meas", origin);
   IdentRecord r;
   r.origin = origin;
-  r.t_s = column_of(log, "rig_time", origin);
-  r.theta_rad = column_of(log, "theta", origin);
-  r.theta_pm_rad = column_of(log, "theta_pm", origin);
-  r.T_pm_Nm = column_of(log, "T_meas", origin);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    // The loop logs its last telemetry frame a second time when it disarms or stops (same seq
+    // and rig time, the command zeroed): one measurement, one row.
+    if (i > 0 && seq[i] == seq[i - 1] && t[i] == t[i - 1]) continue;
+    r.t_s.push_back(t[i]);
+    r.theta_rad.push_back(theta[i]);
+    r.theta_pm_rad.push_back(theta_pm[i]);
+    r.T_pm_Nm.push_back(T_meas[i]);
+  }
   validate_record(r);
   return r;
 }

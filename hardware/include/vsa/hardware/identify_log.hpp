@@ -10,7 +10,8 @@
 
 namespace vsa::hw {
 
-// Throws vsa::IdentifyError naming a missing column or the row of a bad value.
+// One row per telemetry frame (the loop's repeat of its last frame at a disarm or stop is left
+// out). Throws vsa::IdentifyError naming a missing column or the row of a bad value.
 IdentRecord record_from_bench_log(const BenchLog& log, const std::string& origin);
 
 // True when the header line of `csv` is a bench log's (it has T_meas and rig_time).

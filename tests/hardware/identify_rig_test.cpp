@@ -1,0 +1,194 @@
+// Identification against the virtual rig (issue 15): the bench loop records the identification
+// study's excitation from a rig whose plant is not the fit's starting point (J + 30 %, C × 2,
+// T_c × 0.6), with the rig's 16-bit encoders and angle noise, through the serial link in
+// lockstep; the bench log is read back as the fit reads it (hw::read_identification_record) and
+// fitted from the study's values. The estimates within 3 % (plant) and 10 % (friction) of the
+// rig's truth, and the truth within 3 standard errors (docs/model.md, "Identification"; the
+// open-loop record leaves K_a out, why is stated there).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "vsa/core/identify.hpp"
+#include "vsa/core/resources.hpp"
+#include "vsa/hardware/bench.hpp"
+#include "vsa/hardware/identify_log.hpp"
+#include "vsa/hardware/log.hpp"
+#include "vsa/hardware/pty.hpp"
+#include "vsa/hardware/virtual_rig.hpp"
+
+using namespace std::chrono_literals;
+using vsa::hw::BenchLoop;
+using vsa::hw::BenchState;
+
+namespace vsa {
+namespace {
+
+constexpr double kRecord_s = 3.0;  // rig time armed
+constexpr int kEncoderBits = 16;   // 96 µrad per count
+constexpr double kNoise_rad = 2e-5;
+
+Scenario study_variant(std::size_t i) {
+  return load_study(resource_dir() / "studies" / "identification.json").variants.at(i).scenario;
+}
+
+// The rig's plant: not what the fit starts from.
+Scenario rig_truth(Scenario s) {
+  s.plant.J *= 1.3;
+  s.plant.C *= 2.0;
+  s.friction.T_c *= 0.6;
+  return s;
+}
+
+// The open-loop excitation as a bench controller: the study's multisine T_pm at the loop's time,
+// whatever the measurement.
+class OpenLoopInput : public Controller {
+ public:
+  explicit OpenLoopInput(Signal input) : input_(std::move(input)) {}
+  Command update(const Measurement& y, const ReferenceSample&, double) override {
+    Command c;
+    c.T_pm = input_.value(y.t);
+    return c;
+  }
+  void reset() override {}
+  void set_gains(const ControllerGains&) override {}
+  void set_model(const ControllerModel&) override {}
+
+ private:
+  Signal input_;
+};
+
+// Runs `controller` on the virtual rig of `truth` for kRecord_s of armed rig time in lockstep
+// (the rig waits for each command: the same sampled loop however loaded the machine is) and
+// returns the bench log read as an identification record.
+IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> controller,
+                          hw::BenchConfig cfg, const std::string& name) {
+  hw::RigOptions opt;
+  opt.lockstep = true;
+  opt.watchdog_s = 0.5;
+  opt.encoder_bits = kEncoderBits;
+  opt.noise_rad = kNoise_rad;
+  opt.noise_rad_s = 0.0;
+  opt.torque_limit_Nm = 100.0;
+  hw::PtyPair pty;
+  hw::VirtualRig rig(truth, hw::make_fd_transport(pty.release_master(), "virtual-rig"), opt);
+  rig.start();
+  cfg.watchdog_periods = 400;  // a loaded VM stalls threads for ~100 ms
+  const std::filesystem::path csv =
+      std::filesystem::temp_directory_path() /
+      ("vsa_identify_rig_" + name + "_" + std::to_string(::getpid()) + ".csv");
+  {
+    BenchLoop bench(hw::make_serial_transport(pty.slave_path(), 3000000), std::move(controller),
+                    cfg);
+    hw::CsvLogger log(csv, {{"scenario", to_json(truth)}});
+    bench.set_sink(&log);
+    bench.start();
+    EXPECT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
+        << bench.status().message;
+    EXPECT_TRUE(bench.arm());
+    EXPECT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
+    const double armed_at_s = rig.status().rig_time;
+    const auto end = std::chrono::steady_clock::now() + 30s;
+    while (std::chrono::steady_clock::now() < end && bench.state() == BenchState::kArmed &&
+           rig.status().rig_time < armed_at_s + kRecord_s) {
+      std::this_thread::sleep_for(20ms);
+    }
+    const auto st = bench.status();
+    bench.stop();
+    log.close();
+    EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
+    EXPECT_EQ(st.link.dropped, 0u);
+  }
+  rig.stop();
+  IdentRecord r = hw::read_identification_record(csv);
+  std::filesystem::remove(csv);
+  std::filesystem::remove(std::filesystem::path(csv).replace_extension(".json"));
+  return r;
+}
+
+const FittedParameter& param(const IdentifyResult& r, std::string_view key) {
+  for (const FittedParameter& p : r.parameters) {
+    if (p.key == key) return p;
+  }
+  throw std::logic_error("no parameter " + std::string(key));
+}
+
+// The estimate within `rel` of the truth, and the truth within 3 standard errors; prints the row
+// of docs/model.md's table.
+void expect_recovered(const IdentifyResult& r, std::string_view key, double truth, double rel) {
+  const FittedParameter& p = param(r, key);
+  const double error = std::abs(p.value - truth);
+  std::printf("  %-14s estimate %.6g truth %.6g se %.3g |err|/se %.2f (%.3f %%)\n",
+              std::string(key).c_str(), p.value, truth, p.std_error, error / p.std_error,
+              100.0 * error / truth);
+  SCOPED_TRACE(std::string(key) + ": " + std::to_string(p.value) + " ± " +
+               std::to_string(p.std_error) + ", truth " + std::to_string(truth));
+  EXPECT_NEAR(p.value, truth, rel * truth);
+  EXPECT_LT(error, 3.0 * p.std_error);
+  EXPECT_GT(p.std_error, 0.0);
+}
+
+void expect_recovers_the_rig(const IdentifyResult& r, const Scenario& truth) {
+  expect_recovered(r, "plant.J", truth.plant.J, 0.03);
+  expect_recovered(r, "plant.C", truth.plant.C, 0.03);
+  expect_recovered(r, "friction.T_c", truth.friction.T_c, 0.10);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+}
+
+TEST(IdentifyOnRig, OpenLoopMultisineRecordRecoversTheRigsPlant) {
+  const Scenario base = study_variant(0);
+  const Scenario truth = rig_truth(base);
+  hw::BenchConfig cfg;
+  cfg.model = controller_model(base);
+  cfg.limits.torque_Nm = 100.0;
+  cfg.allow_unverified_gains = true;  // an excitation, not a control law
+  IdentifyRequest q;
+  q.record = record_on_rig(truth, std::make_unique<OpenLoopInput>(base.input), cfg, "open");
+  q.base = base;
+  // Not K_a: the multisine's few N·m deflect the transmission by a few encoder counts, and with
+  // the segments' starting angles fitted its information nearly coincides with theirs
+  // (docs/model.md); the closed-loop record gives K_a.
+  q.keys = {"plant.J", "plant.C", "friction.T_c"};
+  q.options.hold = InputHold::kZeroOrder;  // the rig holds each command for its period
+  const IdentifyResult r = identify(q);
+  std::printf("open loop on the rig: %zu rows, %zu segments, %d iterations\n", q.record.size(),
+              r.segments, r.iterations);
+  expect_recovers_the_rig(r, truth);
+}
+
+TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlant) {
+  // The Figure 7 law (DOB-SMC) at a tenth of its surface gains: the bench's check before arming
+  // refuses kp1 = 1500, kp2 = 50 at 1 kHz (81.5 % of the instants at the 100 N·m limit; the
+  // simulated study accepts that), and a tenth is what the bench arms (as Bench.DobSmc…).
+  Scenario base = study_variant(1);
+  base.controller.kp1 /= 10.0;
+  base.controller.kp2 /= 10.0;
+  const Scenario truth = rig_truth(base);
+  hw::BenchConfig cfg;
+  cfg.model = controller_model(base);
+  cfg.reference = base.reference;
+  cfg.limits.torque_Nm = base.controller.torque_limit_Nm;
+  cfg.scenario = base;  // the Figure 7 law, its gains checked at the rig's rate before arming
+  IdentifyRequest q;
+  q.record =
+      record_on_rig(truth, make_controller(base.controller, controller_model(base)), cfg, "closed");
+  q.base = base;
+  q.keys = {"plant.J", "plant.C", "plant.K_a", "friction.T_c"};
+  q.options.hold = InputHold::kZeroOrder;
+  const IdentifyResult r = identify(q);
+  std::printf("closed loop on the rig: %zu rows, %zu segments, %d iterations\n", q.record.size(),
+              r.segments, r.iterations);
+  expect_recovers_the_rig(r, truth);
+  expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
+}
+
+}  // namespace
+}  // namespace vsa
