@@ -243,6 +243,42 @@ TEST(Identify, WarnsWhenFrictionIsFittedFromARecordThatNeverReverses) {
   EXPECT_TRUE(warned);
 }
 
+// fit_velocities: θ̇ and θ̇_pm become residual channels of their own (a record with a velocity
+// sensor); a record without them is refused naming the columns.
+TEST(Identify, FitVelocitiesAddsTheVelocityChannelsAndNeedsTheirColumns) {
+  Scenario truth = study_variant(0);
+  truth.plant.J *= 1.3;  // only J: the one key fitted
+  truth.sim.duration = 0.3;
+  IdentifyRequest q;
+  for (const Sample& x : run(truth)) {
+    q.record.t_s.push_back(x.t);
+    q.record.theta_rad.push_back(x.theta);
+    q.record.theta_pm_rad.push_back(x.theta_pm);
+    q.record.T_pm_Nm.push_back(x.T_pm);
+    q.record.omega_rad_s.push_back(x.omega);
+    q.record.omega_pm_rad_s.push_back(x.omega_pm);
+  }
+  q.record.origin = "record with velocities";
+  q.base = study_variant(0);
+  q.keys = {"plant.J"};
+  q.options.hold = InputHold::kSmooth;
+  q.options.fit_velocities = true;
+  const IdentifyResult r = identify(q);
+  ASSERT_EQ(r.channels.size(), 4u);
+  EXPECT_EQ(r.channels[2].channel, "omega");
+  EXPECT_EQ(r.channels[3].channel, "omega_pm");
+  // The smooth input between 1 kHz rows leaves about 0.5 % in θ̇ (the transmission's ringing).
+  for (const ChannelFit& c : r.channels) {
+    EXPECT_LT(c.nrmse, 1e-2) << c.channel;
+    EXPECT_EQ(c.residual.size(), q.record.size());
+  }
+  EXPECT_NEAR(param(r, "plant.J").value, truth.plant.J, 0.03 * truth.plant.J);
+  q.record.omega_rad_s.clear();
+  q.record.omega_pm_rad_s.clear();
+  EXPECT_NE(identify_error(q).find("fitting velocities needs the columns omega and omega_pm"),
+            std::string::npos);
+}
+
 TEST(Identify, ProgressIsReportedAndCanCancel) {
   IdentifyRequest q;
   q.record = small_record();
