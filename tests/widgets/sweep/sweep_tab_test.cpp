@@ -1,6 +1,8 @@
 // The Sweep tab (issue 13) as a user meets it in the window: two keys chosen and their ranges
 // typed, Run with progress and Cancel, the heat map's cells equal to the CLI engine's metrics,
-// refused ranges and refused points, hovering and clicking a cell, Export.
+// refused ranges and refused points, hovering and clicking a cell, Export; the Monte Carlo mode's
+// samples equal to the engine's for the seed, one disc each, clicked and cancelled; the legend off
+// the data and the readout rounded.
 #include <gtest/gtest.h>
 
 #include <qcustomplot.h>
@@ -17,6 +19,7 @@
 
 #include "test_support.hpp"
 #include "vsa/core/sweep.hpp"
+#include "vsa/widgets/sweep/sample_scatter.hpp"
 #include "vsa/widgets/sweep/sweep_tab.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -96,6 +99,29 @@ QString message(const MainWindow& w) {
 QPoint cell_pixel(const SweepTab& tab, double x, double y) {
   return {static_cast<int>(std::lround(tab.plot()->xAxis->coordToPixel(x))),
           static_cast<int>(std::lround(tab.plot()->yAxis->coordToPixel(y)))};
+}
+
+// Monte Carlo mode with KEY=DIST:A:B on the x axis and, when `y_path` is given, on the y axis.
+void set_monte_carlo(const MainWindow& w, const char* x_path, const char* x_dist, const char* xa,
+                     const char* xb, const char* y_path, const char* y_dist, const char* ya,
+                     const char* yb, const char* samples, const char* seed) {
+  choose_key(w, "sweep.mode", "mc");
+  const auto axis = [&](const std::string& a, const char* path, const char* dist, const char* va,
+                        const char* vb) {
+    choose_key(w, (a + ".key").c_str(), path);
+    choose_key(w, (a + ".distribution").c_str(), dist);
+    type(w, (a + ".a").c_str(), QLatin1String(va));
+    type(w, (a + ".b").c_str(), QLatin1String(vb));
+  };
+  axis("sweep.x", x_path, x_dist, xa, xb);
+  if (y_path != nullptr) axis("sweep.y", y_path, y_dist, ya, yb);
+  type(w, "sweep.samples", QLatin1String(samples));
+  type(w, "sweep.seed", QLatin1String(seed));
+}
+
+std::size_t metric_index(const sweep::Sweep& sw, const char* name) {
+  return static_cast<std::size_t>(std::ranges::find(sw.metrics, std::string(name)) -
+                                  sw.metrics.begin());
 }
 
 TEST(SweepTab, AGridSweepDrawsTheEnginesMetricInEveryCell) {
@@ -244,6 +270,132 @@ TEST(SweepTab, ARefusedPointIsAGreyCellWithACross) {
         ->text()
         .contains(QStringLiteral("status: invalid"));
   }));
+}
+
+TEST(SweepTab, MonteCarloDrawsTheEnginesSamplesForTheSeedOneDiscEach) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_monte_carlo(w, "controller.kp2", "normal", "50", "5", "controller.model_J_ratio", "uniform",
+                  "0.5", "2", "12", "7");
+  test::find<QComboBox>(w, "sweep.metric")->setCurrentText(QStringLiteral("rms_e1"));
+  ASSERT_TRUE(run_to_the_end(w));
+  EXPECT_EQ(test::find<QProgressBar>(w, "sweep.progress")->value(), 12);
+  // The CLI's `--random … --samples 12 --seed 7`, drawn here apart from the tab.
+  const sweep::SweepSpec cli =
+      sweep::make_spec({}, {"controller.kp2=normal:50:5", "controller.model_J_ratio=uniform:0.5:2"},
+                       12, 7, sweep::kDefaultMaxPoints);
+  const sweep::Sweep& sw = tab->job()->sweep();
+  const std::size_t metric = metric_index(sw, "rms_e1");
+  ASSERT_LT(metric, sw.metrics.size());
+  std::vector<SampleScatter::Sample> samples = tab->scatter()->samples();
+  ASSERT_EQ(samples.size(), 12u);  // one disc per sample
+  std::ranges::sort(samples, {}, &SampleScatter::Sample::point);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    ASSERT_EQ(samples[i].point, i);
+    EXPECT_EQ(samples[i].x, cli.values(i)[0]) << i;
+    EXPECT_EQ(samples[i].y, cli.values(i)[1]) << i;
+    const sweep::PointResult r = sweep::run_point(sw, i);
+    ASSERT_EQ(r.status, "ok") << i;
+    EXPECT_EQ(samples[i].metric, std::stod(r.metrics[metric])) << i;  // its colour's value
+    sum += samples[i].metric;
+  }
+  EXPECT_FALSE(tab->map()->visible());
+  EXPECT_TRUE(tab->plot()->xAxis->label().contains(QStringLiteral("controller.kp2")));
+  // The summary line: all ran, none refused or diverged, the metric's mean as a user reads it.
+  const QString summary = test::find<QLabel>(w, "sweep.summary")->text();
+  EXPECT_TRUE(summary.startsWith(QStringLiteral("12 of 12 points: 0 % refused, 0 % diverged")))
+      << summary.toStdString();
+  EXPECT_TRUE(
+      summary.contains(QStringLiteral("mean %1 rad").arg(QString::number(sum / 12, 'g', 4))))
+      << summary.toStdString();
+}
+
+TEST(SweepTab, ClickingASampleRunsItsValuesInTheLiveTab) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_monte_carlo(w, "controller.kp1", "uniform", "1000", "2000", "controller.model_J_ratio",
+                  "normal", "1", "0.2", "8", "3");
+  ASSERT_TRUE(run_to_the_end(w));
+  const std::vector<SampleScatter::Sample>& samples = tab->scatter()->samples();
+  ASSERT_EQ(samples.size(), 8u);
+  const auto pixel = [&](const SampleScatter::Sample& s) { return cell_pixel(*tab, s.x, s.y); };
+  // A sample no other disc touches, so that the click can only mean it.
+  const auto alone = std::ranges::find_if(samples, [&](const SampleScatter::Sample& s) {
+    return std::ranges::none_of(samples, [&](const SampleScatter::Sample& o) {
+      const QPoint d = pixel(o) - pixel(s);
+      return &o != &s && std::hypot(d.x(), d.y()) < 2 * SampleScatter::kDiameterPx;
+    });
+  });
+  ASSERT_NE(alone, samples.end());
+  const std::vector<double> values = tab->job()->sweep().spec.values(alone->point);
+  QTest::mouseClick(tab->plot(), Qt::LeftButton, {}, pixel(*alone));
+  EXPECT_EQ(w.model().scenario().controller.kp1, values[0]);
+  EXPECT_EQ(w.model().scenario().model_J_ratio, values[1]);
+  EXPECT_EQ(w.tabs()->currentIndex(), 0);  // Live
+}
+
+TEST(SweepTab, CancelStopsAMonteCarloRun) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_monte_carlo(w, "controller.kp1", "normal", "1500", "100", nullptr, nullptr, nullptr, nullptr,
+                  "3000", "1");
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  auto* progress = test::find<QProgressBar>(w, "sweep.progress");
+  ASSERT_TRUE(test::wait_until([&] { return progress->value() > 0; }, 30000));
+  QTest::mouseClick(button(w, "sweep.cancel"), Qt::LeftButton);
+  ASSERT_TRUE(test::wait_until([&] { return button(w, "sweep.run")->isEnabled(); }, 30000));
+  EXPECT_LT(progress->value(), 3000);
+  EXPECT_EQ(tab->scatter()->samples().size(), static_cast<std::size_t>(progress->value()));
+  EXPECT_TRUE(message(w).startsWith(QStringLiteral("Sweep cancelled"))) << message(w).toStdString();
+}
+
+TEST(SweepTab, TheLegendAndTheColourScaleStayOffTheData) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_axis(w, "sweep.x", "controller.kp1", "1000", "2000", "3");
+  set_axis(w, "sweep.y", "controller.eta1", "-0.1", "0.1", "3");  // refused: a legend entry shows
+  ASSERT_TRUE(run_to_the_end(w));
+  QCustomPlot* plot = tab->plot();
+  const QRect data = plot->axisRect()->rect();
+  ASSERT_TRUE(plot->legend->visible());
+  ASSERT_GT(plot->legend->itemCount(), 0);
+  EXPECT_FALSE(plot->legend->outerRect().intersects(data));
+  QCPColorScale* scale = nullptr;
+  for (QCPLayoutElement* e : plot->plotLayout()->elements(true)) {
+    if (auto* s = qobject_cast<QCPColorScale*>(e)) scale = s;
+  }
+  ASSERT_NE(scale, nullptr);
+  EXPECT_FALSE(scale->outerRect().intersects(data));
+}
+
+TEST(SweepTab, TheReadoutIsRoundedToFourDigitsWithUnits) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  choose_key(w, "sweep.y.key", "");
+  set_axis(w, "sweep.x", "controller.kp2", "30", "70", "4");  // 30, 43.33…, 56.66…, 70
+  test::find<QComboBox>(w, "sweep.metric")->setCurrentText(QStringLiteral("rms_e1"));
+  ASSERT_TRUE(run_to_the_end(w));
+  const sweep::Sweep& sw = tab->job()->sweep();
+  const double x = sw.spec.values(1)[0];
+  QTest::mouseMove(tab->plot(), cell_pixel(*tab, x, 0.0));
+  auto* readout = test::find<QLabel>(w, "sweep.readout");
+  ASSERT_TRUE(
+      test::wait_until([&] { return readout->text().contains(QStringLiteral("point 1")); }));
+  const QString text = readout->text();
+  EXPECT_TRUE(text.contains(QStringLiteral("controller.kp2 = 43.33 N·m·s/rad")))
+      << text.toStdString();
+  const std::string rms = sweep::run_point(sw, 1).metrics[metric_index(sw, "rms_e1")];
+  ASSERT_GT(rms.size(), 6u);  // more digits than a user reads
+  EXPECT_TRUE(
+      text.contains(QStringLiteral("rms_e1 = %1 rad").arg(QString::number(std::stod(rms), 'g', 4))))
+      << text.toStdString();
+  EXPECT_FALSE(text.contains(QString::fromStdString(rms))) << text.toStdString();
 }
 
 }  // namespace

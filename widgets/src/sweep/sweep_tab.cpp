@@ -15,6 +15,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <thread>
@@ -22,6 +24,7 @@
 #include "vsa/core/keys.hpp"
 #include "vsa/core/sweep_metrics.hpp"
 #include "vsa/core/sweep_spec.hpp"
+#include "vsa/widgets/sweep/sample_scatter.hpp"
 
 namespace vsa::widgets {
 
@@ -52,6 +55,33 @@ std::vector<std::string> possible_metrics(const Scenario& base) {
     }
   }
   return names;
+}
+
+// A number as a user reads it: 4 significant digits and the unit ("36.67 N·m·s/rad").
+QString rounded(double v, std::string_view unit) {
+  const QString text = QString::number(v, 'g', 4);
+  return unit.empty() ? text : QStringLiteral("%1 %2").arg(text, qstr(unit));
+}
+
+std::string_view metric_unit(std::string_view name) {
+  for (const sweep::Metric& m : sweep::metric_table()) {
+    if (m.name == name) return m.unit;
+  }
+  return {};
+}
+
+// The swept keys in the order of SweepSpec::values(): grid axes, then random axes.
+std::vector<const ScenarioKey*> swept_keys(const sweep::SweepSpec& spec) {
+  std::vector<const ScenarioKey*> keys;
+  for (const sweep::GridAxis& a : spec.grid) keys.push_back(a.key);
+  for (const sweep::RandomAxis& a : spec.random) keys.push_back(a.key);
+  return keys;
+}
+
+// [lo, hi] with 5 % room each side, so that no disc is cut by the axis rect; ±0.5 for one value.
+QCPRange padded(double lo, double hi) {
+  const double room = lo < hi ? 0.05 * (hi - lo) : 0.5;
+  return {lo - room, hi + room};
 }
 
 // All cores but one, which the GUI keeps; at least one.
@@ -89,6 +119,10 @@ SweepTab::SweepTab(workbench::Workbench& model, QWidget* parent) : QWidget(paren
   gradient.setNanHandling(QCPColorGradient::nhNanColor);
   gradient.setNanColor(kNotOk);
   map_->setGradient(gradient);
+  scatter_ = new SampleScatter(plot_->xAxis, plot_->yAxis, scale_);
+  scatter_->setObjectName(QStringLiteral("sweep.scatter"));
+  scatter_->setName(tr("sample"));
+  scatter_->removeFromLegend();
   auto* margins = new QCPMarginGroup(plot_);
   plot_->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
   scale_->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
@@ -97,14 +131,39 @@ SweepTab::SweepTab(workbench::Workbench& model, QWidget* parent) : QWidget(paren
   diverged_ = add_marks(plot_, tr("diverged or failed"), QCPScatterStyle::ssCircle);
   diverged_->setObjectName(QStringLiteral("sweep.diverged"));
   plot_->legend->setVisible(true);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // The legend in a row of its own below the axis rect: inset, it covered cells and samples.
+  plot_->axisRect()->insetLayout()->take(plot_->legend);
+  plot_->plotLayout()->addElement(1, 0, plot_->legend);
+  plot_->plotLayout()->setRowStretchFactor(1, 0.001);
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot_->legend->setBorderPen(Qt::NoPen);
 
   auto* side = new QWidget(this);
   side->setMaximumWidth(300);
   auto* side_layout = new QVBoxLayout(side);
+  auto* mode_form = new QFormLayout;
+  mode_ = new QComboBox(side);
+  mode_->setObjectName(QStringLiteral("sweep.mode"));
+  mode_->addItem(tr("Grid"), QStringLiteral("grid"));
+  mode_->addItem(tr("Monte Carlo"), QStringLiteral("mc"));
+  mode_->setToolTip(
+      tr("Grid: FROM to TO in N steps per key; Monte Carlo: samples drawn from a "
+         "distribution per key"));
+  mode_form->addRow(tr("mode"), mode_);
+  side_layout->addLayout(mode_form);
   x_ = addAxis(tr("x axis"), "sweep.x", "controller.kp1", "1000", "2000", "5", false);
   y_ = addAxis(tr("y axis"), "sweep.y", "controller.eta1", "0", "0.4", "5", true);
   for (const Axis* a : {&x_, &y_}) side_layout->addWidget(a->key->parentWidget());
+  samples_box_ = new QGroupBox(tr("Monte Carlo"), side);
+  auto* samples_form = new QFormLayout(samples_box_);
+  samples_ = new QLineEdit(QStringLiteral("200"), samples_box_);
+  samples_->setObjectName(QStringLiteral("sweep.samples"));
+  seed_ = new QLineEdit(QStringLiteral("1"), samples_box_);
+  seed_->setObjectName(QStringLiteral("sweep.seed"));
+  seed_->setToolTip(tr("The same seed draws the same samples (as vsa-sim sweep --seed)"));
+  samples_form->addRow(tr("samples"), samples_);
+  samples_form->addRow(tr("seed"), seed_);
+  side_layout->addWidget(samples_box_);
   auto* form = new QFormLayout;
   metric_ = new QComboBox(side);
   metric_->setObjectName(QStringLiteral("sweep.metric"));
@@ -136,7 +195,12 @@ SweepTab::SweepTab(workbench::Workbench& model, QWidget* parent) : QWidget(paren
   counts_ = new QLabel(side);
   counts_->setObjectName(QStringLiteral("sweep.counts"));
   side_layout->addWidget(counts_);
-  readout_ = new QLabel(tr("Hover a cell to read it; click it to run it in the Live tab"), side);
+  summary_ = new QLabel(side);
+  summary_->setObjectName(QStringLiteral("sweep.summary"));
+  summary_->setWordWrap(true);
+  side_layout->addWidget(summary_);
+  readout_ = new QLabel(
+      tr("Hover a cell or a sample to read it; click it to run it in the Live tab"), side);
   readout_->setObjectName(QStringLiteral("sweep.readout"));
   readout_->setWordWrap(true);
   readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -163,6 +227,8 @@ SweepTab::SweepTab(workbench::Workbench& model, QWidget* parent) : QWidget(paren
     if (!path.isEmpty()) exportCsv(path);
   });
   connect(metric_, &QComboBox::currentIndexChanged, this, &SweepTab::draw);
+  connect(mode_, &QComboBox::currentIndexChanged, this, &SweepTab::showMode);
+  showMode();
   connect(plot_, &QCustomPlot::mouseMove, this, &SweepTab::hover);
   connect(plot_, &QCustomPlot::mousePress, this, &SweepTab::click);
   plot_->xAxis->setLabel(key_label(scenario_key(x_.key->currentData().toString().toStdString())));
@@ -208,38 +274,104 @@ SweepTab::Axis SweepTab::addAxis(const QString& name, const char* id, const char
   form->addRow(tr("from"), a.from);
   form->addRow(tr("to"), a.to);
   form->addRow(tr("N"), a.n);
+  a.distribution = new QComboBox(box);
+  a.distribution->setObjectName(prefix + QStringLiteral(".distribution"));
+  a.distribution->addItem(tr("normal"), QStringLiteral("normal"));
+  a.distribution->addItem(tr("uniform"), QStringLiteral("uniform"));
+  a.a = field(".a", "");
+  a.b = field(".b", "");
+  form->addRow(tr("distribution"), a.distribution);
+  form->addRow(tr("mean"), a.a);
+  form->addRow(tr("SD"), a.b);
+  a.form = form;
+  // The range of the key's slider as a starting point: uniform over it, or normal about its
+  // middle with the range as ±3 SD.
+  const auto offer = [a] {
+    const ScenarioKey* k = find_scenario_key(a.key->currentData().toString().toStdString());
+    const bool normal = a.distribution->currentData().toString() == QLatin1String("normal");
+    qobject_cast<QLabel*>(a.form->labelForField(a.a))->setText(normal ? tr("mean") : tr("lo"));
+    qobject_cast<QLabel*>(a.form->labelForField(a.b))->setText(normal ? tr("SD") : tr("hi"));
+    if (k == nullptr || !k->has_slider()) return;
+    const double lo = k->slider.lo, hi = k->slider.hi;
+    a.a->setText(QString::fromStdString(sweep::number_text(normal ? (lo + hi) / 2 : lo)));
+    a.b->setText(QString::fromStdString(sweep::number_text(normal ? (hi - lo) / 6 : hi)));
+  };
+  offer();
+  connect(a.distribution, &QComboBox::activated, this, offer);
   // A key chosen offers its slider's range (a starting point to type over).
   connect(a.key, &QComboBox::activated, this, [a] {
     const ScenarioKey* k = find_scenario_key(a.key->currentData().toString().toStdString());
-    for (QLineEdit* e : {a.from, a.to, a.n}) e->setEnabled(k != nullptr);
+    for (QLineEdit* e : {a.from, a.to, a.n, a.a, a.b}) e->setEnabled(k != nullptr);
     if (k == nullptr || !k->has_slider()) return;
     a.from->setText(QString::fromStdString(sweep::number_text(k->slider.lo)));
     a.to->setText(QString::fromStdString(sweep::number_text(k->slider.hi)));
   });
+  connect(a.key, &QComboBox::activated, this, offer);
   return a;
+}
+
+bool SweepTab::monteCarlo() const {
+  return mode_->currentData().toString() == QLatin1String("mc");
+}
+
+void SweepTab::showMode() {
+  const bool mc = monteCarlo();
+  for (const Axis* a : {&x_, &y_}) {
+    for (QWidget* grid : std::initializer_list<QWidget*>{a->from, a->to, a->n}) {
+      a->form->setRowVisible(grid, !mc);
+    }
+    for (QWidget* random : std::initializer_list<QWidget*>{a->distribution, a->a, a->b}) {
+      a->form->setRowVisible(random, mc);
+    }
+  }
+  samples_box_->setVisible(mc);
 }
 
 void SweepTab::run() {
   if (job_ && !job_->finished()) return;
-  const auto axis_text = [](const Axis& a) {
-    return (a.key->currentData().toString() + u'=' + a.from->text().trimmed() + u':' +
-            a.to->text().trimmed() + u':' + a.n->text().trimmed())
+  const bool mc = monteCarlo();
+  // The CLI's --grid KEY=FROM:TO:N or --random KEY=DIST:A:B text of an axis.
+  const auto axis_text = [mc](const Axis& a) {
+    const QString key = a.key->currentData().toString() + u'=';
+    if (mc) {
+      return (key + a.distribution->currentData().toString() + u':' + a.a->text().trimmed() + u':' +
+              a.b->text().trimmed())
+          .toStdString();
+    }
+    return (key + a.from->text().trimmed() + u':' + a.to->text().trimmed() + u':' +
+            a.n->text().trimmed())
         .toStdString();
   };
   const Scenario& base = model_.scenario();
   std::unique_ptr<workbench::SweepJob> job;
   try {
-    std::vector<std::string> grid{axis_text(x_)};
-    if (!y_.key->currentData().toString().isEmpty()) grid.push_back(axis_text(y_));
+    std::vector<std::string> axes{axis_text(x_)};
+    if (!y_.key->currentData().toString().isEmpty()) axes.push_back(axis_text(y_));
     // Each axis alone first, so that a refusal says which field is wrong.
-    for (std::size_t k = 0; k < grid.size(); ++k) {
+    for (std::size_t k = 0; k < axes.size(); ++k) {
       try {
-        sweep::parse_grid_axis(grid[k]);
+        if (mc) {
+          sweep::parse_random_axis(axes[k]);
+        } else {
+          sweep::parse_grid_axis(axes[k]);
+        }
       } catch (const sweep::SpecError& e) {
         throw sweep::SpecError((k == 0 ? "x axis: " : "y axis: ") + std::string(e.what()));
       }
     }
-    sweep::SweepSpec spec = sweep::make_spec(grid, {}, 0, 1, sweep::kDefaultMaxPoints);
+    // A count and a seed as the CLI reads them: digits only.
+    const auto count = [](const QLineEdit* e, const char* what) {
+      bool ok = false;
+      const qulonglong v = e->text().trimmed().toULongLong(&ok);
+      if (!ok) {
+        throw sweep::SpecError(std::string(what) + ": '" + e->text().toStdString() +
+                               "' is not a whole number");
+      }
+      return static_cast<std::uint64_t>(v);
+    };
+    sweep::SweepSpec spec = mc ? sweep::make_spec({}, axes, count(samples_, "samples"),
+                                                  count(seed_, "seed"), sweep::kDefaultMaxPoints)
+                               : sweep::make_spec(axes, {}, 0, 1, sweep::kDefaultMaxPoints);
     for (const sweep::GridAxis& a : spec.grid) {
       if (a.n < 2) {
         throw sweep::SpecError("'" + std::string(a.key->path) +
@@ -260,14 +392,20 @@ void SweepTab::run() {
   job_ = std::move(job);
   points_.assign(job_->sweep().spec.points(), std::nullopt);
   const sweep::SweepSpec& spec = job_->sweep().spec;
-  const bool two = spec.grid.size() == 2;
-  map_->data()->setSize(static_cast<int>(spec.grid[0].n), static_cast<int>(rows()));
-  // One key: a single row, one cell high around y = 0.
-  map_->data()->setRange(QCPRange(spec.grid[0].from, spec.grid[0].to),
-                         two ? QCPRange(spec.grid[1].from, spec.grid[1].to) : QCPRange(-0.5, 0.5));
-  map_->data()->fill(std::numeric_limits<double>::quiet_NaN());
-  plot_->xAxis->setLabel(key_label(*spec.grid[0].key));
-  plot_->yAxis->setLabel(two ? key_label(*spec.grid[1].key) : tr("(one key)"));
+  map_->setVisible(!mc);
+  scatter_->setVisible(mc);
+  scatter_->setSamples({});
+  if (!mc) {
+    map_->data()->setSize(static_cast<int>(spec.grid[0].n), static_cast<int>(rows()));
+    // One key: a single row, one cell high around y = 0.
+    map_->data()->setRange(
+        QCPRange(spec.grid[0].from, spec.grid[0].to),
+        spec.grid.size() == 2 ? QCPRange(spec.grid[1].from, spec.grid[1].to) : QCPRange(-0.5, 0.5));
+    map_->data()->fill(std::numeric_limits<double>::quiet_NaN());
+  }
+  const std::vector<const ScenarioKey*> keys = swept_keys(spec);
+  plot_->xAxis->setLabel(key_label(*keys[0]));
+  plot_->yAxis->setLabel(keys.size() == 2 ? key_label(*keys[1]) : tr("(one key)"));
   progress_->setRange(0, static_cast<int>(points_.size()));
   progress_->setValue(0);
   run_->setEnabled(false);
@@ -310,25 +448,27 @@ void SweepTab::draw() {
   const auto m = std::ranges::find(sw.metrics, metric_->currentText().toStdString());
   const bool shown = m != sw.metrics.end();
   const std::size_t metric = static_cast<std::size_t>(m - sw.metrics.begin());
-  const std::size_t ny = rows();
+  const bool mc = sw.spec.grid.empty();
   QVector<double> ix, iy, dx, dy;
+  std::vector<SampleScatter::Sample> samples;
   // The scale spans the metric's values (rescaleDataRange would start from cell 0, NaN if refused).
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const int kx = static_cast<int>(i / ny), ky = static_cast<int>(i % ny);
     double v = std::numeric_limits<double>::quiet_NaN();
     if (const auto& p = points_[i]) {
       if (p->status == workbench::PointStatus::kOk && shown) v = p->metrics[metric];
       const double y = p->values.size() > 1 ? p->values[1] : 0.0;
       if (p->status == workbench::PointStatus::kInvalid) ix << p->values[0], iy << y;
       if (p->status == workbench::PointStatus::kDiverged) dx << p->values[0], dy << y;
+      if (mc) samples.push_back({i, p->values[0], y, v});
     }
-    map_->data()->setCell(kx, ky, v);
+    if (!mc) map_->data()->setCell(static_cast<int>(i / rows()), static_cast<int>(i % rows()), v);
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
   invalid_->setData(ix, iy, true);
   diverged_->setData(dx, dy, true);
-  if (lo <= hi) map_->setDataRange(lo < hi ? QCPRange(lo, hi) : QCPRange(lo - 0.5, hi + 0.5));
+  if (lo <= hi) scale_->setDataRange(lo < hi ? QCPRange(lo, hi) : QCPRange(lo - 0.5, hi + 0.5));
+  drawSummary(metric, shown);
   scale_->axis()->setLabel(
       shown ? metric_->currentText()
             : tr("%1 (not in this sweep: Run again)").arg(metric_->currentText()));
@@ -337,13 +477,60 @@ void SweepTab::draw() {
     const double half = 0.5 * std::abs(grid.to - grid.from) / static_cast<double>(grid.n - 1);
     axis->setRange(std::min(grid.from, grid.to) - half, std::max(grid.from, grid.to) + half);
   };
-  fit(plot_->xAxis, sw.spec.grid[0]);
-  if (sw.spec.grid.size() == 2) {
-    fit(plot_->yAxis, sw.spec.grid[1]);
+  if (mc) {
+    scatter_->setSamples(std::move(samples));
+    bool found = false;
+    const QCPRange x = scatter_->getKeyRange(found), y = scatter_->getValueRange(found);
+    if (found) plot_->xAxis->setRange(padded(x.lower, x.upper));
+    if (found && sw.spec.random.size() == 2) plot_->yAxis->setRange(padded(y.lower, y.upper));
+    if (sw.spec.random.size() == 1) plot_->yAxis->setRange(-0.5, 0.5);
   } else {
-    plot_->yAxis->setRange(-0.5, 0.5);
+    fit(plot_->xAxis, sw.spec.grid[0]);
+    if (sw.spec.grid.size() == 2) {
+      fit(plot_->yAxis, sw.spec.grid[1]);
+    } else {
+      plot_->yAxis->setRange(-0.5, 0.5);
+    }
   }
   plot_->replot();
+}
+
+void SweepTab::drawSummary(std::size_t metric, bool shown) {
+  std::size_t ran = 0, ok = 0, invalid = 0, diverged = 0;
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& p : points_) {
+    if (!p) continue;
+    ++ran;
+    invalid += p->status == workbench::PointStatus::kInvalid;
+    diverged += p->status == workbench::PointStatus::kDiverged;
+    if (p->status != workbench::PointStatus::kOk || !shown) continue;
+    const double v = p->metrics[metric];
+    if (!std::isfinite(v)) continue;
+    ++ok, sum += v, sum2 += v * v;
+  }
+  if (ran == 0) {
+    summary_->clear();
+    return;
+  }
+  const std::string name = metric_->currentText().toStdString();
+  const std::string_view unit = metric_unit(name);
+  const auto pct = [ran](std::size_t n) {
+    return QString::number(100.0 * static_cast<double>(n) / static_cast<double>(ran), 'g', 3);
+  };
+  QString text = tr("%1 of %2 points: %3 % refused, %4 % diverged")
+                     .arg(ran)
+                     .arg(points_.size())
+                     .arg(pct(invalid), pct(diverged));
+  if (ok > 0) {
+    const double n = static_cast<double>(ok), mean = sum / n;
+    // The sample SD (n − 1); one point has none.
+    const double sd = ok > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0;
+    text += tr("; %1 over %2 ok points: mean %3, SD %4")
+                .arg(qstr(name))
+                .arg(ok)
+                .arg(rounded(mean, unit), rounded(sd, unit));
+  }
+  summary_->setText(text);
 }
 
 std::size_t SweepTab::rows() const {
@@ -353,6 +540,10 @@ std::size_t SweepTab::rows() const {
 
 const workbench::SweepPoint* SweepTab::pointAt(const QPoint& pixel) const {
   if (!job_ || points_.empty()) return nullptr;
+  if (job_->sweep().spec.grid.empty()) {
+    const SampleScatter::Sample* s = scatter_->sampleAt(pixel);
+    return s == nullptr ? nullptr : &*points_[s->point];
+  }
   const double x = plot_->xAxis->pixelToCoord(pixel.x());
   const double y = plot_->yAxis->pixelToCoord(pixel.y());
   int kx = 0, ky = 0;
@@ -370,16 +561,17 @@ QString SweepTab::pointText(const workbench::SweepPoint& p) const {
   const sweep::Sweep& sw = job_->sweep();
   QStringList lines;
   lines << tr("point %1").arg(p.index);
+  const std::vector<const ScenarioKey*> keys = swept_keys(sw.spec);
   for (std::size_t k = 0; k < p.values.size(); ++k) {
-    const ScenarioKey& key = *sw.spec.grid[k].key;
-    lines << QStringLiteral("%1 = %2 %3")
-                 .arg(qstr(key.path), QString::fromStdString(sweep::number_text(p.values[k])),
-                      qstr(key.unit))
-                 .trimmed();
+    lines << QStringLiteral("%1 = %2").arg(qstr(keys[k]->path),
+                                           rounded(p.values[k], keys[k]->unit));
   }
   for (std::size_t m = 0; m < p.result.metrics.size(); ++m) {
-    lines << QStringLiteral("%1 = %2").arg(QString::fromStdString(sw.metrics[m]),
-                                           QString::fromStdString(p.result.metrics[m]));
+    const std::string_view unit = metric_unit(sw.metrics[m]);
+    // A flag (no unit) reads true or false, as the CSV has it.
+    const QString value =
+        unit.empty() ? QString::fromStdString(p.result.metrics[m]) : rounded(p.metrics[m], unit);
+    lines << QStringLiteral("%1 = %2").arg(QString::fromStdString(sw.metrics[m]), value);
   }
   lines << tr("status: %1").arg(QString::fromStdString(p.result.status));
   return lines.join(u'\n');
@@ -396,14 +588,12 @@ void SweepTab::hover(QMouseEvent* event) {
 void SweepTab::click(QMouseEvent* event) {
   const workbench::SweepPoint* p = pointAt(event->pos());
   if (p == nullptr) return;
-  const sweep::SweepSpec& spec = job_->sweep().spec;
-  std::vector<const ScenarioKey*> keys;
+  const std::vector<const ScenarioKey*> keys = swept_keys(job_->sweep().spec);
   QStringList what;
   bool restart = false;
   for (std::size_t k = 0; k < p->values.size(); ++k) {
-    keys.push_back(spec.grid[k].key);
-    restart = restart || spec.grid[k].key->restarts_run;
-    what << QStringLiteral("%1 = %2").arg(qstr(spec.grid[k].key->path),
+    restart = restart || keys[k]->restarts_run;
+    what << QStringLiteral("%1 = %2").arg(qstr(keys[k]->path),
                                           QString::fromStdString(sweep::number_text(p->values[k])));
   }
   const std::vector<double> values = p->values;

@@ -17,6 +17,7 @@ struct Metric {
   std::string_view name;     // "rms_e1", "theta.max"
   std::string_view pointer;  // where RunSummary::result() has it: "/tracking/rms_e1"
   MetricNeeds needs = MetricNeeds::kAny;
+  std::string_view unit;  // "rad", "N·m/s"…; empty for a flag (true/false)
 };
 
 std::span<const Metric> metric_table();

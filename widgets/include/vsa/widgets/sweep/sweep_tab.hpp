@@ -1,10 +1,12 @@
 #pragma once
 // The Sweep tab (issue 13): one or two keys of the live scenario swept on a grid (FROM:TO:N each,
-// the CLI's `--grid`) on a pool of threads, with progress and Cancel, and one metric drawn as a
-// heat map with its colour scale. Refused and diverged points are grey cells with a mark of their
-// own; hovering a cell reads out its values and status; clicking a cell applies its two values to
-// the live scenario and asks for the Live tab. The sweep runs in vsa::workbench::SweepJob
-// (Qt-free); this widget only polls it and draws.
+// the CLI's `--grid`) or sampled Monte Carlo (normal:MEAN:SD or uniform:LO:HI each, N samples from
+// a seed, the CLI's `--random`) on a pool of threads, with progress and Cancel. One metric is drawn
+// with its colour scale: a heat map for a grid, a disc per sample for Monte Carlo. Refused and
+// diverged points are grey with a mark of their own; a summary line gives the metric's mean and SD
+// and the share refused and diverged; hovering a point reads out its values and status; clicking
+// one applies its values to the live scenario and asks for the Live tab. The sweep runs in
+// vsa::workbench::SweepJob (Qt-free); this widget only polls it and draws.
 #include <QString>
 #include <QTimer>
 #include <QWidget>
@@ -25,8 +27,11 @@ class QLineEdit;
 class QMouseEvent;
 class QProgressBar;
 class QPushButton;
+class QFormLayout;
 
 namespace vsa::widgets {
+
+class SampleScatter;
 
 class SweepTab : public QWidget {
   Q_OBJECT
@@ -39,6 +44,7 @@ class SweepTab : public QWidget {
 
   QCustomPlot* plot() const { return plot_; }
   QCPColorMap* map() const { return map_; }
+  SampleScatter* scatter() const { return scatter_; }
   // The job of the last Run (null before the first); for the tests and Export.
   const workbench::SweepJob* job() const { return job_.get(); }
   // The sweep's points, rows and metric values as `vsa-sim sweep` writes them; false with the
@@ -55,14 +61,21 @@ class SweepTab : public QWidget {
     QLineEdit* from = nullptr;
     QLineEdit* to = nullptr;
     QLineEdit* n = nullptr;
+    QComboBox* distribution = nullptr;  // Monte Carlo: "normal" or "uniform"
+    QLineEdit* a = nullptr;             // normal: mean; uniform: lo
+    QLineEdit* b = nullptr;             // normal: SD; uniform: hi
+    QFormLayout* form = nullptr;
   };
   // `optional`: the axis may have no key (a sweep of the other key alone).
   Axis addAxis(const QString& name, const char* id, const char* key, const char* from,
                const char* to, const char* n, bool optional);
+  bool monteCarlo() const;  // the mode chosen (the job's may differ until Run)
+  void showMode();
   void run();
   void poll();
   void draw();
   std::size_t rows() const;  // the map's cells per column: the y key's N, or 1 without one
+  void drawSummary(std::size_t metric, bool shown);
   // The point drawn in the cell under the pixel, if it ran.
   const workbench::SweepPoint* pointAt(const QPoint& pixel) const;
   void hover(QMouseEvent* event);
@@ -72,19 +85,25 @@ class SweepTab : public QWidget {
 
   workbench::Workbench& model_;
   Axis x_, y_;
+  QComboBox* mode_ = nullptr;
+  QWidget* samples_box_ = nullptr;
+  QLineEdit* samples_ = nullptr;
+  QLineEdit* seed_ = nullptr;
   QComboBox* metric_ = nullptr;
   QPushButton* run_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QPushButton* export_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* counts_ = nullptr;
+  QLabel* summary_ = nullptr;
   QLabel* readout_ = nullptr;
   QLabel* message_ = nullptr;
   QCustomPlot* plot_ = nullptr;
   QCPColorMap* map_ = nullptr;
   QCPColorScale* scale_ = nullptr;
-  QCPGraph* invalid_ = nullptr;   // a cross on every refused cell
-  QCPGraph* diverged_ = nullptr;  // a ring on every diverged (or failed) cell
+  SampleScatter* scatter_ = nullptr;  // the Monte Carlo samples
+  QCPGraph* invalid_ = nullptr;       // a cross on every refused cell
+  QCPGraph* diverged_ = nullptr;      // a ring on every diverged (or failed) cell
   QTimer poll_timer_;
   std::unique_ptr<workbench::SweepJob> job_;
   std::vector<std::optional<workbench::SweepPoint>> points_;  // by point index
