@@ -359,7 +359,7 @@ void SweepTab::run() {
         throw sweep::SpecError((k == 0 ? "x axis: " : "y axis: ") + std::string(e.what()));
       }
     }
-    // A count and a seed as the CLI reads them: digits only.
+    // The sample count and the seed: whole numbers, anything else refused naming the field.
     const auto count = [](const QLineEdit* e, const char* what) {
       bool ok = false;
       const qulonglong v = e->text().trimmed().toULongLong(&ok);
