@@ -338,7 +338,10 @@ void BenchPanel::poll() {
   reportDisarm(st, before, reason_before);
   log_->checkFailure();
   updateStatus();
-  if (state_ != before) emit stateChanged(state_);
+  if (state_ != before) {
+    plot_.stateChanged(before, state_);
+    emit stateChanged(state_);
+  }
   if (arm_when_ready_ && state_ != hw::BenchState::kConnecting) {
     arm_when_ready_ = false;
     if (state_ == hw::BenchState::kDisarmed) arm();
@@ -382,7 +385,10 @@ void BenchPanel::pollOnRig() {
   log_->checkFailure();
   uploadPendingGains();
   updateStatus();
-  if (state_ != before) emit stateChanged(state_);
+  if (state_ != before) {
+    plot_.stateChanged(before, state_);
+    emit stateChanged(state_);
+  }
   if (arm_when_ready_ && state_ != hw::BenchState::kConnecting) {
     arm_when_ready_ = false;
     if (state_ == hw::BenchState::kDisarmed) arm();

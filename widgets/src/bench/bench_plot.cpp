@@ -5,9 +5,11 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "vsa/widgets/bench/bench_replay.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/plots/trigger_bar.hpp"
 
 namespace vsa::widgets {
 
@@ -35,6 +37,7 @@ BenchPlot::BenchPlot()
     : widget_(new QWidget),
       view_(new PlotView),
       whole_session_(new QToolButton),
+      trigger_(new TriggerBar(true)),
       history_(plotted_columns()) {
   view_->setPanels(bench_panels());
   series_ = view_->addSeries(QString(), SeriesRole::kRun);
@@ -46,6 +49,7 @@ BenchPlot::BenchPlot()
   }
   view_->setTimeRange(0.0, kWindowS);
 
+  trigger_->setObjectName(QStringLiteral("trigger.bench"));
   whole_session_->setObjectName(QStringLiteral("bench.wholeSession"));
   whole_session_->setText(tr("Whole session"));
   whole_session_->setToolTip(
@@ -56,7 +60,7 @@ BenchPlot::BenchPlot()
   whole_session_->setAutoRaise(true);
   auto* row = new QHBoxLayout;
   row->setContentsMargins(0, 0, 0, 0);
-  row->addStretch(1);
+  row->addWidget(trigger_, 1);
   row->addWidget(whole_session_);
   auto* col = new QVBoxLayout(widget_);
   col->setContentsMargins(0, 0, 0, 0);
@@ -68,6 +72,8 @@ BenchPlot::BenchPlot()
     followLive();
     view_->redraw();
   });
+  QObject::connect(trigger_, &TriggerBar::captured, view_, [this] { showCapture(); });
+  QObject::connect(trigger_, &TriggerBar::activeChanged, view_, [this] { showRoll(); });
   // The view has just shown or hidden the clicked live trace: its band follows.
   QObject::connect(cp, &QCustomPlot::legendClick, view_, [this] {
     if (history_series_ < 0) return;
@@ -108,6 +114,7 @@ void BenchPlot::clear() {
   rig_t0_ = 0.0;
   samples_received_ = 0;
   last_sample_ = {};
+  trigger_->restart();  // the new link's time starts at 0 again
 }
 
 void BenchPlot::show(const std::vector<Sample>& fresh) {
@@ -122,11 +129,47 @@ void BenchPlot::show(const std::vector<Sample>& fresh) {
     const auto first = std::lower_bound(window_.begin(), window_.end(), now - kWindowS,
                                         [](const Sample& s, double t) { return s.t < t; });
     window_.erase(window_.begin(), first);
-    view_->setSeriesData(series_, window_);
+    if (!capture_shown_) view_->setSeriesData(series_, window_);
     drawHistory();
-  } else {
+  } else if (!capture_shown_) {
     view_->appendSeriesData(series_, fresh);
   }
+  trigger_->push(fresh);  // the samples drawn; a capture it completes is shown by showCapture()
+  if (view_->autoscale() && !capture_shown_) followLive();
+  view_->redraw();
+}
+
+void BenchPlot::stateChanged(hw::BenchState before, hw::BenchState now) {
+  using hw::BenchState;
+  if (now == BenchState::kArmed && before != BenchState::kArmed) {
+    trigger_->event(TriggerBar::Source::kArm);
+  }
+  if (before == BenchState::kArmed && (now == BenchState::kDisarmed || now == BenchState::kError)) {
+    trigger_->event(TriggerBar::Source::kDisarm);
+  }
+  if (now == BenchState::kEStopped && before != BenchState::kEStopped) {
+    trigger_->event(TriggerBar::Source::kEStop);
+  }
+}
+
+void BenchPlot::showCapture() {
+  // The capture's own samples: they stay drawn after the raw window has moved past them.
+  const TriggeredCapture& c = *trigger_->capture();
+  const TriggerSettings& s = c.settings();
+  capture_shown_ = true;
+  view_->setSeriesData(series_, c.capture());
+  const double t0_s = c.trigger_time() - s.pre_fraction * s.window_s;
+  view_->setTimeRange(t0_s, t0_s + s.window_s);
+  const bool level = trigger_->source() == TriggerBar::Source::kLevel;
+  view_->setTriggerMarks(c.trigger_time(), level ? trigger_->columnName() : QString(), s.level);
+  view_->redraw();
+}
+
+void BenchPlot::showRoll() {
+  if (!capture_shown_) return;
+  capture_shown_ = false;
+  view_->setSeriesData(series_, window_);
+  view_->setTriggerMarks(std::nan(""), QString(), 0.0);
   if (view_->autoscale()) followLive();
   view_->redraw();
 }
@@ -165,6 +208,8 @@ void BenchPlot::followLive() {
 }
 
 void BenchPlot::showReplay(const BenchReplay& replay) {
+  capture_shown_ = false;  // the log is shown, not the live trigger's capture
+  view_->setTriggerMarks(std::nan(""), QString(), 0.0);
   window_ = replay.rig;
   view_->removeSeries(SeriesRole::kReference);
   view_->removeSeries(SeriesRole::kGhost);  // the log is drawn whole, raw

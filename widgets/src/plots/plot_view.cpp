@@ -272,6 +272,7 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
   panels_.clear();
   color_cursor_ = 0;
   span_t0_s_ = span_t1_s_ = 0.0;
+  trigger_t_s_ = std::numeric_limits<double>::quiet_NaN();
   auto* margins = new QCPMarginGroup(plot_);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Panel p;
@@ -290,6 +291,18 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     }
     if (p.time_axis) p.cursor = add_cursor(plot_, p.rect);
     if (p.time_axis) p.measure = {add_cursor(plot_, p.rect), add_cursor(plot_, p.rect)};
+    if (p.time_axis) {
+      p.trigger_t = add_cursor(plot_, p.rect);
+      p.trigger_t->setPen(QPen(QColor(200, 30, 30), 0));
+      p.trigger_level = add_cursor(plot_, p.rect);
+      p.trigger_level->setPen(QPen(QColor(200, 30, 30), 0, Qt::DotLine));
+      // Across the panel at a value: x as a share of the rect, y in the value's unit.
+      for (QCPItemPosition* pos : {p.trigger_level->point1, p.trigger_level->point2}) {
+        pos->setAxisRect(p.rect);
+        pos->setTypeX(QCPItemPosition::ptAxisRectRatio);
+        pos->setTypeY(QCPItemPosition::ptPlotCoords);
+      }
+    }
     panels_.push_back(p);
   }
   hover_ = add_hover_label(plot_, font().family());
@@ -763,6 +776,23 @@ void PlotView::dimHiddenEntries() {
       if (entry != nullptr) entry->setTextColor(entry->plottable()->visible() ? shown : hidden);
     }
   }
+}
+
+void PlotView::setTriggerMarks(double t_s, const QString& column, double level) {
+  trigger_t_s_ = t_s;
+  const bool shown = std::isfinite(t_s);
+  const std::string name = column.toStdString();
+  for (Panel& p : panels_) {
+    if (p.trigger_t == nullptr) continue;
+    p.trigger_t->setVisible(shown);
+    p.trigger_t->point1->setCoords(t_s, 0.0);
+    p.trigger_t->point2->setCoords(t_s, 1.0);
+    const bool drawn = std::find(p.spec.y.begin(), p.spec.y.end(), name) != p.spec.y.end();
+    p.trigger_level->setVisible(shown && drawn);
+    p.trigger_level->point1->setCoords(0.0, level);
+    p.trigger_level->point2->setCoords(1.0, level);
+  }
+  redraw();
 }
 
 // Measure: the two cursors. -----------------------------------------------------------------

@@ -2,7 +2,9 @@
 
 #include <qcustomplot.h>
 #include <QFileInfo>
+#include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "vsa/widgets/bench/bench_panel.hpp"
@@ -10,6 +12,7 @@
 #include "vsa/widgets/plots/plot_style.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/plots/study_figure.hpp"
+#include "vsa/widgets/plots/trigger_bar.hpp"
 #include "vsa/widgets/sweep/sweep_tab.hpp"
 
 namespace vsa::widgets {
@@ -17,13 +20,23 @@ namespace vsa::widgets {
 PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
     : QTabWidget(parent), model_(model) {
   setObjectName(QStringLiteral("tabs.plots"));
-  live_ = new PlotView(this);
+  live_page_ = new QWidget(this);
+  live_trigger_ = new TriggerBar(false, live_page_);
+  live_trigger_->setObjectName(QStringLiteral("trigger.live"));
+  live_ = new PlotView(live_page_);
   live_->setObjectName(QStringLiteral("plot.live"));
+  auto* live_layout = new QVBoxLayout(live_page_);
+  live_layout->setContentsMargins(0, 0, 0, 0);
+  live_layout->setSpacing(0);
+  live_layout->addWidget(live_trigger_);
+  live_layout->addWidget(live_, 1);
+  connect(live_trigger_, &TriggerBar::captured, this, &PlotTabs::showLiveCapture);
+  connect(live_trigger_, &TriggerBar::activeChanged, this, &PlotTabs::showLiveRoll);
   study_ = new PlotView(this);
   study_->setObjectName(QStringLiteral("plot.study"));
   xy_ = new PlotView(this);
   xy_->setObjectName(QStringLiteral("plot.xy"));
-  addTab(live_, tr("Live"));
+  addTab(live_page_, tr("Live"));
   addTab(study_, tr("Study (all variants)"));
   addTab(xy_, tr("X–Y: torque against deflection"));
   bench_ = new BenchPanel(this);
@@ -35,7 +48,7 @@ PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
   sweep_ = new SweepTab(model_, this);
   addTab(sweep_, tr("Sweep"));
   connect(sweep_, &SweepTab::message, this, &PlotTabs::message);
-  connect(sweep_, &SweepTab::showLive, this, [this] { setCurrentWidget(live_); });
+  connect(sweep_, &SweepTab::showLive, this, [this] { setCurrentWidget(live_page_); });
   // Each torque against the deflection that makes it (Eq. 1): the mechanism's T_vs = ∫K dθ against
   // θ, the transmission's T_a = K_a(θ_pm − θ) + … against θ_pm − θ.
   xy_->setPanels({PlotSpec{"T_vs (mechanism)", {"T_vs"}, "theta"},
@@ -76,6 +89,8 @@ void PlotTabs::restartLive(bool layout_changed) {
   live_->reserveSeries(live_->addSeries(QString(), SeriesRole::kRun), expected);
   xy_->reserveSeries(xy_->addSeries(QString(), SeriesRole::kRun), expected);
   live_->setTimeRange(0.0, s.sim.duration);
+  live_t_s_ = 0.0;
+  live_trigger_->restart();  // the new run's time starts at 0 again
   live_->setAutoscale(true);
   xy_->setAutoscale(true);
   showReference();
@@ -94,7 +109,7 @@ void PlotTabs::showReference() {
 }
 
 PlotView* PlotTabs::measurableView() const {
-  if (currentWidget() == live_) return live_;
+  if (currentWidget() == live_page_) return live_;
   if (currentWidget() == study_) return study_;
   return nullptr;
 }
@@ -124,7 +139,11 @@ void PlotTabs::drain() {
   live_->appendSeriesData(0, batch);
   xy_->appendSeriesData(0, batch);
   const double t = batch.back().t;
-  if (t > live_->timeRange().second && live_->autoscale()) live_->setTimeRange(0.0, t);
+  live_t_s_ = t;
+  // The samples drawn are the ones the trigger watches; a capture is shown by showLiveCapture().
+  live_trigger_->push(batch);
+  const bool sweep = live_trigger_->active() && live_trigger_->capture()->captures() > 0;
+  if (!sweep && t > live_->timeRange().second && live_->autoscale()) live_->setTimeRange(0.0, t);
   live_->redraw();
   xy_->redraw();
   ++frames_;
@@ -133,6 +152,22 @@ void PlotTabs::drain() {
   const double cost_ms = live_->customPlot()->replotTime(false);
   drain_timer_.setInterval(std::clamp(static_cast<int>(2.0 * cost_ms), kDrainIntervalMs, 100));
   emit timeShown(t);
+}
+
+void PlotTabs::showLiveCapture() {
+  // The run's series holds every sample, so the capture's window of it is the capture itself.
+  const TriggeredCapture& c = *live_trigger_->capture();
+  const TriggerSettings& s = c.settings();
+  const double t0_s = c.trigger_time() - s.pre_fraction * s.window_s;
+  live_->setTimeRange(t0_s, t0_s + s.window_s);
+  live_->setTriggerMarks(c.trigger_time(), live_trigger_->columnName(), s.level);
+  live_->redraw();
+}
+
+void PlotTabs::showLiveRoll() {
+  live_->setTriggerMarks(std::nan(""), QString(), 0.0);
+  live_->setTimeRange(0.0, std::max(model_.scenario().sim.duration, live_t_s_));
+  live_->redraw();
 }
 
 bool PlotTabs::exportTo(const QString& path) {
@@ -150,7 +185,7 @@ bool PlotTabs::exportTo(const QString& path) {
     emit message(tr("Exported the plots to %1").arg(path), false);
     return true;
   }
-  auto* view = qobject_cast<PlotView*>(currentWidget());
+  auto* view = currentWidget() == live_page_ ? live_ : qobject_cast<PlotView*>(currentWidget());
   if (view == nullptr) {
     emit message(
         tr("Export works on the Live, Study, X–Y, Frequency and Sweep tabs (the bench panel "

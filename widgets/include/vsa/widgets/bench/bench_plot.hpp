@@ -20,6 +20,7 @@ class QWidget;
 namespace vsa::widgets {
 
 class PlotView;
+class TriggerBar;
 struct BenchReplay;
 
 class BenchPlot {
@@ -40,6 +41,12 @@ class BenchPlot {
   // Checked: autoscale shows the whole session (0 … now), else the last kWindowS s. A click turns
   // autoscale on again after a zoom or pan.
   QToolButton* wholeSessionButton() const { return whole_session_; }
+  // The Trigger row (issue 16): fed the samples drawn; while it shows a capture the view holds
+  // the capture's samples (they outlive the raw window) instead of rolling.
+  TriggerBar* trigger() const { return trigger_; }
+  // The rig's state changed (after the samples up to it were drained): arm, a disarm or fault and
+  // the e-stop are trigger events.
+  void stateChanged(hw::BenchState before, hw::BenchState now);
   // A new link: no samples, no replayed simulation, the time axis at 0…kWindowS.
   void clear();
   // Takes what `source` has sampled since the last call (at most kMaxSamplesPerDrain) and
@@ -73,10 +80,14 @@ class BenchPlot {
   void drawHistory();
   void followLive();  // the time range autoscale shows
   void hideEmptySimTraces();
+  void showCapture();
+  void showRoll();
 
   QWidget* widget_ = nullptr;
   PlotView* view_ = nullptr;
   QToolButton* whole_session_ = nullptr;
+  TriggerBar* trigger_ = nullptr;
+  bool capture_shown_ = false;  // the view holds the trigger's capture, not the raw window
   int series_ = -1;
   int history_series_ = -1;
   std::vector<Sample> window_;

@@ -5,6 +5,7 @@
 #include <QString>
 #include <QWidget>
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -121,6 +122,16 @@ class PlotView : public QWidget {
     QString sample_column;  // its name in the CSV, e.g. "T_pm"
   };
   std::vector<TraceRef> measurableTraces() const;
+
+  // A triggered capture shown (issue 16): a vertical line at the trigger instant t_s in every time
+  // panel and a horizontal one at `level` in the panels that draw `column` (a CSV name, e.g.
+  // "e1"). NaN t_s hides both.
+  void setTriggerMarks(double t_s, const QString& column, double level);
+  double triggerMarkTime() const { return trigger_t_s_; }  // s, NaN when none is shown
+  // The level line of a panel, or nullptr when the panel has none.
+  QCPItemStraightLine* triggerLevelLine(int panel) const {
+    return panels_.at(static_cast<std::size_t>(panel)).trigger_level;
+  }
   // The raw samples of a trace with t0 ≤ t ≤ t1: a stored run's read from its TraceStore (never
   // the envelope drawn), else the trace's points, which are every sample appended.
   void rawWindow(const TraceRef& trace, double t0_s, double t1_s, std::vector<double>& t_s,
@@ -167,6 +178,8 @@ class PlotView : public QWidget {
     QCPLegend* legend = nullptr;
     QCPItemStraightLine* cursor = nullptr;
     std::array<QCPItemStraightLine*, 2> measure{};  // cursors A and B
+    QCPItemStraightLine* trigger_t = nullptr;       // the trigger instant
+    QCPItemStraightLine* trigger_level = nullptr;   // the trigger level
     QString label, short_label;  // the y label, and the one for a panel too short for it
     bool time_axis = true;
   };
@@ -206,6 +219,7 @@ class PlotView : public QWidget {
   std::array<double, 2> measure_t_s_{0.0, 0.0};
   int selected_cursor_ = 0;
   int dragged_cursor_ = -1;  // the cursor the mouse holds, or -1
+  double trigger_t_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace vsa::widgets

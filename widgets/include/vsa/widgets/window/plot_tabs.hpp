@@ -17,6 +17,7 @@ class BenchPanel;
 class FrequencyTab;
 class PlotView;
 class SweepTab;
+class TriggerBar;
 
 class PlotTabs : public QTabWidget {
   Q_OBJECT
@@ -29,6 +30,7 @@ class PlotTabs : public QTabWidget {
   FrequencyTab* frequency() const { return frequency_; }
   SweepTab* sweep() const { return sweep_; }
   PlotView* live() const { return live_; }
+  TriggerBar* liveTrigger() const { return live_trigger_; }
   PlotView* study() const { return study_; }
   // The shown tab's plot when Measure can read it (Live or Study), else nullptr.
   PlotView* measurableView() const;
@@ -57,9 +59,15 @@ class PlotTabs : public QTabWidget {
 
  private:
   void drain();
+  // A trigger's capture on the Live plot (sweep display), or the run rolling in it again.
+  void showLiveCapture();
+  void showLiveRoll();
 
   workbench::Workbench& model_;
+  QWidget* live_page_ = nullptr;  // the Live tab: the trigger row above the live plot
+  TriggerBar* live_trigger_ = nullptr;
   PlotView* live_ = nullptr;
+  double live_t_s_ = 0.0;  // s, the newest live sample's time
   PlotView* study_ = nullptr;
   PlotView* xy_ = nullptr;
   BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)

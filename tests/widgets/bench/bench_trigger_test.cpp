@@ -1,0 +1,107 @@
+// The bench tab's trigger on an event (issue 16, item 1): with the source "e-stop", pressing
+// E-STOP while armed captures the window around it, so the moments before the stop are kept and
+// shown, the rig's torque still applied in them.
+#include <gtest/gtest.h>
+
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+
+#include "test_support.hpp"
+#include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/plots/trigger_bar.hpp"
+
+namespace vsa::widgets {
+namespace {
+
+using hw::BenchState;
+
+constexpr int kTimeoutMs = 10000;  // the machine is loaded (2 cores shared with builds)
+constexpr double kWindowS = 0.4;
+
+bool wait_state(BenchPanel& p, BenchState wanted) {
+  return test::wait_until([&] { return p.state() == wanted; }, kTimeoutMs);
+}
+
+void type_into(QAbstractSpinBox* box, const QString& text) {
+  box->setFocus();
+  QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(box, text);
+  QTest::keyClick(box, Qt::Key_Return);
+}
+
+TEST(TriggerBench, AnEStopWithTheEStopSourceCapturesTheArmedWindowBeforeIt) {
+  BenchPanel p;
+  p.resize(1400, 800);
+  p.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&p));
+  p.watchdogPeriods()->setValue(1000);  // this loaded VM stalls for 200 ms and more
+  ASSERT_TRUE(p.connectLink()) << p.bannerText().toStdString();
+  ASSERT_TRUE(wait_state(p, BenchState::kDisarmed)) << p.lastStatus().message;
+
+  // The Trigger row: source e-stop, normal, half the window before it, Run.
+  auto* source = p.findChild<QComboBox*>(QStringLiteral("trigger.source"));
+  ASSERT_NE(source, nullptr);
+  source->setFocus();
+  const int estop = source->findText(QStringLiteral("e-stop"));
+  ASSERT_GE(estop, 0);
+  while (source->currentIndex() < estop) QTest::keyClick(source, Qt::Key_Down);
+  type_into(p.findChild<QSpinBox*>(QStringLiteral("trigger.pre")), QStringLiteral("50"));
+  type_into(p.findChild<QDoubleSpinBox*>(QStringLiteral("trigger.window")),
+            QString::number(kWindowS));
+  QTest::mouseClick(p.findChild<QPushButton*>(QStringLiteral("trigger.run")), Qt::LeftButton);
+  const TriggerBar* trigger = p.findChild<TriggerBar*>();
+  ASSERT_NE(trigger->capture(), nullptr);
+  EXPECT_EQ(trigger->capture()->state(), TriggeredCapture::State::kArmed);
+
+  ASSERT_TRUE(p.arm()) << p.bannerText().toStdString();
+  ASSERT_TRUE(wait_state(p, BenchState::kArmed));
+  // Armed for longer than the window's part before the trigger; arming did not trigger.
+  ASSERT_TRUE(
+      test::wait_until([&] { return p.lastSample().armed && p.lastSample().t > 1.0; }, kTimeoutMs));
+  EXPECT_EQ(trigger->capture()->captures(), 0u);
+  const double armed_until_s = p.plotted().back().t;
+  QTest::mouseClick(p.estopButton(), Qt::LeftButton);
+  ASSERT_TRUE(wait_state(p, BenchState::kEStopped));
+  ASSERT_TRUE(test::wait_until([&] { return trigger->capture()->captures() == 1; }, kTimeoutMs));
+
+  const TriggeredCapture& c = *trigger->capture();
+  EXPECT_TRUE(c.forced());
+  const double t_trig = c.trigger_time();
+  EXPECT_GE(t_trig, armed_until_s);  // at the e-stop, not before the click
+  const std::vector<Sample>& got = c.capture();
+  ASSERT_FALSE(got.empty());
+  const double rig_dt = 1e-3;  // s, the virtual rig's 1 kHz telemetry
+  EXPECT_LE(got.front().t, t_trig - 0.5 * kWindowS + 2 * rig_dt);
+  EXPECT_GE(got.back().t, t_trig + 0.5 * kWindowS - rig_dt);
+  // Before the stop the controller drove the rig; after it, zero torque.
+  const auto mid = std::lower_bound(got.begin(), got.end(), t_trig,
+                                    [](const Sample& s, double t) { return s.t < t; });
+  const auto driven =
+      std::count_if(got.begin(), mid, [](const Sample& s) { return s.T_pm != 0.0; });
+  EXPECT_GT(driven, (mid - got.begin()) / 2);
+  EXPECT_EQ(got.back().T_pm, 0.0);
+
+  // The plot shows that capture: its window, its samples, the trigger marked.
+  PlotView* view = p.plot();
+  const auto [t0, t1] = view->timeRange();
+  EXPECT_NEAR(t0, t_trig - 0.5 * kWindowS, 1e-9);
+  EXPECT_NEAR(t1, t_trig + 0.5 * kWindowS, 1e-9);
+  EXPECT_EQ(view->pointCount(0, 0, 0), static_cast<int>(got.size()));
+  EXPECT_DOUBLE_EQ(view->triggerMarkTime(), t_trig);
+  const QString status = p.findChild<QLabel*>(QStringLiteral("trigger.status"))->text();
+  EXPECT_TRUE(status.contains(QStringLiteral("(forced)"))) << status.toStdString();
+
+  p.disconnectLink();
+  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
+}
+
+}  // namespace
+}  // namespace vsa::widgets
