@@ -14,7 +14,9 @@
 #include "vsa/core/resources.hpp"
 #include "vsa/core/version.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
+#include "vsa/widgets/plots/trigger_bar.hpp"
 #include "vsa/widgets/window/main_window.hpp"
+#include "vsa/widgets/window/plot_tabs.hpp"
 
 namespace {
 
@@ -121,6 +123,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption bench_arm(
       QStringLiteral("bench-arm"),
       QStringLiteral("Bench tab: connect to the virtual rig and arm at once (for demos)."));
+  const QCommandLineOption trigger(
+      QStringLiteral("trigger"),
+      QStringLiteral("Live tab: trigger on COLUMN rising through LEVEL, e.g. e1:0.01 (for demos)."),
+      QStringLiteral("COLUMN:LEVEL"));
   const QCommandLineOption print(
       QStringLiteral("print-loaded"),
       QStringLiteral("Open what the other options say, print what was opened and exit."));
@@ -131,11 +137,13 @@ int main(int argc, char** argv) {
   const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")},
                                    QStringLiteral("Displays version information."));
 
-  SplitArguments args = split_arguments(
-      argc, argv, {QStringLiteral("study"), QStringLiteral("session"), QStringLiteral("tab")},
-      {QStringLiteral("run"), QStringLiteral("bench-arm"), QStringLiteral("print-loaded"),
-       QStringLiteral("quit-after-first-frame")},
-      {QStringLiteral("s")});
+  SplitArguments args =
+      split_arguments(argc, argv,
+                      {QStringLiteral("study"), QStringLiteral("session"), QStringLiteral("tab"),
+                       QStringLiteral("trigger")},
+                      {QStringLiteral("run"), QStringLiteral("bench-arm"),
+                       QStringLiteral("print-loaded"), QStringLiteral("quit-after-first-frame")},
+                      {QStringLiteral("s")});
   int qt_argc = static_cast<int>(args.for_qt.size()) - 1;
   QApplication app(qt_argc, args.for_qt.data());
   QApplication::setOrganizationName(QStringLiteral("VSA Workbench"));
@@ -146,7 +154,7 @@ int main(int argc, char** argv) {
   cli.setApplicationDescription(
       QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
   cli.addHelpOption();
-  cli.addOptions({version, study, session, run, tab, bench_arm, print, first_frame});
+  cli.addOptions({version, study, session, run, tab, bench_arm, trigger, print, first_frame});
   cli.process(args.ours + QApplication::arguments().mid(1));
   if (cli.isSet(version)) {
     std::printf("%s\n", vsa::version_text("vsa-workbench").c_str());
@@ -180,6 +188,19 @@ int main(int argc, char** argv) {
   }
   // A session shows the tab it was saved with, unless --tab says otherwise.
   if (cli.isSet(tab)) window.tabs()->setCurrentIndex(static_cast<int>(tab_index));
+  if (cli.isSet(trigger)) {
+    const QStringList parts = cli.value(trigger).split(QLatin1Char(':'));
+    bool number = false;
+    const double level = parts.size() == 2 ? parts[1].toDouble(&number) : 0.0;
+    if (!number || !qobject_cast<vsa::widgets::PlotTabs*>(window.tabs())
+                        ->liveTrigger()
+                        ->start(parts[0], level)) {
+      std::fprintf(stderr,
+                   "vsa-workbench: --trigger wants COLUMN:LEVEL, e.g. e1:0.01, not \"%s\"\n",
+                   qPrintable(cli.value(trigger)));
+      return 2;
+    }
+  }
   if (cli.isSet(run)) window.model().run();
   if (cli.isSet(bench_arm)) window.benchPanel()->connectAndArm();
   if (cli.isSet(print)) {
