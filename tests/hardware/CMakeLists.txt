@@ -9,7 +9,16 @@ target_compile_definitions(
   VSA_FIG12_STUDY="${VSA_RESOURCE_DIR}/studies/fig12_experiment.json"
   VSA_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")
 add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
-gtest_discover_tests(vsa_hardware_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
+# The suites whose host loop must keep a 1 kHz deadline against the virtual rig run alone
+# (RUN_SERIAL): sharing the two cores with other tests' computation they were starved, the safety
+# checks rightly refused the late frames and disarmed before the test's point (the local CI run of
+# 2026-12-17: IdentifyOnRig.* both, next to each other, "no valid telemetry for 400 ms", and
+# BenchSafety.ABacklog…). The others run in parallel as before.
+set(VSA_HW_SERIAL_TESTS "Bench.*:BenchSafety.*:IdentifyOnRig.*")
+gtest_discover_tests(vsa_hardware_tests TEST_FILTER "*-${VSA_HW_SERIAL_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS hardware TIMEOUT 60)
+gtest_discover_tests(vsa_hardware_tests TEST_FILTER "${VSA_HW_SERIAL_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS hardware TIMEOUT 60 RUN_SERIAL TRUE)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_include_directories(vsa_hardware_tests SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})
   target_link_libraries(vsa_hardware_tests PRIVATE ${VSA_MATIO_LIB})

@@ -58,14 +58,11 @@ BenchPlot::BenchPlot()
           .arg(kWindowS));
   whole_session_->setCheckable(true);
   whole_session_->setAutoRaise(true);
-  auto* row = new QHBoxLayout;
-  row->setContentsMargins(0, 0, 0, 0);
-  row->addWidget(trigger_, 1);
-  row->addWidget(whole_session_);
+  trigger_->addToFirstRow(whole_session_);
   auto* col = new QVBoxLayout(widget_);
   col->setContentsMargins(0, 0, 0, 0);
   col->setSpacing(0);
-  col->addLayout(row);
+  col->addWidget(trigger_);
   col->addWidget(view_, 1);
   QObject::connect(whole_session_, &QToolButton::toggled, view_, [this] {
     view_->setAutoscale(true);

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QVBoxLayout>
 #include <initializer_list>
 #include <iterator>
 #include <limits>
@@ -76,22 +77,35 @@ TriggerBar::TriggerBar(bool bench_events, QWidget* parent) : QWidget(parent) {
   // The status takes the room left and never widens the plot's column (a small screen's window).
   status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(4, 2, 4, 2);
-  row->addWidget(new QLabel(tr("Trigger"), this));
-  if (source_ != nullptr) row->addWidget(source_);
-  row->addWidget(column_);
-  row->addWidget(edge_);
-  row->addWidget(new QLabel(tr("through"), this));
-  row->addWidget(level_);
-  row->addWidget(mode_);
-  row->addWidget(new QLabel(tr("pre"), this));
-  row->addWidget(pre_percent_);
-  row->addWidget(new QLabel(tr("window"), this));
-  row->addWidget(window_s_);
-  row->addWidget(run_);
-  row->addWidget(stop_);
-  row->addWidget(status_, 1);
+  // Two rows, what triggers and then how: in one row the controls were wider than the Bench
+  // tab's plot column and pushed the main window past a 1500 px screen (2066 px wide).
+  // The fields may shrink below their size hints (a spin box's hint fits its whole range): the
+  // Bench tab's plot column is narrow, and a level like 2.9e-06 needs no more.
+  level_->setMinimumWidth(80);
+  window_s_->setMinimumWidth(70);
+  if (source_ != nullptr) source_->setMinimumWidth(80);
+  auto* rows = new QVBoxLayout(this);
+  rows->setContentsMargins(4, 2, 4, 2);
+  rows->setSpacing(2);
+  auto* what = first_row_ = new QHBoxLayout;
+  what->addWidget(new QLabel(tr("Trigger"), this));
+  if (source_ != nullptr) what->addWidget(source_);
+  what->addWidget(column_);
+  what->addWidget(edge_);
+  what->addWidget(new QLabel(tr("through"), this));
+  what->addWidget(level_);
+  what->addStretch(1);
+  auto* how = new QHBoxLayout;
+  how->addWidget(mode_);
+  how->addWidget(new QLabel(tr("pre"), this));
+  how->addWidget(pre_percent_);
+  how->addWidget(new QLabel(tr("window"), this));
+  how->addWidget(window_s_);
+  how->addWidget(run_);
+  how->addWidget(stop_);
+  how->addWidget(status_, 1);
+  rows->addLayout(what);
+  rows->addLayout(how);
 
   connect(run_, &QPushButton::clicked, this, &TriggerBar::run);
   connect(stop_, &QPushButton::clicked, this, &TriggerBar::stop);
@@ -141,6 +155,10 @@ TriggerSettings TriggerBar::settings() const {
 
 bool TriggerBar::waitingForArm() const {
   return capture_ && (hold_ || capture_->state() == TriggeredCapture::State::kIdle);
+}
+
+void TriggerBar::addToFirstRow(QWidget* widget) {
+  first_row_->addWidget(widget);
 }
 
 void TriggerBar::push(std::span<const Sample> samples) {

@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QHBoxLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -29,6 +30,9 @@ class TriggerBar : public QWidget {
   enum class Source { kLevel, kArm, kDisarm, kEStop };
   // With `bench_events`, a Source box offers the bench's arm, fault/disarm and e-stop too.
   explicit TriggerBar(bool bench_events = false, QWidget* parent = nullptr);
+  // A widget at the right end of the first row (the Bench tab's Whole session button), where the
+  // row has room: beside the bar it would widen the plot's column.
+  void addToFirstRow(QWidget* widget);
 
   // Run (or Arm) was pressed and Stop was not: samples are being watched.
   bool active() const { return capture_.has_value(); }
@@ -73,6 +77,7 @@ class TriggerBar : public QWidget {
   QPushButton* run_ = nullptr;
   QPushButton* stop_ = nullptr;
   QLabel* status_ = nullptr;
+  QHBoxLayout* first_row_ = nullptr;
   std::optional<TriggeredCapture> capture_;
   bool hold_ = false;  // single mode: a new run began after the capture; Arm watches it
 };
