@@ -81,7 +81,11 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   hw::PtyPair pty;
   hw::VirtualRig rig(truth, hw::make_fd_transport(pty.release_master(), "virtual-rig"), opt);
   rig.start();
-  cfg.watchdog_periods = 400;  // a loaded VM stalls threads for ~100 ms
+  // A recording, not a test of the watchdog (BenchSafety.* test that): the host's limits on silence
+  // and frame age are 2 s of wall time. With 400 ms the closed-loop record failed twice in the
+  // local CI runs of 2026-12-17, alone on the machine too ("a frame 410.908 ms old (bound
+  // 400 ms)"): the lockstep rig's clock lags the wall clock while the host is late.
+  cfg.watchdog_periods = 2000;
   const std::filesystem::path csv =
       std::filesystem::temp_directory_path() /
       ("vsa_identify_rig_" + name + "_" + std::to_string(::getpid()) + ".csv");

@@ -1,6 +1,7 @@
 // Tools → Identify… as a user drives it: the finished live run fitted, the estimates in the table,
 // Apply to model reaching the live scenario and every variant, Cancel, and a bad log's message.
 #include <gtest/gtest.h>
+#include <qcustomplot.h>
 
 #include <QApplication>
 #include <QCheckBox>
@@ -127,8 +128,17 @@ TEST(IdentifyDialog, FitsTheFinishedRunShowsEstimateAndErrorAndAppliesToEveryVar
   EXPECT_TRUE(d->findChild<QLabel*>(QStringLiteral("identify.nrmse"))
                   ->text()
                   .contains(QStringLiteral("θ_pm")));
-  EXPECT_EQ(d->findChild<QProgressBar*>(QStringLiteral("identify.progress"))->value(),
-            d->result()->iterations);
+  // Finished: the bar is full and says after how many iterations (not "17 of at most 50").
+  auto* bar = d->findChild<QProgressBar*>(QStringLiteral("identify.progress"));
+  EXPECT_EQ(bar->value(), bar->maximum());
+  EXPECT_EQ(bar->text(),
+            QStringLiteral("finished after %1 iteration(s)").arg(d->result()->iterations));
+  // The residual plot's legend is off the residuals: outside the axis rect.
+  auto* residuals = d->findChild<QCustomPlot*>(QStringLiteral("identify.residuals"));
+  ASSERT_NE(residuals, nullptr);
+  ASSERT_TRUE(residuals->legend->visible());
+  EXPECT_FALSE(residuals->legend->outerRect().intersects(residuals->axisRect()->rect()))
+      << "the legend covers the residuals";
 
   click(button(*d, "identify.copy"));
   EXPECT_TRUE(QApplication::clipboard()->text().contains(table->item(0, 2)->text()));

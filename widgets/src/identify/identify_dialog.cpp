@@ -268,6 +268,7 @@ void IdentifyDialog::fit() {
   copy_->setEnabled(false);
   progress_->setRange(0, q.options.max_iterations);
   progress_->setValue(0);
+  progress_->setFormat(tr("iteration %v of at most %m"));
   cost_->clear();
   try {
     job_ = std::make_unique<workbench::IdentifyJob>(std::move(q));
@@ -295,6 +296,11 @@ void IdentifyDialog::poll() {
   } else if (r->cancelled) {
     showMessage(tr("Cancelled after %1 iteration(s): nothing to apply").arg(r->iterations), false);
   } else {
+    // The bar's maximum is the solver's limit, not a forecast: a fit that stops after 17 of at
+    // most 50 iterations is finished, and the bar says so instead of stopping at a third.
+    progress_->setRange(0, std::max(r->iterations, 1));
+    progress_->setValue(progress_->maximum());
+    progress_->setFormat(tr("finished after %1 iteration(s)").arg(r->iterations));
     result_ = std::move(r);
     showResult(*result_);
   }

@@ -34,6 +34,13 @@ void clear_residuals(QCustomPlot* plot) {
 
 void show_residuals(QCustomPlot* plot, const IdentifyResult& r) {
   clear_residuals(plot);
+  // The legend in a column of its own right of the axes: in the axis rect's corner (QCustomPlot's
+  // default) it covered the residuals' start and end.
+  if (plot->axisRect()->insetLayout()->take(plot->legend)) {
+    plot->axisRect()->insetLayout()->simplify();
+    plot->plotLayout()->addElement(0, 1, plot->legend);
+    plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+  }
   plot->xAxis->setLabel(QStringLiteral("t [s]"));
   plot->yAxis->setLabel(QObject::tr("residual, sim − measured [rad]"));
   plot->yAxis2->setLabel(QObject::tr("residual [rad/s]"));
