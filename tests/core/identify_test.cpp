@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "../identify_expect.hpp"
 #include "test_util.hpp"
 #include "vsa/core/identify.hpp"
 #include "vsa/core/paper_table2.hpp"
@@ -61,27 +62,8 @@ std::string identify_error_of_csv(const std::string& text) {
   return "";
 }
 
-const FittedParameter& param(const IdentifyResult& r, std::string_view key) {
-  for (const FittedParameter& p : r.parameters) {
-    if (p.key == key) return p;
-  }
-  throw std::logic_error("no parameter " + std::string(key));
-}
-
-// The estimate within `rel` of the truth, and the truth within 3 standard errors; prints the row
-// of docs/model.md's table.
-void expect_recovered(const IdentifyResult& r, std::string_view key, double truth, double rel) {
-  const FittedParameter& p = param(r, key);
-  const double error = std::abs(p.value - truth);
-  std::printf("  %-14s estimate %.6g truth %.6g se %.3g |err|/se %.2f (%.3f %%)\n",
-              std::string(key).c_str(), p.value, truth, p.std_error, error / p.std_error,
-              100.0 * error / truth);
-  SCOPED_TRACE(std::string(key) + ": " + std::to_string(p.value) + " ± " +
-               std::to_string(p.std_error) + ", truth " + std::to_string(truth));
-  EXPECT_NEAR(p.value, truth, rel * truth);
-  EXPECT_LT(error, 3.0 * p.std_error);
-  EXPECT_GT(p.std_error, 0.0);
-}
+using test::expect_recovered;
+using test::param;
 
 // Open loop, the identification study's multisine logged at 2 kHz (a continuous input sampled at
 // 1 kHz biases K_a by the interpolation: docs/model.md).
