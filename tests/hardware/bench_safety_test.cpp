@@ -20,6 +20,7 @@
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/pty.hpp"
+#include "vsa/hardware/telemetry_check.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
 namespace proto = vsa::proto;
@@ -150,6 +151,59 @@ class StallingLink : public vsa::hw::Transport {
   mutable std::mutex mu_;
   bool stalled_ = false;
   std::vector<Received> written_;
+};
+
+// The host's side of the link, as the host's clock saw it: when each telemetry frame arrived
+// (steady clock, taken microseconds before the loop takes its own) with the stamp it carried, and
+// each command the host wrote, in one ordered record.
+class HostRecordingLink : public vsa::hw::Transport {
+ public:
+  struct Event {
+    bool is_command = false;
+    std::chrono::steady_clock::time_point at{};
+    std::uint32_t rig_time_us = 0;  // telemetry
+    proto::Command command{};       // command
+  };
+  explicit HostRecordingLink(std::unique_ptr<vsa::hw::Transport> inner)
+      : inner_(std::move(inner)) {}
+  void open(boost::asio::io_context& io) override { inner_->open(io); }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const proto::Message& m) override {
+    if (m.type == proto::MsgType::kCommand)
+      record({true, std::chrono::steady_clock::now(), 0, m.command});
+    inner_->write(m);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(
+        [this, on_message](const proto::Message& m) {
+          // The loop's clock check starts at the first frame after the rig's info: so here.
+          if (m.type == proto::MsgType::kRigInfo) rig_info_seen_ = true;
+          if (m.type == proto::MsgType::kTelemetry && rig_info_seen_) {
+            record({false, std::chrono::steady_clock::now(), m.telemetry.rig_time_us, {}});
+          }
+          on_message(m);
+        },
+        std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+
+  std::vector<Event> events() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return events_;
+  }
+
+ private:
+  void record(const Event& e) {
+    std::lock_guard<std::mutex> lock(mu_);
+    events_.push_back(e);
+  }
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  bool rig_info_seen_ = false;  // the host's reading thread only
+  mutable std::mutex mu_;
+  std::vector<Event> events_;
 };
 
 // Low stiffness and the real DOB+SMC law with gains that hold at 1 kHz (a tenth of Table 2's).
@@ -325,7 +379,12 @@ TEST(BenchSafety, AFrozenRigClockDisarms) {
 }
 
 TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
-  LyingBench s;  // W = 400 ms: the lie is caught once the rig is 400 ms ahead
+  HostRecordingLink* host = nullptr;
+  LyingBench s({}, true, config(scenario()), 0.5, [&host](std::unique_ptr<vsa::hw::Transport> in) {
+    auto h = std::make_unique<HostRecordingLink>(std::move(in));
+    host = h.get();
+    return std::unique_ptr<vsa::hw::Transport>(std::move(h));
+  });
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   std::uint32_t base = 0;
   const auto st = s.lie_and_wait([&base](proto::Telemetry& t) {
@@ -334,14 +393,38 @@ TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
   });
   EXPECT_EQ(st.reason, DisarmReason::kRigClock);
   EXPECT_NE(st.reason_text.find("ahead of the host"), std::string::npos) << st.reason_text;
-  // Each frame is plausible on its own until the clock is W ahead: the rig may have been obeyed
-  // for up to W of host time, but never beyond; after the disarm, nothing but zero.
-  const auto rx = s.link->received();
-  std::size_t enabled_after = 0;
-  for (const auto& r : rx) {
-    if (r.after_lie && (r.command.flags & proto::kCmdEnable) != 0) ++enabled_after;
+  // Each frame is plausible on its own until the rig's clock has gained W = 400 ms on the host's
+  // since the first frame (less the 1000 ppm drift allowed). The host may obey frames until then,
+  // never beyond. The lead is measured here from the host's own arrival times, not counted in
+  // frames: on a loaded machine the lockstep rig's clock falls behind the host's before the lie
+  // (the CI's ASan run obeyed 412 frames, not 400), and that lag is lead the rig may make up.
+  const auto ev = host->events();
+  const auto first =
+      std::find_if(ev.begin(), ev.end(), [](const auto& e) { return !e.is_command; });
+  ASSERT_NE(first, ev.end());
+  double rig_s = 0.0;
+  std::uint32_t last_us = first->rig_time_us;
+  int frames_beyond_w = 0;  // frames received whose lead exceeded W
+  std::size_t enabled_beyond = 0, commands_beyond = 0;
+  for (auto e = first; e != ev.end(); ++e) {
+    if (e->is_command) {
+      // The reply to the first frame beyond W is the disarming one; from the second on, none
+      // may be enabled.
+      if (frames_beyond_w >= 2) {
+        ++commands_beyond;
+        enabled_beyond += (e->command.flags & proto::kCmdEnable) != 0;
+      }
+      continue;
+    }
+    rig_s += static_cast<std::int32_t>(e->rig_time_us - last_us) * 1e-6;
+    last_us = e->rig_time_us;
+    const double host_s = std::chrono::duration<double>(e->at - first->at).count();
+    const double lead_s = rig_s - host_s - vsa::hw::RigClock::kDriftAllowance * rig_s;
+    if (lead_s > 0.4) ++frames_beyond_w;
   }
-  EXPECT_LE(enabled_after, 410u) << "W = 400 frames at 1 kHz (plus the disarming one)";
+  EXPECT_GT(frames_beyond_w, 0) << "the lie reached W";
+  EXPECT_GT(commands_beyond, 40u) << "commands after the lead passed W were seen";
+  EXPECT_EQ(enabled_beyond, 0u) << "enabled commands after the rig's lead passed W";
 }
 
 TEST(BenchSafety, ABacklogAfterAHostStallIsNotControlledOn) {
@@ -575,8 +658,9 @@ TEST(BenchSafety, TelemetryFaultsDisarmAndAnArmRequestTheyHoldBackExpires) {
   EXPECT_EQ(st.reason, DisarmReason::kRigFault) << to_string(st.reason);
   EXPECT_NE(st.reason_text.find("rig reports faults 0x"), std::string::npos) << st.reason_text;
   // Arm while the rig reports the fault: the request waits, is never granted, and expires.
-  ASSERT_TRUE(s.bench->arm());
+  // The rig time before the request.
   const double t0 = s.rig->status().rig_time;
+  ASSERT_TRUE(s.bench->arm());
   const auto end = std::chrono::steady_clock::now() + 20s;
   while (s.bench->status().message.find("arm refused") == std::string::npos &&
          std::chrono::steady_clock::now() < end) {
@@ -585,7 +669,9 @@ TEST(BenchSafety, TelemetryFaultsDisarmAndAnArmRequestTheyHoldBackExpires) {
   EXPECT_NE(s.bench->status().message.find("arm refused: the rig reports faults 0x"),
             std::string::npos)
       << s.bench->status().message;
-  EXPECT_GE(s.rig->status().rig_time - t0, vsa::hw::kArmRequestExpiry_s);
+  // The wait is counted in the rig time of the frames that carried the fault; the first of them
+  // counts its whole period (1 ms), part of which may have passed before the request.
+  EXPECT_GE(s.rig->status().rig_time - t0, vsa::hw::kArmRequestExpiry_s - 1e-3);
   // The fault clears: the expired request must not arm the motor by surprise.
   s.link->lie({});
   wait_for_commands(*s.link, 300);
