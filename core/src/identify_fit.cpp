@@ -90,7 +90,13 @@ struct FitContext {
     x[kOmega] = v0;
     x[kOmegaPm] = v0;
     if (m.friction.enabled && v0 != 0.0) {
-      x[kZ] = std::copysign(m.lugre.stribeck(v0) / m.friction.delta0, v0);  // ż = 0 at v0
+      // ż = 0 at v0, except below the Stribeck velocity, where the steady state's sign flips
+      // with v0's: there the bristles are taken deflected in proportion, so that z0 (and the
+      // fit's Jacobian for a segment that starts at rest) is continuous in v0. With the flip, the
+      // resting first segment of a bench log (all zeros until armed) had a velocity column 10⁵
+      // times any other: Ceres refused the covariance and the fit was pulled (docs/model.md).
+      const double ramp = std::min(1.0, std::abs(v0) / m.friction.v_s);
+      x[kZ] = std::copysign(ramp * m.lugre.stribeck(v0) / m.friction.delta0, v0);
     }
     const bool disturbed = s.disturbance.type != Signal::Type::kNone;
     const double bristle_rate =

@@ -7,7 +7,8 @@ target_compile_definitions(
   vsa_hardware_tests PRIVATE VSA_RIG_SIM_PATH="$<TARGET_FILE:vsa-rig-sim>"
   VSA_SIM_PATH="$<TARGET_FILE:vsa-sim>"
   VSA_FIG12_STUDY="${VSA_RESOURCE_DIR}/studies/fig12_experiment.json"
-  VSA_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md")
+  VSA_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md"
+  VSA_HW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
 # The suites whose host loop must keep a 1 kHz deadline against the virtual rig run alone
 # (RUN_SERIAL): sharing the two cores with other tests' computation they were starved, the safety

@@ -6,7 +6,6 @@
 // rig's truth, and the truth within 3 standard errors (docs/model.md, "Identification"; the
 // open-loop record leaves K_a out, why is stated there).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -172,6 +171,30 @@ TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlant) {
   const IdentifyResult r = identify(q);
   std::printf("closed loop on the rig: %zu rows, %zu segments, %d iterations\n", q.record.size(),
               r.segments, r.iterations);
+  expect_recovers_the_rig(r, truth);
+  expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
+}
+
+// A bench log kept from a run of the test above on a loaded machine (ASan, two CPU hogs): the
+// loop waited 194 frames before arming, so its first segment is all zeros, at rest. The segment's
+// starting friction state flipped sign with the fitted starting velocity at 0, its Jacobian
+// column was 10⁵ times any other, Ceres refused the covariance (reciprocal condition 4.5·10⁻¹⁵)
+// and the fit was pulled (on the whole log C 4.2 and T_c 3.6 standard errors off). The first 799
+// rows, seven columns at nine digits (37 kB).
+TEST(IdentifyFromRigLog, ALogThatStartsAtRestHasStandardErrorsAndTheTruthWithinThem) {
+  Scenario base = study_variant(1);
+  base.controller.kp1 /= 10.0;
+  base.controller.kp2 /= 10.0;
+  const Scenario truth = rig_truth(base);
+  IdentifyRequest q;
+  q.record =
+      hw::read_identification_record(VSA_HW_TEST_DATA "/closed_loop_rig_log_resting_start.csv");
+  ASSERT_EQ(q.record.size(), 799u);
+  EXPECT_EQ(q.record.theta_rad.front(), 0.0) << "the log starts at rest";
+  q.base = base;
+  q.keys = {"plant.J", "plant.C", "plant.K_a", "friction.T_c"};
+  q.options.hold = InputHold::kZeroOrder;
+  const IdentifyResult r = identify(q);
   expect_recovers_the_rig(r, truth);
   expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
 }
