@@ -1,10 +1,15 @@
 #pragma once
 // Helpers for the widget tests: finding what the user sees, and waiting on the event loop.
+#include <gtest/gtest.h>
+
 #include <QAction>
+#include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QSize>
 #include <QTest>
+#include <QWidget>
 #include <algorithm>
 #include <functional>
 #include <string>
@@ -36,6 +41,31 @@ inline void trigger(const QObject& window, const char* action) {
 // Applies an edit through the model, as a panel's edit arrives; true when applied.
 inline bool applied(workbench::Workbench& model, const workbench::Edit& edit) {
   return model.apply_edit(edit).applied;
+}
+
+// Shows the window at `size` and makes it the active one: its shortcuts receive the keys a test
+// sends only then. 1500 × 950 is the size the plot and window tests were written at; an invalid
+// size (QSize()) keeps the window's own. Call it in ASSERT_NO_FATAL_FAILURE.
+inline void show_active(QWidget& window, QSize size = {1500, 950}) {
+  if (size.isValid()) window.resize(size);
+  window.show();
+  QApplication::setActiveWindow(&window);
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
+}
+
+// What shorten() does to the live run's speed.
+enum class LiveSpeed {
+  kFastest,  // speed 0: as fast as it computes, so that the tests take seconds
+  kKept,     // as it was: the tests that set their own, or wait on the study variants alone
+};
+
+// A short run: the duration reaches the live run and every study variant through the edit a
+// panel makes. Call it in ASSERT_NO_FATAL_FAILURE where the test must not go on without it.
+inline void shorten(workbench::Workbench& model, double duration_s,
+                    LiveSpeed speed = LiveSpeed::kFastest) {
+  ASSERT_TRUE(applied(
+      model, {"duration", [duration_s](Scenario& s) { s.sim.duration = duration_s; }, true}));
+  if (speed == LiveSpeed::kFastest) model.set_speed(0.0);
 }
 
 // Processes events until pred() holds or timeout_ms passes; returns pred().

@@ -33,10 +33,7 @@ const double kGridStep =
     std::pow(FrequencyTab::kToHz / FrequencyTab::kFromHz, 1.0 / (FrequencyTab::kPoints - 1));
 
 void show_frequency_tab(MainWindow& w) {
-  w.resize(1500, 950);
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   auto* tabs = test::find<PlotTabs>(w);
   const int index = tabs->indexOf(test::find<FrequencyTab>(w));
   ASSERT_GE(index, 0);

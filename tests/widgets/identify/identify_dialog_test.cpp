@@ -29,7 +29,7 @@ namespace vsa::widgets {
 namespace {
 
 // The window on Figure 2 without friction, shown.
-void show_active(MainWindow& w) {
+void show_fig2_without_friction(MainWindow& w) {
   const auto fig2 = resource_dir() / "studies" / "fig2_friction_constant_k.json";
   ASSERT_TRUE(w.model().open_study(fig2));
   w.model().select_variant(1);  // "without friction": an open-loop sine through K alone
@@ -99,7 +99,7 @@ QLabel* message(IdentifyDialog& d) {
 
 TEST(IdentifyDialog, FitsTheFinishedRunShowsEstimateAndErrorAndAppliesToEveryVariant) {
   MainWindow w;
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(show_fig2_without_friction(w));
   const double truth = finished_run_with_heavier_load(w);
   const double before = w.model().scenario().plant.J;
   IdentifyDialog* d = open_dialog(w);
@@ -165,7 +165,7 @@ TEST(IdentifyDialog, FitsTheFinishedRunShowsEstimateAndErrorAndAppliesToEveryVar
 
 TEST(IdentifyDialog, CancelDuringAFitLeavesNothingApplied) {
   MainWindow w;
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(show_fig2_without_friction(w));
   finished_run_with_heavier_load(w);
   const double J = w.model().scenario().plant.J, C = w.model().scenario().plant.C;
   IdentifyDialog* d = open_dialog(w);
@@ -197,7 +197,7 @@ TEST(IdentifyDialog, ALogWithoutAColumnShowsTheMessageInRedAndAppliesNothing) {
     f.write("rig_time,theta,omega,T_meas\n0,0,0,0\n0.001,0,0,0\n");
   }
   MainWindow w;
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(show_fig2_without_friction(w));
   const double J = w.model().scenario().plant.J;
   IdentifyDialog* d = open_dialog(w);
   ASSERT_NE(d, nullptr);

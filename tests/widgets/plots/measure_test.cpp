@@ -35,19 +35,6 @@
 namespace vsa::widgets {
 namespace {
 
-void show_active(MainWindow& w) {
-  w.resize(1500, 950);
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
-}
-
-void shorten(MainWindow& w, double duration_s) {
-  ASSERT_TRUE(test::applied(
-      w.model(), {"duration", [duration_s](Scenario& s) { s.sim.duration = duration_s; }, true}));
-  w.model().set_speed(0.0);
-}
-
 // The number after `name = ` in the read-out (NaN when it is not there).
 double read_out(const QString& text, const QString& name) {
   const QRegularExpression re(QRegularExpression::escape(name) +
@@ -64,8 +51,8 @@ int x_pixel(const PlotView& view, double t_s) {
 TEST(Measure, CursorsDraggedByMouseAndMovedByKeysShowDeltaTAndItsInverse) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.3));
   QTest::keyClick(&w, Qt::Key_Space);  // Run
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 20000));
   // Opening Measure moves no button: the toolbars and the side docks keep their places and sizes.
@@ -247,8 +234,8 @@ void expect_table_equals_csv(MainWindow& w, PlotView& view, const std::string& v
 TEST(Measure, TableStatisticsEqualThoseOfTheCsvExportAndCopyPutsThemOnTheClipboard) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.3));
   const auto& runs = w.model().document().results();
   ASSERT_TRUE(test::wait_until(
       [&] {

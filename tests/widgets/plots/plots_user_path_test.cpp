@@ -30,20 +30,6 @@
 namespace vsa::widgets {
 namespace {
 
-void show_active(MainWindow& w, QSize size = {1500, 950}) {
-  w.resize(size);
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
-}
-
-// A short run, so that the tests take seconds (the study variants follow the edit).
-void shorten(MainWindow& w, double duration_s) {
-  ASSERT_TRUE(test::applied(
-      w.model(), {"duration", [duration_s](Scenario& s) { s.sim.duration = duration_s; }, true}));
-  w.model().set_speed(0.0);
-}
-
 // Clicks the toolbar button of an action, as a user does.
 void click_tool(MainWindow& w, const char* action) {
   auto* bar = test::find<QToolBar>(w, "toolbar.run");
@@ -110,8 +96,8 @@ void expect_axes_fit_the_data(const PlotView& view) {
 TEST(PlotsUserPath, AClickBeforeRunIsNotAZoomAndRunFitsEveryAxis) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.3));
   auto* live = test::find<PlotView>(w, "plot.live");
   QTest::mouseClick(live->customPlot(), Qt::LeftButton, {}, centre_of(*live, 2));
   ASSERT_NO_FATAL_FAILURE(click_tool(w, "action.run"));
@@ -125,8 +111,8 @@ TEST(PlotsUserPath, AClickBeforeRunIsNotAZoomAndRunFitsEveryAxis) {
 TEST(PlotsUserPath, RunAfterADragShowsTheWholeRunAgain) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.3));
   auto* live = test::find<PlotView>(w, "plot.live");
   QCustomPlot* plot = live->customPlot();
   const QPoint from = centre_of(*live, 0);
@@ -154,8 +140,8 @@ void wheel_zoom(PlotView& view, int panel) {
 TEST(PlotsUserPath, AutoscaleByKeyAndDoubleClickUndoesATimeZoomToo) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.3));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.3));
   QTest::keyClick(&w, Qt::Key_Space);  // Run
   ASSERT_NO_FATAL_FAILURE(wait_run_shown(w));
   auto* live = test::find<PlotView>(w, "plot.live");
@@ -202,8 +188,8 @@ int ghost_pixels(PlotView& study) {
 TEST(PlotsUserPath, TheStudyTabShowsTheGhostOfThePreviousResultAfterAnEdit) {
   MainWindow w;
   ASSERT_TRUE(w.model().open_study(resource_dir() / "studies" / "fig2_friction_constant_k.json"));
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.2));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.2));
   ASSERT_TRUE(test::wait_until([&] { return results_in(w); }, 20000));
   ASSERT_NO_FATAL_FAILURE(click_tab(w, "plot.study"));
   auto* study = test::find<PlotView>(w, "plot.study");
@@ -236,8 +222,8 @@ TEST(PlotsUserPath, StudyVariantsHaveOneColourEachALegendClickHidesAndShowsACurv
   MainWindow w;
   ASSERT_TRUE(
       w.model().open_study(resource_dir() / "studies" / "fig8_motor_torque_constant_k.json"));
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.2));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.2));
   ASSERT_TRUE(test::wait_until([&] { return results_in(w); }, 30000));
   ASSERT_NO_FATAL_FAILURE(click_tab(w, "plot.study"));
   QTest::qWait(50);
@@ -310,8 +296,8 @@ TEST(PlotsUserPath, LegendsBesideTheDataAndLabelsThatFitAtBothWindowSizes) {
     SCOPED_TRACE(std::to_string(size.width()));
     MainWindow w;
     w.model().open_default();
-    ASSERT_NO_FATAL_FAILURE(show_active(w, size));
-    ASSERT_NO_FATAL_FAILURE(shorten(w, 0.2));
+    ASSERT_NO_FATAL_FAILURE(test::show_active(w, size));
+    ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.2));
     QTest::keyClick(&w, Qt::Key_Space);
     ASSERT_NO_FATAL_FAILURE(wait_run_shown(w));
     QTest::keyClick(&w, Qt::Key_P);  // pin: the reference doubles every legend
@@ -339,8 +325,8 @@ TEST(PlotsUserPath, LegendsBesideTheDataAndLabelsThatFitAtBothWindowSizes) {
 TEST(PlotsUserPath, TheXYTabPlotsTheTransmissionTorqueAgainstTheDeflectionWithThePin) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.1));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.1));
   QTest::keyClick(&w, Qt::Key_Space);
   ASSERT_NO_FATAL_FAILURE(wait_run_shown(w));
   QTest::keyClick(&w, Qt::Key_P);
@@ -384,8 +370,8 @@ TEST(PlotsUserPath, PngExportIsAtTheShownSizeWithoutTheCursorAndItsReadout) {
   QTemporaryDir dir;
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w, {1024, 700}));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.1));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w, {1024, 700}));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.1));
   QTest::keyClick(&w, Qt::Key_Space);
   ASSERT_NO_FATAL_FAILURE(wait_run_shown(w));
   auto* live = test::find<PlotView>(w, "plot.live");
@@ -411,8 +397,8 @@ QRect hover_box(const PlotView& view) {
 TEST(PlotsUserPath, TheMultiVariantReadoutStaysInsideThePlotBesideTheCursor) {
   MainWindow w;
   ASSERT_TRUE(w.model().open_study(resource_dir() / "studies" / "fig7_tracking_constant_k.json"));
-  ASSERT_NO_FATAL_FAILURE(show_active(w, {1024, 700}));
-  ASSERT_NO_FATAL_FAILURE(shorten(w, 0.2));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w, {1024, 700}));
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), 0.2));
   ASSERT_TRUE(test::wait_until([&] { return results_in(w); }, 30000));
   ASSERT_NO_FATAL_FAILURE(click_tab(w, "plot.study"));
   auto* study = test::find<PlotView>(w, "plot.study");

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <qcustomplot.h>
-#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -26,13 +25,6 @@ namespace {
 constexpr double kDurationS = 1.0;
 constexpr double kWindowS = 0.2;
 constexpr double kPre = 0.25;
-
-void show_active(MainWindow& w) {
-  w.resize(1500, 950);
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
-}
 
 // Runs the scenario (Space, as the user does) and waits until the live plot has drawn all of it.
 void run_to_end(MainWindow& w) {
@@ -105,7 +97,7 @@ Bar bar_of(const MainWindow& w) {
 // rising through it, pre-trigger 25 %, window kWindowS, in `mode`.
 double set_up(MainWindow& w, const QString& mode) {
   w.model().open_default();
-  show_active(w);
+  test::show_active(w);
   EXPECT_TRUE(test::applied(w.model(),
                             {"duration", [](Scenario& s) { s.sim.duration = kDurationS; }, true}));
   w.model().set_speed(0.0);

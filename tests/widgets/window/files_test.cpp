@@ -30,9 +30,7 @@ QString temp_file(const QTemporaryDir& dir, const char* name) {
 }
 
 void run_short(MainWindow& w, double duration) {
-  ASSERT_TRUE(test::applied(
-      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
-  w.model().set_speed(0.0);
+  ASSERT_NO_FATAL_FAILURE(test::shorten(w.model(), duration));
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
   test::wait_until([&] {

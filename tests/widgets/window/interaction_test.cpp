@@ -31,23 +31,11 @@ QString fig2() {
       (resource_dir() / "studies" / "fig2_friction_constant_k.json").string());
 }
 
-void shorten(MainWindow& w, double duration) {
-  ASSERT_TRUE(test::applied(
-      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
-}
-
-// Shows the default window and makes it the active one, so that its shortcuts receive keys.
-void show_active(MainWindow& w) {
-  w.model().open_default();
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
-}
-
 TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
   QTemporaryDir dir;
   MainWindow w;
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  w.model().open_default();
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w, QSize()));  // at the window's own size
   QTest::keyClick(&w, Qt::Key_Space);
   EXPECT_TRUE(w.model().worker().running());
   ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 5; }));
@@ -67,7 +55,8 @@ TEST(Keyboard, SpaceRunsAndPausesRResetsCtrlSSaves) {
 TEST(Keyboard, CtrlEAsksWhereAndExportsTheCurrentTab) {
   QTemporaryDir dir;
   MainWindow w;
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  w.model().open_default();
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w, QSize()));  // at the window's own size
   const QString path = dir.filePath(QStringLiteral("ctrl-e.svg"));
   bool dialog_seen = false;
   int ticks = 0;
@@ -110,8 +99,7 @@ TEST(Readout, HoveringAPanelShowsTheValuesAtTheCursor) {
   w.resize(1200, 800);
   w.model().open_default();
   w.show();
-  shorten(w, 0.05);
-  w.model().set_speed(0.0);
+  test::shorten(w.model(), 0.05);
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
   test::wait_until([&] {
@@ -147,7 +135,7 @@ TEST(Palette, PlotsFollowADarkPalette) {
 TEST(Metrics, OneColumnPerVariantWithTheTrackingMetrics) {
   MainWindow w;
   w.model().open_default();
-  shorten(w, 0.05);
+  test::shorten(w.model(), 0.05, test::LiveSpeed::kKept);
   ASSERT_TRUE(test::wait_until(
       [&] {
         return !w.model().document().results().empty() &&
@@ -190,8 +178,7 @@ TEST(SimPanel, FastSettingSwitchesToDopri5AndRestartsTheRun) {
 TEST(XYView, ShowsTorqueAgainstDeflectionOfTheLiveRun) {
   MainWindow w;
   w.model().open_default();
-  shorten(w, 0.02);
-  w.model().set_speed(0.0);
+  test::shorten(w.model(), 0.02);
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
   test::wait_until([&] { return w.model().live_samples().size() >= 21; });

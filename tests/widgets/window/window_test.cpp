@@ -25,12 +25,6 @@
 namespace vsa::widgets {
 namespace {
 
-// Shortens the live run and every study variant through the same path a panel uses.
-void shorten(MainWindow& w, double duration) {
-  ASSERT_TRUE(test::applied(
-      w.model(), {"duration", [duration](Scenario& s) { s.sim.duration = duration; }, true}));
-}
-
 bool results_done(const MainWindow& w, double duration) {
   const auto& r = w.model().document().results();
   if (r.size() != w.model().document().study().variants.size()) return false;
@@ -164,8 +158,7 @@ TEST(MainWindow, EveryShippedStudyOpensAndRuns) {
     SCOPED_TRACE(entry.path().string());
     MainWindow w;
     ASSERT_TRUE(w.model().open_study(entry.path())) << test::status(w);
-    shorten(w, 0.02);
-    w.model().set_speed(0.0);
+    test::shorten(w.model(), 0.02);
     test::trigger(w, "action.run");
     EXPECT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 10000));
     EXPECT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
@@ -203,7 +196,7 @@ TEST(MainWindow, StudiesMenuOpensEachStudyInOneClick) {
 TEST(MainWindow, ParameterChangeReRunsTheStudyAndKeepsTheGhost) {
   MainWindow w;
   ASSERT_TRUE(w.model().open_study((resource_dir() / "studies" / "fig2_friction_constant_k.json")));
-  shorten(w, 0.02);
+  test::shorten(w.model(), 0.02, test::LiveSpeed::kKept);
   ASSERT_TRUE(test::wait_until([&] { return results_done(w, 0.02); }, 20000));
   const double theta_before = w.model().document().results().front().samples.back().theta;
   QSignalSpy spy(&w, &MainWindow::studyResultsChanged);
@@ -283,7 +276,7 @@ TEST(MainWindow, AtFullSpeedTheLivePlotKeepsDrawingTheRun) {
 TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
   MainWindow w;
   w.model().open_default();
-  shorten(w, 0.02);
+  test::shorten(w.model(), 0.02, test::LiveSpeed::kKept);
   EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Run"));
   w.model().set_speed(0.01);
   test::trigger(w, "action.run");
@@ -305,8 +298,7 @@ TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
 TEST(MainWindow, PinnedRunStaysAsReferenceAcrossAReset) {
   MainWindow w;
   w.model().open_default();
-  shorten(w, 0.01);
-  w.model().set_speed(0.0);
+  test::shorten(w.model(), 0.01);
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until(
       [&] { return w.model().worker().finished() && !w.model().live_samples().empty(); }));

@@ -40,13 +40,6 @@ bool shows_red(const MainWindow& w) {
   return test::find<QLabel>(w, "status.message")->styleSheet().contains(QLatin1String(kRed));
 }
 
-void show_active(MainWindow& w, QSize size = {1500, 950}) {
-  w.resize(size);
-  w.show();
-  QApplication::setActiveWindow(&w);
-  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
-}
-
 // Opens a menu of the menu bar as a user does and clicks the entry whose text starts with
 // `text`; false when there is none.
 bool click_menu_entry(MainWindow& w, const QString& menu_title, const QString& text) {
@@ -146,7 +139,7 @@ TEST(StartUp, ABadSessionFileShowsItsErrorAndOpensTheDefaultStudyFullyBuilt) {
     SCOPED_TRACE(bad.toStdString());
     MainWindow w;
     EXPECT_FALSE(w.openAtStart(QString(), bad));
-    ASSERT_NO_FATAL_FAILURE(show_active(w));
+    ASSERT_NO_FATAL_FAILURE(test::show_active(w));
     // The error stays readable, in red, and says what opened instead.
     EXPECT_TRUE(test::status_message(w).startsWith(QStringLiteral("Session not opened")))
         << test::status(w);
@@ -188,7 +181,7 @@ TEST(StartUp, ABadSessionFileShowsItsErrorAndOpensTheDefaultStudyFullyBuilt) {
 TEST(StatusBar, AnOldRedErrorAndTheReadoutGoWithTheStateTheyDescribed) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   // An export the window refuses (an unknown format): the error is shown in red.
   QTemporaryDir dir;
   QString unused;
@@ -236,7 +229,7 @@ TEST(StatusBar, AnOldRedErrorAndTheReadoutGoWithTheStateTheyDescribed) {
 TEST(DiscardQuestion, OpeningAStudyAsksBeforeThrowingTunedValuesAwayAndCancelKeepsThem) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   const std::string fig7 = w.model().document().path();
   ASSERT_NO_FATAL_FAILURE(type_value(w, "controller.kp2", 41.0));
   ASSERT_EQ(w.model().scenario().controller.kp2, 41.0) << test::status(w);
@@ -270,7 +263,7 @@ TEST(DiscardQuestion, SaveKeepsTheEditsInASessionThenOpens) {
   QTemporaryDir dir;
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   ASSERT_NO_FATAL_FAILURE(type_value(w, "controller.kp2", 42.0));
   const QString session = dir.filePath(QStringLiteral("kept.vsa.json"));
   MessageBoxAnswer save;
@@ -287,7 +280,7 @@ TEST(DiscardQuestion, SaveKeepsTheEditsInASessionThenOpens) {
 TEST(DiscardQuestion, APinIsAskedForAndALessonOrClosingAsksToo) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   QTest::keyClick(&w, Qt::Key_Space);
   ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 20; }));
   QTest::keyClick(&w, Qt::Key_Space);
@@ -312,7 +305,7 @@ TEST(DiscardQuestion, APinIsAskedForAndALessonOrClosingAsksToo) {
 TEST(StudiesMenu, ListsTheFiguresInNumberOrderThenTheOthers) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   const QStringList entries = menu_entries(w, QStringLiteral("Studies"));
   const QRegularExpression fig(QStringLiteral("^fig(\\d+)_"));
   std::vector<int> numbers;
@@ -335,7 +328,7 @@ TEST(StudiesMenu, ListsTheFiguresInNumberOrderThenTheOthers) {
 TEST(StepKey, EachPressVisiblyAdvancesTheShownTimeByOneOutputSample) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   const double dt = w.model().scenario().sim.output_dt;
   ASSERT_LT(dt, 1e-3);  // finer than milliseconds: where the issue was
   auto* time = test::find<QLabel>(w, "status.time");
@@ -365,7 +358,7 @@ QTabBar* dock_tab_bar(const MainWindow& w, const QString& tab) {
 TEST(Docks, TabTitlesAreWholeAt1024x700AndTheDocksGrowBackAt1600x1000) {
   MainWindow w;
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   auto* controller = test::find<QDockWidget>(w, "dock.controller");
   auto* lessons = test::find<QDockWidget>(w, "dock.lessons");
   QTest::qWait(50);
@@ -397,7 +390,7 @@ TEST(ExportDialog, OpensWhereTheUserLastExportedAcrossRestartsElseInTheSessionsF
   {
     MainWindow w;
     w.model().open_default();
-    ASSERT_NO_FATAL_FAILURE(show_active(w));
+    ASSERT_NO_FATAL_FAILURE(test::show_active(w));
     const QString session = sessions.filePath(QStringLiteral("s.vsa.json"));
     ASSERT_TRUE(w.model().save_session(session.toStdString())) << test::status(w);
     QString opened_in;
@@ -409,7 +402,7 @@ TEST(ExportDialog, OpensWhereTheUserLastExportedAcrossRestartsElseInTheSessionsF
   }
   MainWindow w;  // a restart
   w.model().open_default();
-  ASSERT_NO_FATAL_FAILURE(show_active(w));
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   QString opened_in;
   answer_file_dialog(w, QString(), opened_in);
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
