@@ -91,6 +91,12 @@ QCPGraph* graph(const BenchPlot& plot, int series, int panel, int column) {
 }
 
 TEST(BenchHistory, TwoHoursAt1kHzKeepTheWholeSessionInFlatMemory) {
+#ifdef __SANITIZE_ADDRESS__
+  // ASan holds freed blocks in its quarantine (256 MB by default) and pads every allocation: the
+  // process's VmRSS grew 230 → 517 MB here under ASan, so it measures ASan, not the plot's memory.
+  // The release run measures it.
+  GTEST_SKIP() << "VmRSS under AddressSanitizer measures its quarantine, not the plot";
+#endif
   constexpr std::uint64_t kSession = 7'200'000;  // 2 h at 1 kHz
   BenchPlot plot;
   plot.widget()->resize(1200, 800);

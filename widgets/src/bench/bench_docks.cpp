@@ -18,7 +18,10 @@ bool BenchDocks::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::Show) hideDocks();
     if (event->type() == QEvent::Hide && panel_->window()->isVisible()) restoreDocks();
   }
-  if (watched == window_.data() && event->type() == QEvent::Close) restoreDocks();
+  // The type first: while the window is destroyed it still sends events here (ChildRemoved) when it
+  // is no longer a QMainWindow, and window_.data() would downcast it (UBSan: "downcast of address
+  // … which does not point to an object of type 'QMainWindow'"). A Close comes from a whole window.
+  if (event->type() == QEvent::Close && watched == window_.data()) restoreDocks();
   return QObject::eventFilter(watched, event);
 }
 
