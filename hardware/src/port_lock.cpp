@@ -3,6 +3,7 @@
 #include <sys/file.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -51,14 +52,30 @@ void throw_port_in_use(const std::string& device) {
                        ": one host per rig; close the other first");
 }
 
+namespace {
+
+// A Unix 98 pseudo-terminal slave (/dev/pts/N): majors 136-143 (the kernel's devices.txt).
+bool is_pty_slave(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISCHR(st.st_mode)) return false;
+  const unsigned m = major(st.st_rdev);
+  return m >= 136 && m <= 143;
+}
+
+}  // namespace
+
 void lock_port_exclusively(int fd, const std::string& device) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     if (err == EWOULDBLOCK) throw_port_in_use(device);
     throw TransportError("cannot lock " + device + ": " + std::strerror(err));
   }
-  // Refuses later open(2)s of the tty by other (non-root) processes while we hold it.
-  ::ioctl(fd, TIOCEXCL);
+  // Refuses later open(2)s of the tty by other (non-root) processes while we hold it. Not on a
+  // pty: TIOCEXCL lasts until the tty's last close, and the virtual rig keeps its pty's slave open
+  // (so that its master does not fail between hosts), so a host that died would lock every later
+  // non-root host out of the rig (found running the tests as a user on 2026-12-17). The flock,
+  // which the kernel drops with the dead host, still refuses a second host there.
+  if (!is_pty_slave(fd)) ::ioctl(fd, TIOCEXCL);
 }
 
 }  // namespace vsa::hw

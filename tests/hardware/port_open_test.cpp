@@ -3,16 +3,18 @@
 #include <fcntl.h>
 #include <grp.h>
 #include <gtest/gtest.h>
-#include <sys/stat.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
-#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "../port_denied.hpp"
+#include "../scratch.hpp"
 #include "vsa/hardware/ports.hpp"
+#include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/transport.hpp"
 
 namespace fs = std::filesystem;
@@ -31,28 +33,8 @@ std::string open_failure(const std::string& device) {
   return "opened";
 }
 
-// A path that open(O_RDWR) refuses with EACCES for this process. Not root: a file of mode 000.
-// Root passes mode 000 (CAP_DAC_OVERRIDE), but the kernel refuses to open a read-only sysfs
-// attribute for writing to anyone.
-std::string path_denied(const fs::path& scratch) {
-  std::string path;
-  if (::geteuid() != 0) {
-    path = (scratch / "mode000").string();
-    std::ofstream(path).put('x');
-    fs::permissions(path, fs::perms::none);
-  } else {
-    path = "/sys/class/tty/tty0/dev";
-  }
-  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-  if (fd >= 0) {
-    ::close(fd);
-    return {};
-  }
-  return errno == EACCES ? path : std::string();
-}
-
 fs::path scratch_dir(const char* name) {
-  const fs::path d = fs::temp_directory_path() / (name + std::to_string(::getpid()));
+  const fs::path d = vsa::test::unique_temp(name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -69,18 +51,11 @@ TEST(PortOpen, APortThatDoesNotExistSaysSo) {
 
 TEST(PortOpen, APermissionDeniedNamesTheGroupToJoin) {
   const fs::path dir = scratch_dir("vsa_port_open_");
-  const std::string denied = path_denied(dir);
+  const std::string denied = vsa::test::path_denied(dir);
   if (denied.empty()) GTEST_SKIP() << "no path this process is refused (EACCES) on this machine";
   const std::string what = open_failure(denied);
   EXPECT_NE(what.find("cannot open " + denied + ": Permission denied"), std::string::npos) << what;
-  // The group that owns the refused path, or dialout for a root-owned one (as root the path is
-  // a sysfs file of group root; as a user, a mode-000 file of the user's own group — run as a
-  // non-root user on 2026-12-17, this test expected dialout there and was wrong, not the code).
-  struct stat st {};
-  ASSERT_EQ(::stat(denied.c_str(), &st), 0);
-  const group* g = ::getgrgid(st.st_gid);
-  const std::string owner = g == nullptr ? std::string() : g->gr_name;
-  const std::string join = owner.empty() || owner == "root" ? "dialout" : owner;
+  const std::string join = vsa::test::group_to_join(denied);
   EXPECT_NE(what.find("usermod -aG " + join + " $USER"), std::string::npos) << what;
   fs::remove_all(dir);
 }
@@ -133,4 +108,24 @@ TEST(PortText, PathsAreSerialPortsAsTypedAndBareNamesAreLookedUp) {
   EXPECT_EQ(can->kind, Kind::kCan);
   EXPECT_FALSE(vsa::hw::port_from_text("  ", root));
   fs::remove_all(root);
+}
+
+TEST(PortOpen, APtyIsHeldByItsHostAloneAndFreeTheMomentTheHostIsGone) {
+  // The virtual rig keeps its pty's slave open between hosts. TIOCEXCL would last until that
+  // keep-alive closes: a host that died would leave the rig refusing every later (non-root) host
+  // with EBUSY. The host holds a pty by the flock alone, which goes with the host.
+  vsa::hw::PtyPair pty;
+  boost::asio::io_context io;
+  auto first = vsa::hw::make_serial_transport(pty.slave_path(), 0);
+  first->open(io);
+  const int probe = ::open(pty.slave_path().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  ASSERT_GE(probe, 0) << "a non-root process may open the pty while its host holds it";
+  int exclusive = -1;
+  ASSERT_EQ(::ioctl(probe, TIOCGEXCL, &exclusive), 0);
+  EXPECT_EQ(exclusive, 0) << "the pty is TIOCEXCL: a killed host would lock the rig out";
+  ::close(probe);
+  const std::string second = open_failure(pty.slave_path());
+  EXPECT_NE(second.find("is in use by another host"), std::string::npos) << second;
+  first->close();
+  EXPECT_EQ(open_failure(pty.slave_path()), "opened");
 }

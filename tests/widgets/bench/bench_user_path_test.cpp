@@ -3,7 +3,6 @@
 // answers, one that answers garbage, one that cannot be opened, one that does not exist), buttons
 // that stay where the hand aims through Connect → Arm → E-STOP → Clear, and the window's dock
 // tabs coming back as the user left them.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,15 +18,15 @@
 #include <QTimer>
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "../../port_denied.hpp"
+#include "../../scratch.hpp"
 #include "test_support.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
@@ -183,34 +182,16 @@ TEST(BenchUserPath, APortThatAnswersGarbageSaysWhatArrivedAndNeverArms) {
   b.disconnect();
 }
 
-// A path open(O_RDWR) refuses with EACCES. Not root: a file of mode 000. Root passes mode 000
-// (CAP_DAC_OVERRIDE), but the kernel refuses anyone to open a read-only sysfs attribute for
-// writing. Empty if neither works here.
-std::string path_denied(const std::filesystem::path& scratch) {
-  std::string path = "/sys/class/tty/tty0/dev";
-  if (::geteuid() != 0) {
-    path = (scratch / "mode000").string();
-    std::ofstream(path).put('x');
-    std::filesystem::permissions(path, std::filesystem::perms::none);
-  }
-  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-  if (fd >= 0) {
-    ::close(fd);
-    return {};
-  }
-  return errno == EACCES ? path : std::string();
-}
-
-TEST(BenchUserPath, APortThatCannotBeOpenedNamesThePermissionAndTheDialoutGroup) {
-  const auto scratch =
-      std::filesystem::temp_directory_path() / ("vsa_bench_denied_" + std::to_string(::getpid()));
+TEST(BenchUserPath, APortThatCannotBeOpenedNamesThePermissionAndTheGroupToJoin) {
+  const auto scratch = vsa::test::unique_temp("vsa_bench_denied");
   std::filesystem::create_directories(scratch);
-  const std::string denied = path_denied(scratch);
+  const std::string denied = vsa::test::path_denied(scratch);
   if (denied.empty()) GTEST_SKIP() << "no path this process is refused (EACCES) here";
   BenchWindow b;
   b.typePort(denied);
   b.click(b.child<QPushButton>("bench.connect"));
-  expect_alarm(b, {"Could not connect", "Permission denied", "dialout", denied.c_str()});
+  const std::string join = "usermod -aG " + vsa::test::group_to_join(denied);
+  expect_alarm(b, {"Could not connect", "Permission denied", join.c_str(), denied.c_str()});
   EXPECT_FALSE(b.panel->connected());
   EXPECT_FALSE(b.everArmed());
   EXPECT_TRUE(b.child<QPushButton>("bench.connect")->isEnabled());  // the user can try again

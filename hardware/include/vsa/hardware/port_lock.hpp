@@ -1,7 +1,8 @@
 #pragma once
 // One host per rig: a serial port is opened exclusively (an advisory flock(2), which every tool
-// that cooperates honours, and TIOCEXCL, which makes the kernel refuse further opens by non-root
-// processes), and a second host is refused with the name of the holder.
+// that cooperates honours, and, on a port that is not a pty, TIOCEXCL, which makes the kernel
+// refuse further opens by non-root processes), and a second host is refused with the name of the
+// holder.
 #include <string>
 
 namespace vsa::hw {
