@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "../scratch.hpp"
 #include "vsa/core/simulation.hpp"
 
 namespace vsa {
@@ -173,10 +174,9 @@ TEST(Frf, WithFrictionTheResponseDependsOnTheAmplitude) {
 
 class LogFile : public ::testing::Test {
  protected:
-  std::filesystem::path path_ =
-      std::filesystem::temp_directory_path() /
-      ("vsa_frf_log_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".csv");
+  std::filesystem::path path_ = vsa::test::unique_temp(
+      std::string("vsa_frf_log_") + ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+      ".csv");
   void write(const std::string& text) { std::ofstream(path_) << text; }
   std::string error(const std::string& in = "T_pm", const std::string& out = "theta") {
     try {

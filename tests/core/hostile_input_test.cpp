@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "test_util.hpp"
 #include "vsa/core/lmi.hpp"
 #include "vsa/core/simulation.hpp"
@@ -46,7 +47,7 @@ TEST(HostileInput, DeepNestingIsRefusedBeforeAnythingRecurses) {
   EXPECT_TRUE(has(msg, "nested deeper than 64 levels")) << msg.substr(0, 300);
 
   // The same through a file, and through a --set value.
-  const auto path = std::filesystem::temp_directory_path() / "vsa_deep.json";
+  const auto path = vsa::test::unique_temp("vsa_deep", ".json");
   { std::ofstream(path) << deep; }
   try {
     load_study(path);

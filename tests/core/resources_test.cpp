@@ -1,6 +1,7 @@
 // Where the programs find their studies and lessons (issue 17): $VSA_RESOURCE_DIR, the installed
 // layout next to the program, the source tree only for a program still in its build tree.
 #include "vsa/core/resources.hpp"
+#include "../scratch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,9 +17,9 @@ namespace {
 class ResourceLookup : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("vsa_resources_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    root_ = vsa::test::unique_temp(
+        "vsa_resources_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "src" / "resources");
     fs::create_directories(root_ / "build" / "app");

@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "../scratch.hpp"
 #include "test_util.hpp"
 #include "vsa/core/simulation.hpp"
 
@@ -147,7 +148,7 @@ TEST(Study, BadVariantNamesTheVariant) {
 
 TEST(Study, MissingAndMalformedFilesGiveClearMessages) {
   EXPECT_THROW(load_study("/nonexistent/x.json"), ScenarioError);
-  const auto path = std::filesystem::temp_directory_path() / "vsa_malformed.json";
+  const auto path = vsa::test::unique_temp("vsa_malformed", ".json");
   { std::ofstream(path) << "{ \"plant\": "; }
   try {
     load_study(path);

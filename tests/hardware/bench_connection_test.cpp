@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "../scratch.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/hardware/bench_controller.hpp"
 #include "vsa/hardware/bench_log_sink.hpp"
@@ -23,7 +24,7 @@ using vsa::hw::BenchState;
 namespace {
 
 fs::path temp(const std::string& name) {
-  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  return vsa::test::unique_temp(name);
 }
 
 nlohmann::json read_json(const fs::path& p) {

@@ -15,6 +15,7 @@
 #include <functional>
 #include <thread>
 
+#include "../scratch.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/overlay.hpp"
@@ -231,8 +232,7 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   cfg.allow_unverified_gains = false;
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
-  const auto csv = std::filesystem::temp_directory_path() /
-                   ("vsa_bench_dob_smc_" + std::to_string(::getpid()) + ".csv");
+  const auto csv = vsa::test::unique_temp("vsa_bench_dob_smc", ".csv");
   vsa::hw::CsvLogger log(csv, {{"scenario", vsa::to_json(sc)}});
   bench.set_sink(&log);
   bench.start();
@@ -379,8 +379,7 @@ TEST(Bench, CorruptedBytesAreCountedAndTheLoopGoesOn) {
 
 TEST(Bench, PortDisappearingStopsWithAClearMessageAndTheLogIsIntact) {
   PtyRig r;
-  const auto csv = std::filesystem::temp_directory_path() /
-                   ("vsa_bench_port_gone_" + std::to_string(::getpid()) + ".csv");
+  const auto csv = vsa::test::unique_temp("vsa_bench_port_gone", ".csv");
   vsa::hw::CsvLogger log(csv, {{"test", "port gone"}});
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
                   std::make_unique<ScriptedController>(pd_law()), config());

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "../identify_expect.hpp"
+#include "../scratch.hpp"
 #include "vsa/core/identify.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/hardware/bench.hpp"
@@ -86,9 +87,7 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   // local CI runs of 2026-12-17, alone on the machine too ("a frame 410.908 ms old (bound
   // 400 ms)"): the lockstep rig's clock lags the wall clock while the host is late.
   cfg.watchdog_periods = 2000;
-  const std::filesystem::path csv =
-      std::filesystem::temp_directory_path() /
-      ("vsa_identify_rig_" + name + "_" + std::to_string(::getpid()) + ".csv");
+  const std::filesystem::path csv = vsa::test::unique_temp("vsa_identify_rig_" + name, ".csv");
   {
     BenchLoop bench(hw::make_serial_transport(pty.slave_path(), 3000000), std::move(controller),
                     cfg);

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "vsa/core/output_file.hpp"
 
 #ifdef VSA_HAVE_MATIO
@@ -30,7 +31,7 @@ using namespace std::chrono_literals;
 namespace {
 
 fs::path temp(const std::string& name) {
-  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  return vsa::test::unique_temp(name);
 }
 
 vsa::hw::BenchSample sample(std::uint64_t i) {

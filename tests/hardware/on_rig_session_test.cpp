@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/on_rig_session.hpp"
@@ -243,7 +244,7 @@ vsa::hw::RigOptions estimated_velocity(const vsa::Scenario& sc) {
 TEST(OnRig, TheSessionRunsFigure7At10kHzOnTheRigAsTheSimulationAndLogsEverySample) {
   const vsa::Scenario sc = fig7_at_10kHz_with_encoder_velocity(1.0);
   Bench b(sc, fig7_config(), estimated_velocity(sc));
-  const std::string csv = "/tmp/vsa_on_rig_session_" + std::to_string(::getpid()) + ".csv";
+  const std::string csv = vsa::test::unique_temp("vsa_on_rig_session", ".csv").string();
   vsa::hw::CsvLogger log(csv, {{"mode", "on-rig"}});
   b.session->set_sink(&log);
   ASSERT_NO_FATAL_FAILURE(b.connect_and_arm());

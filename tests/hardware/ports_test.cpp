@@ -1,5 +1,6 @@
 // Port discovery on a fake /dev and /sys tree.
 #include "vsa/hardware/ports.hpp"
+#include "../scratch.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +10,7 @@
 namespace fs = std::filesystem;
 
 TEST(Ports, ListsUsbSerialWithByIdNamesAndCanInterfaces) {
-  const fs::path root = fs::temp_directory_path() / ("vsa_ports_" + std::to_string(::getpid()));
+  const fs::path root = vsa::test::unique_temp("vsa_ports");
   fs::remove_all(root);
   fs::create_directories(root / "dev/serial/by-id");
   fs::create_directories(root / "sys/class/tty/ttyUSB0/device");

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "link_peer.hpp"
 #include "vsa/core/scenario.hpp"
 #include "vsa/hardware/log.hpp"
@@ -122,7 +123,7 @@ Rows rows_of(const std::string& csv) {
 }  // namespace
 
 TEST(RigProcess, OnRigAHostStoppedForHalfASecondDoesNotDisturbTheLoopOnTheRig) {
-  const std::string base = "/tmp/vsa_on_rig_stall_" + std::to_string(::getpid());
+  const std::string base = vsa::test::unique_temp("vsa_on_rig_stall").string();
   // The undisturbed run.
   {
     auto rig = fig7_rig();
@@ -201,7 +202,7 @@ TEST(RigProcess, OnRigAHostStoppedForHalfASecondDoesNotDisturbTheLoopOnTheRig) {
 }
 
 TEST(RigProcess, OnRigTheHostKilledLeavesTheRigDisarmedAtZeroTorqueWithinItsHeartbeatTimeout) {
-  const std::string csv = "/tmp/vsa_on_rig_kill_" + std::to_string(::getpid()) + ".csv";
+  const std::string csv = vsa::test::unique_temp("vsa_on_rig_kill", ".csv").string();
   auto rig = fig7_rig();
   const Child c = spawn_host(rig->port(), "60", csv);
   ASSERT_GT(c.pid, 0);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "vsa/core/report.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/core/simulation.hpp"
@@ -123,7 +124,7 @@ TEST(Lesson, FormatsNumbersAsTheMetricsPanelDoes) {
 // A lesson that quotes a value no one declares, or the run's metric before the run, is refused
 // with the file and the value named.
 TEST(Lesson, RefusesValuesItCannotFill) {
-  const auto dir = std::filesystem::temp_directory_path() / "vsa_lesson_test";
+  const auto dir = vsa::test::unique_temp("vsa_lesson_test");
   std::filesystem::create_directories(dir);
   const auto write = [&](const std::string& name, const std::string& values,
                          const std::string& intro, const std::string& explain) {

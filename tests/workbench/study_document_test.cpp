@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "../scratch.hpp"
 #include "support.hpp"
 #include "vsa/workbench/study_document.hpp"
 
@@ -13,8 +14,7 @@ namespace vsa::workbench {
 namespace {
 
 TEST(StudyList, NumbersInNamesCountAsNumbersNotText) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("vsa_study_list_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = vsa::test::unique_temp("vsa_study_list");
   std::filesystem::create_directories(dir);
   for (const char* name : {"fig10_a.json", "fig2_b.json", "fig12_c.json", "table2_d.json",
                            "fig9_e.json", "stiffness_f.json", "notes.txt"}) {

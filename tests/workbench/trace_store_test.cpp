@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch.hpp"
 #include "vsa/workbench/csv_export.hpp"
 
 namespace vsa::workbench {
@@ -127,7 +128,7 @@ TEST(TraceStore, CsvExportOfASpilledRunWritesEverySampleInTheRange) {
   r.samples = TraceStore(options);
   r.samples.append(run(0, 200000));  // 0 … 0.199999 s
   ASSERT_TRUE(r.samples.spilled());
-  const auto file = std::filesystem::temp_directory_path() / "vsa_trace_store_export.csv";
+  const auto file = vsa::test::unique_temp("vsa_trace_store_export", ".csv");
   write_csv(file, {r}, false, 0.1, 0.15);
   std::size_t in_range = 0;  // counted on the samples themselves (1e-6 · i is not exact)
   for (const Sample& x : run(0, 200000)) in_range += x.t >= 0.1 && x.t <= 0.15 ? 1 : 0;
@@ -147,7 +148,7 @@ TEST(TraceStore, CsvExportOfARunWhoseRawSamplesAreGoneSaysWhy) {
   r.label = "lost";
   r.samples = TraceStore(options);
   r.samples.append(run(0, 100));
-  const auto file = std::filesystem::temp_directory_path() / "vsa_trace_store_lost.csv";
+  const auto file = vsa::test::unique_temp("vsa_trace_store_lost", ".csv");
   EXPECT_THROW(write_csv(file, {r}, false), std::runtime_error);
   std::filesystem::remove(file);
 }

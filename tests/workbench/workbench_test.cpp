@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../scratch.hpp"
 #include "support.hpp"
 #include "vsa/workbench/session.hpp"
 
@@ -198,7 +199,7 @@ TEST(Workbench, TheLiveRunStreamsFinishesAndRunsAgainFromTheStart) {
 }
 
 TEST(Session, WrittenAndReadBackIsEqual) {
-  const auto path = std::filesystem::temp_directory_path() / "vsa_workbench_test.vsa.json";
+  const auto path = vsa::test::unique_temp("vsa_workbench_test", ".vsa.json");
   Inbox inbox;
   nlohmann::json saved;
   {
@@ -230,7 +231,7 @@ TEST(Session, WrittenAndReadBackIsEqual) {
 }
 
 TEST(Session, ABadFileChangesNothingAndSaysWhy) {
-  const auto path = std::filesystem::temp_directory_path() / "vsa_workbench_bad.vsa.json";
+  const auto path = vsa::test::unique_temp("vsa_workbench_bad", ".vsa.json");
   Inbox inbox;
   Recorder seen;
   Workbench wb(&seen, inbox.post());
@@ -267,7 +268,7 @@ TEST(Lessons, AtLeastFourShipAndEachNamesAShippedStudyAndVariant) {
 }
 
 TEST(Lessons, AMissingKeyIsNamed) {
-  const auto path = std::filesystem::temp_directory_path() / "vsa_workbench_lesson.json";
+  const auto path = vsa::test::unique_temp("vsa_workbench_lesson", ".json");
   std::ofstream(path) << R"({"title": "t", "study": "fig2_friction_constant_k.json"})";
   try {
     load_lesson(path);

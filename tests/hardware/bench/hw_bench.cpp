@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "../../scratch.hpp"
 #include "machine.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/crc.hpp"
@@ -117,7 +118,7 @@ LoopResult run_loop(unsigned rate, double seconds, int rt, bool lockstep, bool q
 }
 
 void log_bench(unsigned rate, double seconds) {
-  const auto csv = std::filesystem::temp_directory_path() / "vsa_hw_bench_log.csv";
+  const auto csv = vsa::test::unique_temp("vsa_hw_bench_log", ".csv");
   vsa::hw::CsvLogger log(csv, {});
   const auto t0 = Clock::now();
   const auto n = static_cast<std::uint64_t>(rate * seconds);
