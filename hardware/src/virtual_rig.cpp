@@ -116,12 +116,15 @@ struct VirtualRig::Impl final : rig::RigPort {
     timer.expires_at(when);
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
-      if (opt.lockstep && !core.on_rig() && awaiting_command && !silent_ &&
-          Clock::now() - telemetry_sent_at < std::chrono::duration<double>(opt.watchdog_s)) {
-        // Wait for the command; the grid of deadlines stays, so that a late tick is caught up
-        // and the rig's clock keeps pace with the host's (it only lags while commands are late).
-        arm_timer_at(Clock::now() + std::chrono::microseconds(50));
-        return;
+      if (opt.lockstep && !core.on_rig() && awaiting_command && !silent_ && !host_let_go) {
+        if (Clock::now() - telemetry_sent_at < std::chrono::duration<double>(opt.lockstep_wait_s)) {
+          // Wait for the command; the grid of deadlines stays, so that a late tick is caught up
+          // and the rig's clock keeps pace with the host's (it only lags while commands are late).
+          arm_timer_at(Clock::now() + std::chrono::microseconds(50));
+          return;
+        }
+        host_let_go = true;  // until its next command
+        ++lockstep_misses;
       }
       const auto t0 = Clock::now();
       tick(true);
@@ -159,6 +162,7 @@ struct VirtualRig::Impl final : rig::RigPort {
     if (m.type == proto::MsgType::kHello || m.type == proto::MsgType::kMode) sync_rate();
     if (m.type == proto::MsgType::kCommand) {
       awaiting_command = false;
+      host_let_go = false;
       last_command_time = t;
     }
   }
@@ -303,6 +307,7 @@ struct VirtualRig::Impl final : rig::RigPort {
     st.last_trip_time = last_trip_time;
     st.overruns = overruns;
     st.periods_behind_real_time = behind;
+    st.lockstep_misses = lockstep_misses;
     st.max_step_compute_s = max_compute;
     st.on_rig = core.on_rig();
     st.control_steps = core.control_steps();
@@ -318,6 +323,9 @@ struct VirtualRig::Impl final : rig::RigPort {
   boost::asio::steady_timer timer;
   Clock::time_point next_tick{}, telemetry_sent_at{};
   bool awaiting_command = false;
+  std::uint64_t lockstep_misses = 0;
+  bool host_let_go =
+      false;  // lockstep: the host missed lockstep_wait_s; real time until it answers
   double tick_cost_s = 0.0;  // wall time of a tick, smoothed
   std::chrono::nanoseconds period{1'000'000};
   unsigned rate_hz = 1000;        // timer ticks per second

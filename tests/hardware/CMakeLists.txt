@@ -16,10 +16,19 @@ add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
 # 2026-12-17: IdentifyOnRig.* both, next to each other, "no valid telemetry for 400 ms", and
 # BenchSafety.ABacklog…). The others run in parallel as before.
 set(VSA_HW_SERIAL_TESTS "Bench.*:BenchSafety.*:IdentifyOnRig.*")
-gtest_discover_tests(vsa_hardware_tests TEST_FILTER "*-${VSA_HW_SERIAL_TESTS}" DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS hardware TIMEOUT 60)
+# The suites with a virtual rig pacing itself in real time (on-rig at 10 kHz, with a 1 µs plant
+# step, a rig needs about half a core) run one at a time (RESOURCE_LOCK), beside the other tests:
+# two of them next to each other under two CPU hogs, without SCHED_FIFO (a non-root user), fell
+# behind real time and the host rightly saw the gaps (2026-12-17: OnRig.TheFigure7Loop… beside
+# OnRig.TheSessionRuns…, 2 runs in 6).
+set(VSA_HW_REALTIME_TESTS "OnRig.*:RigProcess.*:VirtualRig.*:VirtualRigPacing.*")
+gtest_discover_tests(vsa_hardware_tests
+                     TEST_FILTER "*-${VSA_HW_SERIAL_TESTS}:${VSA_HW_REALTIME_TESTS}"
+                     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
 gtest_discover_tests(vsa_hardware_tests TEST_FILTER "${VSA_HW_SERIAL_TESTS}" DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS hardware TIMEOUT 60 RUN_SERIAL TRUE)
+gtest_discover_tests(vsa_hardware_tests TEST_FILTER "${VSA_HW_REALTIME_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS hardware TIMEOUT 60 RESOURCE_LOCK vsa_realtime_rig)
 if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
   target_include_directories(vsa_hardware_tests SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})
   target_link_libraries(vsa_hardware_tests PRIVATE ${VSA_MATIO_LIB})
@@ -88,6 +97,7 @@ set_tests_properties(vsa_sim_rig_on_rig_virtual
                      vsa_sim_rig_control_rate_needs_on_rig
                      vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
                      PROPERTIES LABELS hardware TIMEOUT 60)
+set_tests_properties(vsa_sim_rig_on_rig_virtual PROPERTIES RESOURCE_LOCK vsa_realtime_rig)
 set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_virtual_log_contents
                      vsa_sim_rig_unwritable_log_is_an_io_error
                      vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate

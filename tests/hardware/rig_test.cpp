@@ -165,20 +165,84 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   const auto st = bench.status();
   EXPECT_EQ(st.reason, vsa::hw::DisarmReason::kRigFault) << st.message;
-  bench.stop();
-  rig.stop();
   double max_meas = 0.0;
   bool limited = false, angle_fault = false;
   vsa::hw::BenchSample s;
-  while (bench.pop_sample(s)) {
-    max_meas = std::max(max_meas, std::abs(s.T_meas));
-    limited = limited || (s.status & vsa::proto::kStatusTorqueLimited) != 0;
-    angle_fault = angle_fault || (s.faults & vsa::proto::kFaultAngleLimit) != 0;
+  // The rig's Fault message can disarm the host before the telemetry that carries the fault bit
+  // arrives (a loaded machine): read samples until it has, the wall-time cap a failure bound only.
+  const auto cap = std::chrono::steady_clock::now() + 5s;
+  while (!angle_fault && std::chrono::steady_clock::now() < cap) {
+    while (bench.pop_sample(s)) {
+      max_meas = std::max(max_meas, std::abs(s.T_meas));
+      limited = limited || (s.status & vsa::proto::kStatusTorqueLimited) != 0;
+      angle_fault = angle_fault || (s.faults & vsa::proto::kFaultAngleLimit) != 0;
+    }
+    std::this_thread::sleep_for(5ms);
   }
+  bench.stop();
+  rig.stop();
   // The law asks for 5 N·m; the rig's announced 1 N·m tightens the host's 10 N·m, so the host
   // already clamps to it and the drive never has to.
   EXPECT_DOUBLE_EQ(st.limits.torque_Nm, 1.0);
   EXPECT_NEAR(max_meas, 1.0, 4e-3);
   EXPECT_FALSE(limited) << "the host sent more than the drive's announced limit";
   EXPECT_TRUE(angle_fault);
+}
+
+namespace {
+
+// A host that takes 60 ms over every 50th cycle: what a user's loaded machine does to a host
+// without SCHED_FIFO.
+class SlowEveryFiftiethController : public ZeroController {
+ public:
+  vsa::Command update(const vsa::Measurement& m, const vsa::ReferenceSample& r,
+                      double dt) override {
+    if (++calls_ % 50 == 0) std::this_thread::sleep_for(60ms);
+    return ZeroController::update(m, r, dt);
+  }
+
+ private:
+  unsigned calls_ = 0;
+};
+
+}  // namespace
+
+TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
+  vsa::hw::RigOptions opt;
+  opt.lockstep = true;  // the rig's own command watchdog stays at its default 20 ms
+  vsa::Scenario sc;
+  sc.stiffness = vsa::StiffnessProfile::constant(5.0);
+  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
+  cfg.watchdog_periods = 400;
+  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
+                           std::make_unique<SlowEveryFiftiethController>(), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());  // the law runs (and stalls) only while armed
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
+  const auto cap = std::chrono::steady_clock::now() + 30s;  // a failure bound only
+  while (rig.rig().status().commands < 300 && std::chrono::steady_clock::now() < cap) {
+    std::this_thread::sleep_for(10ms);
+  }
+  const vsa::hw::RigStatus answered = rig.rig().status();
+  ASSERT_GE(answered.commands, 300u);
+  // Six stalls of 60 ms, three times the rig's watchdog: each frame still waited for its command.
+  EXPECT_EQ(answered.lockstep_misses, 0u);
+  EXPECT_EQ(answered.watchdog_trips, 0u);
+  EXPECT_EQ(bench.status().state, BenchState::kArmed) << bench.status().message;
+  EXPECT_EQ(bench.status().link.dropped, 0u);
+  // The host stops answering: after lockstep_wait_s the rig runs on in real time.
+  bench.stop();
+  const auto let_go = std::chrono::steady_clock::now() + 30s;
+  while (rig.rig().status().lockstep_misses == 0 && std::chrono::steady_clock::now() < let_go) {
+    std::this_thread::sleep_for(10ms);
+  }
+  const double t_let_go = rig.rig().status().rig_time;
+  std::this_thread::sleep_for(300ms);
+  const vsa::hw::RigStatus after = rig.rig().status();
+  EXPECT_EQ(after.lockstep_misses, 1u);
+  EXPECT_GT(after.rig_time - t_let_go, 0.1) << "the rig stayed waiting for a host that is gone";
+  rig.stop();
 }

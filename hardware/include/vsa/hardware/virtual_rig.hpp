@@ -40,10 +40,16 @@ struct RigOptions {
   Impairments impairments{};                                       // applied to telemetry
   bool stream_before_hello = false;  // firmware that streams from power-up
   int realtime_priority = 0;         // SCHED_FIFO priority of the rig thread; 0 = normal
-  // Hardware-in-the-loop lockstep: after each telemetry frame the plant waits (up to watchdog_s
-  // of wall time) for the host's command before it integrates the next period. The loop is then
-  // exactly the simulation's sampled loop however loaded the machine is; off for a real-time rig.
+  // Hardware-in-the-loop lockstep: after each telemetry frame the plant waits (up to
+  // lockstep_wait_s of wall time) for the host's command before it integrates the next period.
+  // The loop is then exactly the simulation's sampled loop however loaded the machine is; off for
+  // a real-time rig. A host that does not answer within lockstep_wait_s is let go: the rig runs
+  // on in real time until its next command, so its own watchdog (watchdog_s of rig time) trips.
   bool lockstep = false;
+  // Not watchdog_s: a 20 ms wall-time wait is what a user's machine under load (no SCHED_FIFO)
+  // misses now and then, and each miss made the lockstep run differ from the simulation (seen in
+  // 2 of 6 runs of vsa_sim_rig_virtual_log_contents as a non-root user under two CPU hogs).
+  double lockstep_wait_s = 1.0;
 };
 
 struct RigStatus {
@@ -65,6 +71,9 @@ struct RigStatus {
   // rig clock that is slow). 0 on a machine that keeps up.
   std::uint64_t periods_behind_real_time = 0;
   double max_step_compute_s = 0.0;  // slowest tick's integration time
+  // Lockstep: times the host did not answer within lockstep_wait_s and the rig ran on without
+  // its command (0: the run is exactly the simulation's sampled loop).
+  std::uint64_t lockstep_misses = 0;
   bool on_rig = false;              // the host switched the rig to its own control loop (v2)
   std::uint64_t control_steps = 0;  // on-rig control periods run
   std::string error;                // set when the port failed
