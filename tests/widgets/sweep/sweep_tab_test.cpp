@@ -353,6 +353,38 @@ TEST(SweepTab, CancelStopsAMonteCarloRun) {
   EXPECT_TRUE(message(w).startsWith(QStringLiteral("Sweep cancelled"))) << message(w).toStdString();
 }
 
+TEST(SweepTab, MonteCarloAxesHoldEverySampleFromTheFirstDiscAndStayPut) {
+  MainWindow w;
+  make_fast(w);
+  SweepTab* tab = show_sweep_tab(w);
+  set_monte_carlo(w, "controller.kp2", "normal", "50", "5", "controller.model_J_ratio", "uniform",
+                  "0.5", "2", "300", "11");
+  QTest::mouseClick(button(w, "sweep.run"), Qt::LeftButton);
+  auto* progress = test::find<QProgressBar>(w, "sweep.progress");
+  ASSERT_TRUE(test::wait_until([&] { return !tab->scatter()->samples().empty(); }, 30000));
+  const QCPRange x_first = tab->plot()->xAxis->range(), y_first = tab->plot()->yAxis->range();
+  const int done_first = progress->value();
+  ASSERT_TRUE(test::wait_until([&] { return button(w, "sweep.run")->isEnabled(); }, 60000));
+  ASSERT_EQ(progress->value(), 300);
+  EXPECT_LT(done_first, 300) << "the run ended before the first look: no mid-run axes seen";
+  // The axes at the first disc are the axes at the end: nothing moved under the user's pointer.
+  EXPECT_EQ(tab->plot()->xAxis->range().lower, x_first.lower);
+  EXPECT_EQ(tab->plot()->xAxis->range().upper, x_first.upper);
+  EXPECT_EQ(tab->plot()->yAxis->range().lower, y_first.lower);
+  EXPECT_EQ(tab->plot()->yAxis->range().upper, y_first.upper);
+  // And they hold every sample the CLI draws for that seed, inside the axis rect.
+  const sweep::SweepSpec cli =
+      sweep::make_spec({}, {"controller.kp2=normal:50:5", "controller.model_J_ratio=uniform:0.5:2"},
+                       300, 11, sweep::kDefaultMaxPoints);
+  for (std::size_t i = 0; i < 300; ++i) {
+    const std::vector<double> v = cli.values(i);
+    EXPECT_GT(v[0], x_first.lower) << i;
+    EXPECT_LT(v[0], x_first.upper) << i;
+    EXPECT_GT(v[1], y_first.lower) << i;
+    EXPECT_LT(v[1], y_first.upper) << i;
+  }
+}
+
 TEST(SweepTab, TheLegendAndTheColourScaleStayOffTheData) {
   MainWindow w;
   make_fast(w);

@@ -395,6 +395,20 @@ void SweepTab::run() {
   map_->setVisible(!mc);
   scatter_->setVisible(mc);
   scatter_->setSamples({});
+  if (mc) {
+    // Every sample's values are drawn before the first point runs: the axes hold them all from
+    // the start and stay put while the discs come in (fitting the points done so far rescaled
+    // the axes at every poll, the discs jumping under the user's pointer).
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      const std::vector<double> v = spec.values(i);
+      x_lo = std::min(x_lo, v[0]), x_hi = std::max(x_hi, v[0]);
+      if (v.size() > 1) y_lo = std::min(y_lo, v[1]), y_hi = std::max(y_hi, v[1]);
+    }
+    const QCPRange x = padded(x_lo, x_hi), y = padded(y_lo, y_hi);
+    mc_x_ = {x.lower, x.upper};
+    mc_y_ = spec.random.size() == 2 ? std::pair{y.lower, y.upper} : std::pair{-0.5, 0.5};
+  }
   if (!mc) {
     map_->data()->setSize(static_cast<int>(spec.grid[0].n), static_cast<int>(rows()));
     // One key: a single row, one cell high around y = 0.
@@ -479,11 +493,8 @@ void SweepTab::draw() {
   };
   if (mc) {
     scatter_->setSamples(std::move(samples));
-    bool found = false;
-    const QCPRange x = scatter_->getKeyRange(found), y = scatter_->getValueRange(found);
-    if (found) plot_->xAxis->setRange(padded(x.lower, x.upper));
-    if (found && sw.spec.random.size() == 2) plot_->yAxis->setRange(padded(y.lower, y.upper));
-    if (sw.spec.random.size() == 1) plot_->yAxis->setRange(-0.5, 0.5);
+    plot_->xAxis->setRange(mc_x_.first, mc_x_.second);
+    plot_->yAxis->setRange(mc_y_.first, mc_y_.second);
   } else {
     fit(plot_->xAxis, sw.spec.grid[0]);
     if (sw.spec.grid.size() == 2) {

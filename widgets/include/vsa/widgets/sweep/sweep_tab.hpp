@@ -12,6 +12,7 @@
 #include <QWidget>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "vsa/workbench/sweep_job.hpp"
@@ -107,6 +108,8 @@ class SweepTab : public QWidget {
   QTimer poll_timer_;
   std::unique_ptr<workbench::SweepJob> job_;
   std::vector<std::optional<workbench::SweepPoint>> points_;  // by point index
+  // Monte Carlo: the axes' ranges (lower, upper), holding every sample of the run.
+  std::pair<double, double> mc_x_{0.0, 1.0}, mc_y_{-0.5, 0.5};
 };
 
 }  // namespace vsa::widgets
