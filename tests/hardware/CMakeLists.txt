@@ -10,18 +10,18 @@ target_compile_definitions(
   VSA_PROTOCOL_DOC="${PROJECT_SOURCE_DIR}/docs/protocol.md"
   VSA_HW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(vsa_hardware_tests vsa-rig-sim vsa-sim)
-# The suites whose host loop must keep a 1 kHz deadline against the virtual rig run alone
-# (RUN_SERIAL): sharing the two cores with other tests' computation they were starved, the safety
-# checks rightly refused the late frames and disarmed before the test's point (the local CI run of
-# 2026-12-17: IdentifyOnRig.* both, next to each other, "no valid telemetry for 400 ms", and
-# BenchSafety.ABacklog…). The others run in parallel as before.
-set(VSA_HW_SERIAL_TESTS "Bench.*:BenchSafety.*:IdentifyOnRig.*")
-# The suites with a virtual rig pacing itself in real time (on-rig at 10 kHz, with a 1 µs plant
-# step, a rig needs about half a core) run one at a time (RESOURCE_LOCK), beside the other tests:
-# two of them next to each other under two CPU hogs, without SCHED_FIFO (a non-root user), fell
-# behind real time and the host rightly saw the gaps (2026-12-17: OnRig.TheFigure7Loop… beside
-# OnRig.TheSessionRuns…, 2 runs in 6).
-set(VSA_HW_REALTIME_TESTS "OnRig.*:RigProcess.*:VirtualRig.*:VirtualRigPacing.*")
+# The suites whose host loop must keep a 1 kHz deadline against the virtual rig, and those with an
+# on-rig virtual rig at 10 kHz (OnRig, RigProcess: with its 1 µs plant step it needs a good part of
+# a core, and its host must read 2 500 frames a second), run alone (RUN_SERIAL): sharing the two
+# cores with other tests' computation they were starved, the safety checks rightly refused the
+# late frames and disarmed before the test's point, or the rig's frames overflowed the pty (the
+# local CI run of 2026-12-17: IdentifyOnRig.* both, next to each other, "no valid telemetry for
+# 400 ms", and BenchSafety.ABacklog…; 20 runs as a non-root user under two CPU hogs, same day:
+# OnRig.TheSessionRuns… beside Log.KillMinusNine…, 253 sample gaps). The other suites with a
+# virtual rig pacing itself in real time (VirtualRig, 1 kHz) run one at a time (RESOURCE_LOCK)
+# beside the rest. The others run in parallel as before.
+set(VSA_HW_SERIAL_TESTS "Bench.*:BenchSafety.*:IdentifyOnRig.*:OnRig.*:RigProcess.*")
+set(VSA_HW_REALTIME_TESTS "VirtualRig.*:VirtualRigPacing.*")
 gtest_discover_tests(vsa_hardware_tests
                      TEST_FILTER "*-${VSA_HW_SERIAL_TESTS}:${VSA_HW_REALTIME_TESTS}"
                      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardware TIMEOUT 60)
@@ -97,7 +97,7 @@ set_tests_properties(vsa_sim_rig_on_rig_virtual
                      vsa_sim_rig_control_rate_needs_on_rig
                      vsa_sim_rig_on_rig_refuses_a_control_rate_above_20kHz
                      PROPERTIES LABELS hardware TIMEOUT 60)
-set_tests_properties(vsa_sim_rig_on_rig_virtual PROPERTIES RESOURCE_LOCK vsa_realtime_rig)
+set_tests_properties(vsa_sim_rig_on_rig_virtual PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(vsa_sim_rig_virtual vsa_sim_rig_virtual_log_contents
                      vsa_sim_rig_unwritable_log_is_an_io_error
                      vsa_sim_rig_refuses_gains_unstable_at_the_bench_rate

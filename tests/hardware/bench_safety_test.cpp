@@ -206,6 +206,26 @@ class HostRecordingLink : public vsa::hw::Transport {
   std::vector<Event> events_;
 };
 
+// The longest time the host's side of the link went without a frame or a command, and what came
+// before and after it: what a failure message needs when a loop stopped on its watchdog.
+std::string silence_seen_by(const HostRecordingLink& host) {
+  const auto ev = host.events();
+  std::size_t at = 0;
+  double longest = 0.0;
+  for (std::size_t i = 1; i < ev.size(); ++i) {
+    const double gap = std::chrono::duration<double>(ev[i].at - ev[i - 1].at).count();
+    if (gap > longest) longest = gap, at = i;
+  }
+  if (at == 0) return "no events recorded";
+  const auto what = [](const HostRecordingLink::Event& e) {
+    return e.is_command ? std::string("a command")
+                        : "a frame stamped " + std::to_string(e.rig_time_us) + " us";
+  };
+  return "the host's side of the link was silent for " + std::to_string(longest * 1e3) +
+         " ms between " + what(ev[at - 1]) + " and " + what(ev[at]) + " (event " +
+         std::to_string(at) + " of " + std::to_string(ev.size()) + ")";
+}
+
 // Low stiffness and the real DOB+SMC law with gains that hold at 1 kHz (a tenth of Table 2's).
 vsa::Scenario scenario() {
   vsa::Scenario s;
@@ -391,7 +411,7 @@ TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
     if (base == 0) base = t.rig_time_us;
     t.rig_time_us = base + 2 * (t.rig_time_us - base);
   });
-  EXPECT_EQ(st.reason, DisarmReason::kRigClock);
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock) << silence_seen_by(*host);
   EXPECT_NE(st.reason_text.find("ahead of the host"), std::string::npos) << st.reason_text;
   // Each frame is plausible on its own until the rig's clock has gained W = 400 ms on the host's
   // since the first frame (less the 1000 ppm drift allowed). The host may obey frames until then,

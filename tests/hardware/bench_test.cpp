@@ -611,10 +611,15 @@ TEST(Bench, LiveGainsGoThroughTheMailbox) {
 
 TEST(Bench, SlcanOverAPtyEndToEnd) {
   vsa::hw::PtyPair pty;
+  // Lockstep, as HandshakeArmAndTrackOverAPty: the tracking bound is the law's through SLCAN, not
+  // how late a loaded host was (max |e1| 0.126 rad in real time, 1 run in 9 as a non-root user
+  // under two CPU hogs, 2026-12-17).
+  vsa::hw::RigOptions opt = rig_options();
+  opt.lockstep = true;
   vsa::hw::VirtualRig rig(rig_scenario(),
                           vsa::hw::make_slcan_fd_transport(pty.release_master(), "rig-slcan",
                                                            vsa::hw::SlcanRole::kAdapter),
-                          rig_options());
+                          opt);
   rig.start();
   BenchLoop bench(vsa::hw::make_slcan_transport(pty.slave_path(), 3000000),
                   std::make_unique<ScriptedController>(pd_law()), config());
