@@ -11,6 +11,7 @@
 #include <atomic>
 #include <boost/asio/post.hpp>
 #include <chrono>
+#include <csignal>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -35,6 +36,7 @@ namespace {
 struct Received {
   proto::Command command{};
   bool after_lie = false;  // the rig had already sent a lying frame
+  std::chrono::steady_clock::time_point at{};
 };
 
 // The rig's side of the link, lying on request: `lie` rewrites each telemetry frame (from the
@@ -59,6 +61,10 @@ class LyingLink : public vsa::hw::Transport {
       }
       if (out.type == proto::MsgType::kRigInfo && info_lie_) info_lie_(out.rig_info);
     }
+    if (out.type == proto::MsgType::kTelemetry) {
+      std::lock_guard<std::mutex> lock(mu_);
+      sent_.push_back(std::chrono::steady_clock::now());
+    }
     inner_->write(out);
     std::optional<proto::Message> extra;
     {
@@ -73,7 +79,7 @@ class LyingLink : public vsa::hw::Transport {
         [this, on_message](const proto::Message& m) {
           if (m.type == proto::MsgType::kCommand) {
             std::lock_guard<std::mutex> lock(mu_);
-            received_.push_back({m.command, lied_});
+            received_.push_back({m.command, lied_, std::chrono::steady_clock::now()});
           }
           on_message(m);
         },
@@ -96,6 +102,10 @@ class LyingLink : public vsa::hw::Transport {
     std::lock_guard<std::mutex> lock(mu_);
     return received_;
   }
+  std::vector<std::chrono::steady_clock::time_point> sent() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return sent_;
+  }
 
  private:
   std::unique_ptr<vsa::hw::Transport> inner_;
@@ -105,6 +115,7 @@ class LyingLink : public vsa::hw::Transport {
   std::optional<proto::Message> inject_;
   bool lied_ = false;
   std::vector<Received> received_;
+  std::vector<std::chrono::steady_clock::time_point> sent_;
 };
 
 // The host's side of the link with a stall on request: a handler that blocks the host's control
@@ -206,9 +217,11 @@ class HostRecordingLink : public vsa::hw::Transport {
   std::vector<Event> events_;
 };
 
-// The longest time the host's side of the link went without a frame or a command, and what came
-// before and after it: what a failure message needs when a loop stopped on its watchdog.
-std::string silence_seen_by(const HostRecordingLink& host) {
+// The longest time the host's side of the link went without a frame or a command, what came
+// before and after it, and what the rig did meanwhile (its frames written, commands received,
+// from +t ms after the silence began): what a failure message needs when a loop stopped on its
+// watchdog — it told a rig that did not answer from a wire that did not deliver.
+std::string silence_seen_by(const HostRecordingLink& host, const LyingLink& rig) {
   const auto ev = host.events();
   std::size_t at = 0;
   double longest = 0.0;
@@ -221,9 +234,21 @@ std::string silence_seen_by(const HostRecordingLink& host) {
     return e.is_command ? std::string("a command")
                         : "a frame stamped " + std::to_string(e.rig_time_us) + " us";
   };
+  const auto from = ev[at - 1].at, to = ev[at].at;
+  const auto ms_after = [from](std::chrono::steady_clock::time_point t) {
+    return std::to_string(std::chrono::duration<double>(t - from).count() * 1e3);
+  };
+  std::string rig_side;
+  for (const auto& t : rig.sent()) {
+    if (t > from && t < to) rig_side += " wrote a frame at +" + ms_after(t) + " ms;";
+  }
+  for (const Received& r : rig.received()) {
+    if (r.at > from && r.at < to) rig_side += " received a command at +" + ms_after(r.at) + " ms;";
+  }
   return "the host's side of the link was silent for " + std::to_string(longest * 1e3) +
          " ms between " + what(ev[at - 1]) + " and " + what(ev[at]) + " (event " +
-         std::to_string(at) + " of " + std::to_string(ev.size()) + ")";
+         std::to_string(at) + " of " + std::to_string(ev.size()) + "); meanwhile the rig" +
+         (rig_side.empty() ? std::string(" did nothing") : rig_side);
 }
 
 // Low stiffness and the real DOB+SMC law with gains that hold at 1 kHz (a tenth of Table 2's).
@@ -248,8 +273,18 @@ vsa::hw::BenchConfig config(const vsa::Scenario& sc) {
   return c;
 }
 
+// The wire between the lying rig and the host. A socket pair by default: the kernel hands a
+// socket's bytes to the reader at once, while a pty's go through the tty layer's flip buffer,
+// whose work item was seen to wait 400 ms and more for a kernel worker under two CPU hogs (20
+// runs as a non-root user, 2026-12-17: the rig wrote its frame 2 ms after the command, the host's
+// tty still had 0 bytes to read 150 ms later, and the host rightly disarmed on its 400 ms
+// watchdog; 1–7 runs in 150 of one test). These tests are about what the host believes, not the
+// tty layer; the pty is kept where the port itself is the point (a second host on it, the
+// backlog a port's buffer holds).
+enum class Wire : std::uint8_t { kSocketPair, kPty };
+
 struct LyingBench {
-  vsa::hw::PtyPair pty;
+  std::optional<vsa::hw::PtyPair> pty;
   LyingLink* link = nullptr;
   std::unique_ptr<vsa::hw::VirtualRig> rig;
   std::unique_ptr<BenchLoop> bench;
@@ -259,16 +294,30 @@ struct LyingBench {
 
   explicit LyingBench(LyingLink::InfoLie info_lie = {}, bool lockstep = true,
                       vsa::hw::BenchConfig cfg = config(scenario()), double rig_watchdog_s = 0.5,
-                      const HostWrap& wrap_host = {}) {
+                      const HostWrap& wrap_host = {}, Wire wire = Wire::kSocketPair) {
     vsa::hw::RigOptions o;
     o.lockstep = lockstep;  // each command answers the frame before it, however loaded we are
     o.watchdog_s = rig_watchdog_s;
-    auto l = std::make_unique<LyingLink>(
-        vsa::hw::make_fd_transport(pty.release_master(), "lying-rig"), std::move(info_lie));
+    int rig_fd = -1;
+    std::unique_ptr<vsa::hw::Transport> host;
+    if (wire == Wire::kPty) {
+      pty.emplace();
+      rig_fd = pty->release_master();
+      host = vsa::hw::make_serial_transport(pty->slave_path(), 0);
+    } else {
+      // A write to a socket whose peer has closed (the teardown) raises SIGPIPE, which would end
+      // the test process; on a pty, like a serial port, it fails with EIO.
+      ::signal(SIGPIPE, SIG_IGN);
+      int sv[2];
+      if (::socketpair(AF_UNIX, SOCK_STREAM, 0, sv) != 0) throw std::runtime_error("socketpair");
+      rig_fd = sv[0];
+      host = vsa::hw::make_fd_transport(sv[1], "host");
+    }
+    auto l = std::make_unique<LyingLink>(vsa::hw::make_fd_transport(rig_fd, "lying-rig"),
+                                         std::move(info_lie));
     link = l.get();
     rig = std::make_unique<vsa::hw::VirtualRig>(scenario(), std::move(l), o);
     rig->start();
-    auto host = vsa::hw::make_serial_transport(pty.slave_path(), 0);
     if (wrap_host) host = wrap_host(std::move(host));
     const vsa::Scenario sc = scenario();
     bench = std::make_unique<BenchLoop>(
@@ -411,7 +460,15 @@ TEST(BenchSafety, ARigClockRunningAtTwiceTheHostsRateDisarms) {
     if (base == 0) base = t.rig_time_us;
     t.rig_time_us = base + 2 * (t.rig_time_us - base);
   });
-  EXPECT_EQ(st.reason, DisarmReason::kRigClock) << silence_seen_by(*host);
+  const vsa::hw::RigStatus rs = s.rig->status();
+  EXPECT_EQ(st.reason, DisarmReason::kRigClock)
+      << silence_seen_by(*host, *s.link) << "; the rig: " << rs.telemetry_sent << " frames sent, "
+      << rs.commands << " commands received, " << rs.lockstep_misses << " lockstep misses, "
+      << rs.watchdog_trips << " watchdog trips, slowest tick " << rs.max_step_compute_s
+      << " s, decoded " << rs.link.decode.ok << " rejected " << rs.link.decode.rejected()
+      << " bytes in " << rs.link.bytes_rx << "; the host: " << host->counters().messages_tx
+      << " messages out, " << host->counters().tx_dropped << " dropped, bytes out "
+      << host->counters().bytes_tx;
   EXPECT_NE(st.reason_text.find("ahead of the host"), std::string::npos) << st.reason_text;
   // Each frame is plausible on its own until the rig's clock has gained W = 400 ms on the host's
   // since the first frame (less the 1000 ppm drift allowed). The host may obey frames until then,
@@ -453,12 +510,16 @@ TEST(BenchSafety, ABacklogAfterAHostStallIsNotControlledOn) {
   cfg.max_rig_watchdog_s = 3.0;  // the rig's own watchdog (2 s) outlasts the stall: only the host
                                  // can keep the motor from obeying stale frames
   StallingLink* host = nullptr;
-  // The rig runs in real time: it goes on sending while the host is stalled.
-  LyingBench s({}, false, cfg, 2.0, [&host](std::unique_ptr<vsa::hw::Transport> inner) {
-    auto h = std::make_unique<StallingLink>(std::move(inner));
-    host = h.get();
-    return std::unique_ptr<vsa::hw::Transport>(std::move(h));
-  });
+  // The rig runs in real time: it goes on sending while the host is stalled. Over a pty, whose
+  // buffer holds the backlog as a serial port's does (a socket pair's fills after ~280 frames).
+  LyingBench s(
+      {}, false, cfg, 2.0,
+      [&host](std::unique_ptr<vsa::hw::Transport> inner) {
+        auto h = std::make_unique<StallingLink>(std::move(inner));
+        host = h.get();
+        return std::unique_ptr<vsa::hw::Transport>(std::move(h));
+      },
+      Wire::kPty);
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   host->stall(1500ms);  // ~1500 frames pile up
   ASSERT_EQ(s.bench->wait_for({BenchState::kDisarmed, BenchState::kError}, 10),
@@ -526,11 +587,11 @@ TEST(BenchSafety, TheRigsTorqueLimitOnlyTightensTheHosts) {
 }
 
 TEST(BenchSafety, ASecondHostOnTheSamePortIsRefusedAndNamesTheHolder) {
-  LyingBench s;
+  LyingBench s({}, true, config(scenario()), 0.5, {}, Wire::kPty);
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.2));
   const vsa::Scenario sc = scenario();
   try {
-    BenchLoop second(vsa::hw::make_serial_transport(s.pty.slave_path(), 0),
+    BenchLoop second(vsa::hw::make_serial_transport(s.pty->slave_path(), 0),
                      vsa::make_controller(sc.controller, vsa::controller_model(sc)), config(sc));
     second.start();
     ADD_FAILURE() << "the second host opened the port";
@@ -671,15 +732,19 @@ TEST(BenchSafety, AFaultMessageFromTheRigDisarms) {
 }
 
 TEST(BenchSafety, TelemetryFaultsDisarmAndAnArmRequestTheyHoldBackExpires) {
-  LyingBench s;
+  HostRecordingLink* host = nullptr;
+  LyingBench s({}, true, config(scenario()), 0.5, [&host](std::unique_ptr<vsa::hw::Transport> in) {
+    auto h = std::make_unique<HostRecordingLink>(std::move(in));
+    host = h.get();
+    return std::unique_ptr<vsa::hw::Transport>(std::move(h));
+  });
   ASSERT_NO_FATAL_FAILURE(s.arm_and_run(0.3));
   const auto st =
       s.lie_and_wait([](proto::Telemetry& t) { t.faults = proto::kFaultEncoder; });  // latched
   EXPECT_EQ(st.reason, DisarmReason::kRigFault) << to_string(st.reason);
   EXPECT_NE(st.reason_text.find("rig reports faults 0x"), std::string::npos) << st.reason_text;
   // Arm while the rig reports the fault: the request waits, is never granted, and expires.
-  // The rig time before the request.
-  const double t0 = s.rig->status().rig_time;
+  const auto asked = std::chrono::steady_clock::now();
   ASSERT_TRUE(s.bench->arm());
   const auto end = std::chrono::steady_clock::now() + 20s;
   while (s.bench->status().message.find("arm refused") == std::string::npos &&
@@ -689,9 +754,20 @@ TEST(BenchSafety, TelemetryFaultsDisarmAndAnArmRequestTheyHoldBackExpires) {
   EXPECT_NE(s.bench->status().message.find("arm refused: the rig reports faults 0x"),
             std::string::npos)
       << s.bench->status().message;
-  // The wait is counted in the rig time of the frames that carried the fault; the first of them
-  // counts its whole period (1 ms), part of which may have passed before the request.
-  EXPECT_GE(s.rig->status().rig_time - t0, vsa::hw::kArmRequestExpiry_s - 1e-3);
+  // The wait is counted in the rig time of the frames the host received after the request. The
+  // earliest it can have started: the stamp before the newest frame that had arrived when arm()
+  // was called (that frame's cycle may have taken the request and counted its whole period). The
+  // latest it can have ended: the newest frame when the refusal was seen. (Reading the rig's own
+  // clock instead was off by the frames in flight: 0.498 s, 1 run in 4 under two CPU hogs.)
+  const auto seen = std::chrono::steady_clock::now();
+  std::uint32_t before_us = 0, start_us = 0, end_us = 0;
+  for (const HostRecordingLink::Event& e : host->events()) {
+    if (e.is_command) continue;
+    if (e.at <= asked) before_us = start_us, start_us = e.rig_time_us;
+    if (e.at <= seen) end_us = e.rig_time_us;
+  }
+  ASSERT_NE(before_us, 0u) << "frames before the request were recorded";
+  EXPECT_GE(static_cast<std::int32_t>(end_us - before_us) * 1e-6, vsa::hw::kArmRequestExpiry_s);
   // The fault clears: the expired request must not arm the motor by surprise.
   s.link->lie({});
   wait_for_commands(*s.link, 300);

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <functional>
 #include <thread>
@@ -224,13 +225,20 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
 
   auto opt = rig_options();
   opt.lockstep = true;  // the sampled loop of the simulation, whatever the machine's load
-  PtyRig r(opt, sc);
+  // Over a socket pair, not a pty: in lockstep a pty's frame that the tty layer's kernel worker
+  // holds back (seen for 400 ms under two CPU hogs, docs/architecture.md) stalls the whole loop
+  // until the host's watchdog disarms it; the law through the bench loop is the point here.
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  ::signal(SIGPIPE, SIG_IGN);  // a write after the peer closed fails instead of ending the test
+  vsa::hw::VirtualRig rig(sc, vsa::hw::make_fd_transport(sv[0], "virtual-rig"), opt);
+  rig.start();
   auto cfg = config();
   cfg.reference = sc.reference;
   cfg.limits.torque_Nm = 30.0;
   cfg.scenario = sc;  // the real law: its gains are verified at the rig's rate before arming
   cfg.allow_unverified_gains = false;
-  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 3000000),
+  BenchLoop bench(vsa::hw::make_fd_transport(sv[1], "host"),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
   const auto csv = vsa::test::unique_temp("vsa_bench_dob_smc", ".csv");
   vsa::hw::CsvLogger log(csv, {{"scenario", vsa::to_json(sc)}});
@@ -249,8 +257,14 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
     std::this_thread::sleep_for(20ms);
   }
   const auto st = bench.status();
+  const vsa::hw::RigStatus rs = rig.status();
   bench.stop();
-  EXPECT_EQ(st.state, BenchState::kArmed) << to_string(st.reason) << ": " << st.message;
+  EXPECT_EQ(st.state, BenchState::kArmed)
+      << to_string(st.reason) << ": " << st.message << "; host: " << st.link.telemetry
+      << " frames, " << st.link.commands << " commands, longest period " << st.link.period.max
+      << " us, slowest reply " << st.link.latency.max << " us; rig: " << rs.telemetry_sent
+      << " frames, " << rs.commands << " commands, " << rs.lockstep_misses
+      << " lockstep misses, slowest tick " << rs.max_step_compute_s << " s";
   double bench_max = 0.0, t_max = 0.0;
   for (const auto& s : samples) {
     if (s.armed && s.t > 0.5 && s.t <= 3.0) {
@@ -609,19 +623,22 @@ TEST(Bench, LiveGainsGoThroughTheMailbox) {
   bench.stop();
 }
 
-TEST(Bench, SlcanOverAPtyEndToEnd) {
-  vsa::hw::PtyPair pty;
-  // Lockstep, as HandshakeArmAndTrackOverAPty: the tracking bound is the law's through SLCAN, not
-  // how late a loaded host was (max |e1| 0.126 rad in real time, 1 run in 9 as a non-root user
-  // under two CPU hogs, 2026-12-17).
+TEST(Bench, SlcanLinesEndToEndThroughTheBenchLoop) {
+  // SLCAN's 't' lines both ways, the adapter's set-up answered, the law tracking through them.
+  // Over a socket pair in lockstep (TransportSlcan.* test the lines; a pty adds only the tty
+  // layer): in real time the tracking bound measured the loaded host's lateness (max |e1|
+  // 0.126 rad, 1 run in 9 as a non-root user under two CPU hogs, 2026-12-17), and in lockstep
+  // a pty's frame held back by the tty layer stalls the loop (docs/architecture.md).
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  ::signal(SIGPIPE, SIG_IGN);  // a write after the peer closed fails instead of ending the test
   vsa::hw::RigOptions opt = rig_options();
   opt.lockstep = true;
-  vsa::hw::VirtualRig rig(rig_scenario(),
-                          vsa::hw::make_slcan_fd_transport(pty.release_master(), "rig-slcan",
-                                                           vsa::hw::SlcanRole::kAdapter),
-                          opt);
+  vsa::hw::VirtualRig rig(
+      rig_scenario(),
+      vsa::hw::make_slcan_fd_transport(sv[0], "rig-slcan", vsa::hw::SlcanRole::kAdapter), opt);
   rig.start();
-  BenchLoop bench(vsa::hw::make_slcan_transport(pty.slave_path(), 3000000),
+  BenchLoop bench(vsa::hw::make_slcan_fd_transport(sv[1], "host-slcan", vsa::hw::SlcanRole::kHost),
                   std::make_unique<ScriptedController>(pd_law()), config());
   ASSERT_NO_FATAL_FAILURE(arm_for_a_second(bench, rig));
   double max_e = 0.0;
