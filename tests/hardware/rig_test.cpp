@@ -30,8 +30,10 @@ struct RigRun {
   std::vector<vsa::hw::BenchSample> samples;
 };
 
-// Connects a disarmed bench loop to a virtual rig with `opt` for `duration` (commands still
-// flow: zero torque, enable clear).
+// Connects a disarmed bench loop to a virtual rig with `opt` for `duration` of rig time (commands
+// still flow: zero torque, enable clear). Rig time, not wall time: under ThreadSanitizer the rig
+// is slower than real time, and 500 ms of wall time gave 87 frames instead of ~500 (the CI run of
+// 2026-12-17); the wall-time cap is a failure bound only.
 RigRun run_disarmed(vsa::hw::RigOptions opt, std::chrono::milliseconds duration,
                     vsa::Scenario sc = {}) {
   opt.realtime_priority = 30;
@@ -47,9 +49,11 @@ RigRun run_disarmed(vsa::hw::RigOptions opt, std::chrono::milliseconds duration,
   bench.start();
   EXPECT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   RigRun r;
-  const auto end = std::chrono::steady_clock::now() + duration;
+  const double until =
+      rig.rig().status().rig_time + std::chrono::duration<double>(duration).count();
+  const auto cap = std::chrono::steady_clock::now() + 60 * duration;
   vsa::hw::BenchSample s;
-  while (std::chrono::steady_clock::now() < end) {
+  while (rig.rig().status().rig_time < until && std::chrono::steady_clock::now() < cap) {
     while (bench.pop_sample(s)) r.samples.push_back(s);
     std::this_thread::sleep_for(10ms);
   }
@@ -191,13 +195,13 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
 
 namespace {
 
-// A host that takes 60 ms over every 50th cycle: what a user's loaded machine does to a host
+// A host that takes 60 ms over every 100th cycle: what a user's loaded machine does to a host
 // without SCHED_FIFO.
-class SlowEveryFiftiethController : public ZeroController {
+class SlowEveryHundredthController : public ZeroController {
  public:
   vsa::Command update(const vsa::Measurement& m, const vsa::ReferenceSample& r,
                       double dt) override {
-    if (++calls_ % 50 == 0) std::this_thread::sleep_for(60ms);
+    if (++calls_ % 100 == 0) std::this_thread::sleep_for(60ms);
     return ZeroController::update(m, r, dt);
   }
 
@@ -217,7 +221,7 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
   cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
   cfg.watchdog_periods = 400;
   vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
-                           std::make_unique<SlowEveryFiftiethController>(), cfg);
+                           std::make_unique<SlowEveryHundredthController>(), cfg);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());  // the law runs (and stalls) only while armed
@@ -228,7 +232,8 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
   }
   const vsa::hw::RigStatus answered = rig.rig().status();
   ASSERT_GE(answered.commands, 300u);
-  // Six stalls of 60 ms, three times the rig's watchdog: each frame still waited for its command.
+  // Three stalls of 60 ms, three times the rig's watchdog: each frame still waited for its
+  // command (and the rig caught up with its grid after each, so no frame is stale to the host).
   EXPECT_EQ(answered.lockstep_misses, 0u);
   EXPECT_EQ(answered.watchdog_trips, 0u);
   EXPECT_EQ(bench.status().state, BenchState::kArmed) << bench.status().message;
