@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "../scratch.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/log.hpp"
 
@@ -104,9 +105,7 @@ void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string
   // A name no earlier run can have left behind: a stale log from a test process that had the
   // same pid (CI runs thousands of processes, pids wrap) and failed before removing it looked
   // "running" at once, and the signal killed the child before it had installed its handler.
-  const std::string csv =
-      "/tmp/vsa_sig_" + std::to_string(sig) + "_" + std::to_string(::getpid()) + "_" +
-      std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".csv";
+  const std::string csv = vsa::test::unique_temp("vsa_sig_" + std::to_string(sig), ".csv").string();
   std::remove(csv.c_str());
   std::remove((csv + ".json").c_str());
   int out[2];
