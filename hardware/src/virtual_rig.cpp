@@ -100,8 +100,7 @@ struct VirtualRig::Impl final : rig::RigPort {
     transport->set_impairments(opt.impairments);
     transport->async_read([this](const proto::Message& m) { on_message(m); },
                           [this](const std::string& e) {
-                            std::lock_guard<std::mutex> lock(mu);
-                            st.error = e;
+                            record_error(e);
                             io.stop();
                           });
     next_tick = Clock::now() + period;
@@ -211,15 +210,26 @@ struct VirtualRig::Impl final : rig::RigPort {
   }
   // ---------------------------------------------------------------------------------------------
 
+  // A failed write ends the sending, not the rig: what the host wrote before it closed (its last
+  // words, a disable at zero torque) is still read and obeyed, until the read side fails too.
+  // Stopping here lost them when the host closed its end just as the rig wrote a frame (seen on a
+  // socket pair, whose writes fail once the peer has closed: the rig stayed enabled at its last
+  // torque).
   void write(const proto::Message& m) {
+    if (tx_failed) return;
     try {
       transport->write(m);
       if (m.type == proto::MsgType::kTelemetry) ++telemetry_sent;
     } catch (const TransportError& e) {  // caught here: it must not unwind through the core
-      std::lock_guard<std::mutex> lock(mu);
-      st.error = e.what();
-      io.stop();
+      tx_failed = true;
+      record_error(e.what());
     }
+  }
+
+  // The first failure is the one the user is told (the read side usually follows a write's).
+  void record_error(const std::string& e) {
+    std::lock_guard<std::mutex> lock(mu);
+    if (st.error.empty()) st.error = e;
   }
 
   void integrate() {
@@ -324,6 +334,7 @@ struct VirtualRig::Impl final : rig::RigPort {
   Clock::time_point next_tick{}, telemetry_sent_at{};
   bool awaiting_command = false;
   std::uint64_t lockstep_misses = 0;
+  bool tx_failed = false;  // the port failed a write: nothing more is sent
   bool host_let_go =
       false;  // lockstep: the host missed lockstep_wait_s; real time until it answers
   double tick_cost_s = 0.0;  // wall time of a tick, smoothed
@@ -365,6 +376,7 @@ void VirtualRig::start() {
   thread_ = std::thread([this] {
     set_realtime_priority(impl_->opt.realtime_priority);
     impl_->io.run();
+    impl_->publish();  // what it did after its last tick (the host's last commands) shows too
     std::lock_guard<std::mutex> lock(impl_->mu);
     impl_->st.running = false;
   });

@@ -836,8 +836,14 @@ TEST(BenchSafety, StopWhileArmedEndsWithZeroTorqueDisabledAndSaysSo) {
   }
   const auto rx = s.link->received();
   ASSERT_FALSE(rx.empty());
-  EXPECT_EQ(rx.back().command.flags & proto::kCmdEnable, 0);
-  EXPECT_EQ(rx.back().command.torque_pm, 0);
+  const auto host = s.bench->status();
+  const auto rig = s.rig->status();
+  const std::string sides = "the host sent " + std::to_string(host.link.commands) +
+                            " commands (dropped " + std::to_string(host.link.tx_dropped) +
+                            "), the rig received " + std::to_string(rx.size()) + " (" +
+                            std::to_string(rig.commands) + " valid; error '" + rig.error + "')";
+  EXPECT_EQ(rx.back().command.flags & proto::kCmdEnable, 0) << sides;
+  EXPECT_EQ(rx.back().command.torque_pm, 0) << sides;
 }
 
 TEST(BenchSafety, AFailedWriteStopsTheLoopWithTheReasonAndTheRigsWatchdogZeroesTheTorque) {

@@ -1,9 +1,13 @@
 // The virtual rig's injected imperfections, seen from the bench loop: latency, noise, lost
 // frames, encoder resolution.
 #include <gtest/gtest.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <csignal>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -249,5 +253,109 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
   const vsa::hw::RigStatus after = rig.rig().status();
   EXPECT_EQ(after.lockstep_misses, 1u);
   EXPECT_GT(after.rig_time - t_let_go, 0.1) << "the rig stayed waiting for a host that is gone";
+  rig.stop();
+}
+
+namespace {
+
+// Waits until pred() holds (`cap` of wall time is a failure bound only).
+template <class P>
+bool eventually(P pred, std::chrono::milliseconds cap = 10000ms) {
+  const auto end = std::chrono::steady_clock::now() + cap;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+// The rig's end of a link with a gate on its telemetry: while the gate is shut the rig's thread
+// waits inside its write, as a rig that is descheduled, or busy, would.
+class GatedRigLink : public vsa::hw::Transport {
+ public:
+  explicit GatedRigLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
+  void open(boost::asio::io_context& io) override { inner_->open(io); }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const vsa::proto::Message& m) override {
+    if (m.type == vsa::proto::MsgType::kTelemetry) {
+      std::unique_lock<std::mutex> lock(mu_);
+      if (shut_) {
+        waiting_ = true;
+        cv_.notify_all();
+        cv_.wait(lock, [this] { return !shut_; });
+      }
+    }
+    inner_->write(m);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(std::move(on_message), std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+
+  void shut() {
+    std::lock_guard<std::mutex> lock(mu_);
+    shut_ = true;
+  }
+  // Waits until the rig's thread is held at the gate (a failure bound of 10 s).
+  bool wait_until_held() {
+    std::unique_lock<std::mutex> lock(mu_);
+    return cv_.wait_for(lock, 10s, [this] { return waiting_; });
+  }
+  void open_gate() {
+    std::lock_guard<std::mutex> lock(mu_);
+    shut_ = false;
+    cv_.notify_all();
+  }
+
+ private:
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool shut_ = false, waiting_ = false;
+};
+
+}  // namespace
+
+// The host stops while the rig is busy writing a frame: its last words (disable, zero torque) are
+// in the link when the rig's write fails on the closed socket. The rig still reads and obeys them.
+TEST(VirtualRig, AHostThatClosesWhileTheRigWritesIsStillObeyed) {
+  ::signal(SIGPIPE, SIG_IGN);  // the rig's write to the closed socket fails instead
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  auto link = std::make_unique<GatedRigLink>(vsa::hw::make_fd_transport(sv[0], "virtual-rig"));
+  GatedRigLink* gate = link.get();
+  vsa::hw::RigOptions opt;
+  opt.watchdog_s = 0.5;
+  vsa::Scenario sc;
+  sc.stiffness = vsa::StiffnessProfile::constant(5.0);
+  vsa::hw::VirtualRig rig(sc, std::move(link), opt);
+  rig.start();
+  vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a constant law, not a scenario
+  cfg.watchdog_periods = 400;
+  vsa::hw::BenchLoop bench(vsa::hw::make_fd_transport(sv[1], "host"),
+                           std::make_unique<ConstantController>(0.2), cfg);
+  bench.start();
+  ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  ASSERT_TRUE(bench.arm());
+  ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
+  ASSERT_TRUE(eventually([&] { return rig.status().enabled && rig.status().T_pm > 0.1; }));
+  gate->shut();
+  ASSERT_TRUE(gate->wait_until_held());
+  bench.stop();  // writes disable at zero torque, then closes its end
+  const std::uint64_t before = rig.status().commands;
+  gate->open_gate();
+  ASSERT_TRUE(eventually([&] { return !rig.status().error.empty(); }));
+  ASSERT_TRUE(eventually([&] { return !rig.status().enabled; }, 2000ms))
+      << "the rig stopped at its failed write with the host's last commands unread ("
+      << rig.status().commands - before << " read after the failure)";
+  const vsa::hw::RigStatus st = rig.status();
+  EXPECT_EQ(st.T_pm, 0.0);
+  EXPECT_GT(st.commands, before);
+  // The user is told the first failure: the write to the closed link.
+  EXPECT_NE(st.error.find("write failed"), std::string::npos) << st.error;
   rig.stop();
 }
