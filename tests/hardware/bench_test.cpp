@@ -100,6 +100,29 @@ std::vector<vsa::hw::BenchSample> drain(BenchLoop& bench) {
   return v;
 }
 
+// What the host's clock saw of the link, for a failure message: the longest wait between two
+// frames, and how far the rig's clock fell behind the host's (the age the host's stale check
+// measures), each with the frame it happened at.
+std::string timeline(const std::vector<vsa::hw::BenchSample>& v) {
+  if (v.empty()) return "no samples";
+  std::size_t gap_at = 0, lag_at = 0;
+  double min_offset = v[0].host_time - v[0].rig_time, lag = 0.0, gap = 0.0;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const double wait = v[i].host_time - v[i - 1].host_time;
+    if (wait > gap) gap = wait, gap_at = i;
+    const double offset = v[i].host_time - v[i].rig_time;
+    min_offset = std::min(min_offset, offset);
+    if (offset - min_offset > lag) lag = offset - min_offset, lag_at = i;
+  }
+  const auto at = [&](std::size_t i) {
+    return "frame " + std::to_string(i) + " of " + std::to_string(v.size()) + " (host " +
+           std::to_string(v[i].host_time) + " s, rig " + std::to_string(v[i].rig_time) + " s)";
+  };
+  return "longest wait between frames " + std::to_string(gap * 1e3) + " ms, before " + at(gap_at) +
+         "; the rig's clock fell " + std::to_string(lag * 1e3) + " ms behind the host's, at " +
+         at(lag_at);
+}
+
 // Waits until pred() (generous timeout: the machine may be loaded).
 template <class P>
 bool eventually(P pred, std::chrono::milliseconds timeout = 5000ms) {
@@ -179,12 +202,14 @@ TEST(Bench, HandshakeArmAndTrackOverAPty) {
   ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 2), BenchState::kArmed);
   ASSERT_TRUE(run_for_rig_time(*r.rig, 1.5));
   const auto st = bench.status();
-  EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
   bench.stop();
+  const auto samples = drain(bench);
+  EXPECT_EQ(st.state, BenchState::kArmed)
+      << st.message << "; " << timeline(samples) << "; the rig: lockstep misses "
+      << r.rig->status().lockstep_misses;
   EXPECT_EQ(c->resets, 1);
   EXPECT_GT(c->updates, 500);
   EXPECT_NEAR(c->last_dt, 1e-3, 1e-6);
-  const auto samples = drain(bench);
   std::size_t armed = 0;
   double max_e = 0.0;
   for (const auto& s : samples) {
@@ -308,7 +333,10 @@ TEST(Bench, ArmIsRefusedBeforeTheHandshakeAndWhenNoRigAnswers) {
 TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {
   PtyRig r;
   auto cfg = config();
-  cfg.watchdog_periods = 10;  // 10 ms at 1 kHz
+  // 100 ms at 1 kHz: a tenth of the default, and above what a loaded machine delays a frame by
+  // (10 ms was not: as a user under two CPU hogs the pty's kernel worker alone ran a frame's
+  // delivery up to 34 ms late, and the host disarmed itself before this test could arm).
+  cfg.watchdog_periods = 100;
   BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0),
                   std::make_unique<ScriptedController>(pd_law()), cfg);
   bench.start();
@@ -319,10 +347,10 @@ TEST(Bench, RigStopsAnsweringHostDisarmsWithinItsWatchdog) {
   r.rig->set_silent(true);
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   const auto st = bench.status();
-  // The watchdog disarmed, and it was the 10 ms one (how fast the host reacts on a loaded machine
-  // is vsa-hw-bench's business, not a unit test's).
+  // The watchdog disarmed, and it was the 100 ms one (how fast the host reacts on a loaded
+  // machine is vsa-hw-bench's business, not a unit test's).
   EXPECT_EQ(st.reason, DisarmReason::kWatchdog) << st.message;
-  EXPECT_NE(st.message.find("no valid telemetry for 10 ms (10 periods)"), std::string::npos)
+  EXPECT_NE(st.message.find("no valid telemetry for 100 ms (100 periods)"), std::string::npos)
       << st.message;
   std::this_thread::sleep_for(50ms);  // frames already in flight have arrived by now
   EXPECT_FALSE(bench.arm()) << "arming must wait for fresh telemetry";
