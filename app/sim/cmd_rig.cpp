@@ -254,6 +254,21 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
   return rc;
 }
 
+// The virtual rig's side of a run: its frames and commands, and what it could not do in time.
+nlohmann::json rig_side_json(hw::VirtualRigOnPty& vrig) {
+  const hw::RigStatus r = vrig.rig().status();
+  return {{"telemetry_sent", r.telemetry_sent},
+          {"commands", r.commands},
+          {"watchdog_trips", r.watchdog_trips},
+          {"lockstep_misses", r.lockstep_misses},
+          {"overruns", r.overruns},
+          {"periods_behind_real_time", r.periods_behind_real_time},
+          {"tx_dropped", r.link.tx_dropped},
+          {"rx_rejected", r.link.decode.rejected()},
+          {"rig_time_s", r.rig_time},
+          {"error", r.error}};
+}
+
 int rig_command(const RigCliOptions& o) {
   const int kinds = (o.port.empty() ? 0 : 1) + (o.can.empty() ? 0 : 1) + (o.virtual_rig ? 1 : 0);
   if (kinds != 1) throw std::runtime_error("give exactly one of --port, --can, --virtual");
@@ -405,18 +420,19 @@ int rig_command(const RigCliOptions& o) {
     log_error = logged->error;
     finish_log(o, log_error, rc);
   }
-  std::printf("%s\n", nlohmann::json{{"outcome", outcome},
-                                     {"port", where},
-                                     {"rig_time_s", t_run},
-                                     {"max_abs_e1_after_0_5s", max_e1},
-                                     {"cycles", st.cycles},
-                                     {"gains", st.gains_verdict},
-                                     {"link", stats},
-                                     {"log", o.log},
-                                     {"log_rows", logged ? logged->rows : 0},
-                                     {"log_error", log_error}}
-                          .dump(2)
-                          .c_str());
+  nlohmann::json result = {{"outcome", outcome},
+                           {"port", where},
+                           {"rig_time_s", t_run},
+                           {"max_abs_e1_after_0_5s", max_e1},
+                           {"cycles", st.cycles},
+                           {"gains", st.gains_verdict},
+                           {"link", stats},
+                           {"log", o.log},
+                           {"log_rows", logged ? logged->rows : 0},
+                           {"log_error", log_error}};
+  // The other end of the link, when it is ours: what the virtual rig sent, received and missed.
+  if (hw::VirtualRigOnPty* vrig = conn.virtual_rig()) result["virtual_rig"] = rig_side_json(*vrig);
+  std::printf("%s\n", result.dump(2).c_str());
   return rc;
 }
 

@@ -16,6 +16,11 @@ out=$("$sim" rig --virtual --lockstep --study "$study" --variant 1 --rate 2000 \
   --watchdog-periods 400 --duration 1 --torque-limit 60 --log "$csv" --mat "$mat" 2>&1)
 rc=$?
 [ "$rc" -eq 0 ] || fail "exit $rc: $out"
+# The virtual rig's side, in the printed result: in lockstep every frame waited for its command.
+rig_side=$(sed -n '/"virtual_rig": {/,/}/p' <<<"$out")
+[ -n "$rig_side" ] || fail "no virtual_rig in the result: $out"
+grep -q '"lockstep_misses": 0,' <<<"$rig_side" || fail "the rig ran without a command: $rig_side"
+grep -q '"tx_dropped": 0,' <<<"$rig_side" || fail "the rig dropped frames: $rig_side"
 grep -q '"outcome": "completed"' "$csv.json" || fail "sidecar outcome: $(grep outcome "$csv.json")"
 grep -q '"rows_failed": 0' "$csv.json" || fail "sidecar: rows failed"
 rows=$(sed -n 's/^  "rows": \([0-9]*\),$/\1/p' "$csv.json")
