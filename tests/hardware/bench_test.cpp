@@ -191,7 +191,13 @@ TEST(Bench, HandshakeArmAndTrackOverAPty) {
   PtyRig r(opt);
   auto ctl = std::make_unique<ScriptedController>(pd_law());
   auto* c = ctl.get();
-  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0), std::move(ctl), config());
+  // The host's limits on silence and frame age at 2 s, not 400 ms: this test is about the
+  // handshake and the tracking over a tty, and under two CPU hogs the tty's kernel worker was
+  // traced starting a frame's delivery 1.17 s after the rig wrote it (2 runs in 20 stopped on the
+  // 400 ms watchdog). The watchdog has its own tests (RigStopsAnswering…, BenchSafety.*).
+  auto cfg = config();
+  cfg.watchdog_periods = 2000;
+  BenchLoop bench(vsa::hw::make_serial_transport(r.pty.slave_path(), 0), std::move(ctl), cfg);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
       << bench.status().message;

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "../scratch.hpp"
+#include "socket_link.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/on_rig_session.hpp"
-#include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
 namespace proto = vsa::proto;
@@ -136,9 +136,9 @@ vsa::Scenario slow_scenario() {
   return s;
 }
 
-// The virtual rig behind a RigLink on a pty, and the host's session on the other end.
+// The virtual rig behind a RigLink on a socket link (the session's logic, not the tty:
+// socket_link.hpp), and the host's session on the other end.
 struct Bench {
-  vsa::hw::PtyPair pty;
   RigLink* link = nullptr;
   std::unique_ptr<vsa::hw::VirtualRig> rig;
   std::unique_ptr<OnRigSession> session;
@@ -146,17 +146,16 @@ struct Bench {
   Bench(const vsa::Scenario& sc, vsa::hw::OnRigConfig cfg, vsa::hw::RigOptions o = {},
         bool v1_only = false) {
     // Both ends at the CLI's SCHED_FIFO default where the process may (root, as in CI): on a
-    // busy machine a starved reader loses frames once the pty's buffer is full, and a starved
+    // busy machine a starved reader loses frames once the link's buffer is full, and a starved
     // rig falls behind real time; neither is what these tests are about.
     cfg.realtime_priority = 30;
     o.realtime_priority = 30;
-    auto l = std::make_unique<RigLink>(
-        vsa::hw::make_fd_transport(pty.release_master(), "virtual-rig"), v1_only);
+    vsa::test::SocketLink ends = vsa::test::socket_link();
+    auto l = std::make_unique<RigLink>(std::move(ends.rig), v1_only);
     link = l.get();
     rig = std::make_unique<vsa::hw::VirtualRig>(sc, std::move(l), o);
     rig->start();
-    session = std::make_unique<OnRigSession>(vsa::hw::make_serial_transport(pty.slave_path(), 0),
-                                             sc, cfg);
+    session = std::make_unique<OnRigSession>(std::move(ends.host), sc, cfg);
   }
   ~Bench() {
     session->stop();

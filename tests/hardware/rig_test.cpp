@@ -1,16 +1,16 @@
 // The virtual rig's injected imperfections, seen from the bench loop: latency, noise, lost
 // frames, encoder resolution.
 #include <gtest/gtest.h>
-#include <sys/socket.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <csignal>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "socket_link.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
@@ -29,6 +29,18 @@ class ZeroController : public vsa::Controller {
   void set_model(const vsa::ControllerModel&) override {}
 };
 
+// A started virtual rig on one end of a socket link, and the host's end (these tests are about the
+// rig and the host, not the tty: socket_link.hpp).
+struct LinkedRig {
+  LinkedRig(const vsa::Scenario& sc, const vsa::hw::RigOptions& opt)
+      : link(vsa::test::socket_link()), rig(sc, std::move(link.rig), opt) {
+    rig.start();
+  }
+  std::unique_ptr<vsa::hw::Transport> host() { return std::move(link.host); }
+  vsa::test::SocketLink link;
+  vsa::hw::VirtualRig rig;
+};
+
 struct RigRun {
   vsa::hw::BenchStatus status;
   std::vector<vsa::hw::BenchSample> samples;
@@ -43,26 +55,24 @@ RigRun run_disarmed(vsa::hw::RigOptions opt, std::chrono::milliseconds duration,
   opt.realtime_priority = 30;
   opt.watchdog_s = 0.5;
   sc.stiffness = vsa::StiffnessProfile::constant(5.0);
-  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  LinkedRig rig(sc, opt);
   vsa::hw::BenchConfig cfg;
   cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
   cfg.realtime_priority = 30;
   cfg.watchdog_periods = 400;
-  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
-                           std::make_unique<ZeroController>(), cfg);
+  vsa::hw::BenchLoop bench(rig.host(), std::make_unique<ZeroController>(), cfg);
   bench.start();
   EXPECT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   RigRun r;
-  const double until =
-      rig.rig().status().rig_time + std::chrono::duration<double>(duration).count();
+  const double until = rig.rig.status().rig_time + std::chrono::duration<double>(duration).count();
   const auto cap = std::chrono::steady_clock::now() + 60 * duration;
   vsa::hw::BenchSample s;
-  while (rig.rig().status().rig_time < until && std::chrono::steady_clock::now() < cap) {
+  while (rig.rig.status().rig_time < until && std::chrono::steady_clock::now() < cap) {
     while (bench.pop_sample(s)) r.samples.push_back(s);
     std::this_thread::sleep_for(10ms);
   }
   bench.stop();
-  rig.stop();
+  rig.rig.stop();
   while (bench.pop_sample(s)) r.samples.push_back(s);
   r.status = bench.status();
   return r;
@@ -155,15 +165,14 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
   opt.angle_limit_rad = 0.1;  // the firmware's own angle fault
   vsa::Scenario sc;
   sc.stiffness = vsa::StiffnessProfile::constant(5.0);
-  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  LinkedRig rig(sc, opt);
   vsa::hw::BenchConfig cfg;
   cfg.allow_unverified_gains = true;  // a constant law, not a scenario
   cfg.realtime_priority = 30;
   cfg.watchdog_periods = 400;
   cfg.limits.torque_Nm = 10.0;
   cfg.limits.angle_rad = 3.0;
-  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
-                           std::make_unique<ConstantController>(5.0), cfg);
+  vsa::hw::BenchLoop bench(rig.host(), std::make_unique<ConstantController>(5.0), cfg);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   EXPECT_EQ(bench.status().rig.torque_limit_cNm, 100);
@@ -188,7 +197,7 @@ TEST(VirtualRig, DriveTorqueLimitAndAngleFaultDisarmTheHost) {
     std::this_thread::sleep_for(5ms);
   }
   bench.stop();
-  rig.stop();
+  rig.rig.stop();
   // The law asks for 5 N·m; the rig's announced 1 N·m tightens the host's 10 N·m, so the host
   // already clamps to it and the drive never has to.
   EXPECT_DOUBLE_EQ(st.limits.torque_Nm, 1.0);
@@ -213,6 +222,30 @@ class SlowEveryHundredthController : public ZeroController {
   unsigned calls_ = 0;
 };
 
+// The host's end of a link that can fall silent without closing, as a host that hangs does (a
+// host that closes its end ends the rig's link instead).
+class MutableHostLink : public vsa::hw::Transport {
+ public:
+  explicit MutableHostLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
+  void open(boost::asio::io_context& io) override { inner_->open(io); }
+  void close() override { inner_->close(); }
+  bool is_open() const override { return inner_->is_open(); }
+  void write(const vsa::proto::Message& m) override {
+    if (!muted_) inner_->write(m);
+  }
+  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
+    inner_->async_read(std::move(on_message), std::move(on_error));
+  }
+  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
+  std::string describe() const override { return inner_->describe(); }
+  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+  void mute() { muted_ = true; }
+
+ private:
+  std::unique_ptr<vsa::hw::Transport> inner_;
+  std::atomic<bool> muted_{false};
+};
+
 }  // namespace
 
 TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
@@ -220,21 +253,22 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
   opt.lockstep = true;  // the rig's own command watchdog stays at its default 20 ms
   vsa::Scenario sc;
   sc.stiffness = vsa::StiffnessProfile::constant(5.0);
-  vsa::hw::VirtualRigOnPty rig(sc, opt);
+  LinkedRig rig(sc, opt);
   vsa::hw::BenchConfig cfg;
   cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
   cfg.watchdog_periods = 400;
-  vsa::hw::BenchLoop bench(vsa::hw::make_serial_transport(rig.port(), 0),
-                           std::make_unique<SlowEveryHundredthController>(), cfg);
+  auto host = std::make_unique<MutableHostLink>(rig.host());
+  MutableHostLink* host_link = host.get();
+  vsa::hw::BenchLoop bench(std::move(host), std::make_unique<SlowEveryHundredthController>(), cfg);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());  // the law runs (and stalls) only while armed
   ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
   const auto cap = std::chrono::steady_clock::now() + 30s;  // a failure bound only
-  while (rig.rig().status().commands < 300 && std::chrono::steady_clock::now() < cap) {
+  while (rig.rig.status().commands < 300 && std::chrono::steady_clock::now() < cap) {
     std::this_thread::sleep_for(10ms);
   }
-  const vsa::hw::RigStatus answered = rig.rig().status();
+  const vsa::hw::RigStatus answered = rig.rig.status();
   ASSERT_GE(answered.commands, 300u);
   // Three stalls of 60 ms, three times the rig's watchdog: each frame still waited for its
   // command (and the rig caught up with its grid after each, so no frame is stale to the host).
@@ -243,17 +277,18 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
   EXPECT_EQ(bench.status().state, BenchState::kArmed) << bench.status().message;
   EXPECT_EQ(bench.status().link.dropped, 0u);
   // The host stops answering: after lockstep_wait_s the rig runs on in real time.
-  bench.stop();
+  host_link->mute();
   const auto let_go = std::chrono::steady_clock::now() + 30s;
-  while (rig.rig().status().lockstep_misses == 0 && std::chrono::steady_clock::now() < let_go) {
+  while (rig.rig.status().lockstep_misses == 0 && std::chrono::steady_clock::now() < let_go) {
     std::this_thread::sleep_for(10ms);
   }
-  const double t_let_go = rig.rig().status().rig_time;
+  const double t_let_go = rig.rig.status().rig_time;
   std::this_thread::sleep_for(300ms);
-  const vsa::hw::RigStatus after = rig.rig().status();
+  const vsa::hw::RigStatus after = rig.rig.status();
   EXPECT_EQ(after.lockstep_misses, 1u);
   EXPECT_GT(after.rig_time - t_let_go, 0.1) << "the rig stayed waiting for a host that is gone";
-  rig.stop();
+  bench.stop();
+  rig.rig.stop();
 }
 
 namespace {
@@ -322,10 +357,8 @@ class GatedRigLink : public vsa::hw::Transport {
 // The host stops while the rig is busy writing a frame: its last words (disable, zero torque) are
 // in the link when the rig's write fails on the closed socket. The rig still reads and obeys them.
 TEST(VirtualRig, AHostThatClosesWhileTheRigWritesIsStillObeyed) {
-  ::signal(SIGPIPE, SIG_IGN);  // the rig's write to the closed socket fails instead
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-  auto link = std::make_unique<GatedRigLink>(vsa::hw::make_fd_transport(sv[0], "virtual-rig"));
+  vsa::test::SocketLink ends = vsa::test::socket_link();  // a write after the peer closed fails
+  auto link = std::make_unique<GatedRigLink>(std::move(ends.rig));
   GatedRigLink* gate = link.get();
   vsa::hw::RigOptions opt;
   opt.watchdog_s = 0.5;
@@ -336,8 +369,7 @@ TEST(VirtualRig, AHostThatClosesWhileTheRigWritesIsStillObeyed) {
   vsa::hw::BenchConfig cfg;
   cfg.allow_unverified_gains = true;  // a constant law, not a scenario
   cfg.watchdog_periods = 400;
-  vsa::hw::BenchLoop bench(vsa::hw::make_fd_transport(sv[1], "host"),
-                           std::make_unique<ConstantController>(0.2), cfg);
+  vsa::hw::BenchLoop bench(std::move(ends.host), std::make_unique<ConstantController>(0.2), cfg);
   bench.start();
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());

@@ -48,8 +48,10 @@ struct RigOptions {
   bool lockstep = false;
   // Not watchdog_s: a 20 ms wall-time wait is what a user's machine under load (no SCHED_FIFO)
   // misses now and then, and each miss made the lockstep run differ from the simulation (seen in
-  // 2 of 6 runs of vsa_sim_rig_virtual_log_contents as a non-root user under two CPU hogs).
-  double lockstep_wait_s = 1.0;
+  // 2 of 6 runs of vsa_sim_rig_virtual_log_contents as a non-root user under two CPU hogs). Nor
+  // 1 s: the pty's kernel worker was traced delivering a frame 1.17 s late under that load, and
+  // the rig let the host go, ran without its command and the run saturated (IdentifyOnRig.*).
+  double lockstep_wait_s = 3.0;
 };
 
 struct RigStatus {
