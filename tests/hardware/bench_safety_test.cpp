@@ -18,6 +18,7 @@
 #include <thread>
 #include <utility>
 
+#include "forwarding_link.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/pty.hpp"
@@ -41,16 +42,13 @@ struct Received {
 
 // The rig's side of the link, lying on request: `lie` rewrites each telemetry frame (from the
 // moment it is set), `lie_info` the RigInfo of the handshake. Records every command received.
-class LyingLink : public vsa::hw::Transport {
+class LyingLink : public vsa::test::ForwardingLink {
  public:
   using Lie = std::function<void(proto::Telemetry&)>;
   using InfoLie = std::function<void(proto::RigInfo&)>;
   LyingLink(std::unique_ptr<vsa::hw::Transport> inner, InfoLie info_lie)
-      : inner_(std::move(inner)), info_lie_(std::move(info_lie)) {}
+      : ForwardingLink(std::move(inner)), info_lie_(std::move(info_lie)) {}
 
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
   void write(const proto::Message& m) override {
     proto::Message out = m;
     {
@@ -65,17 +63,17 @@ class LyingLink : public vsa::hw::Transport {
       std::lock_guard<std::mutex> lock(mu_);
       sent_.push_back(std::chrono::steady_clock::now());
     }
-    inner_->write(out);
+    inner().write(out);
     std::optional<proto::Message> extra;
     {
       std::lock_guard<std::mutex> lock(mu_);
       if (out.type == proto::MsgType::kTelemetry) extra = std::exchange(inject_, std::nullopt);
       if (extra) lied_ = true;
     }
-    if (extra) inner_->write(*extra);
+    if (extra) inner().write(*extra);
   }
   void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(
+    inner().async_read(
         [this, on_message](const proto::Message& m) {
           if (m.type == proto::MsgType::kCommand) {
             std::lock_guard<std::mutex> lock(mu_);
@@ -85,9 +83,7 @@ class LyingLink : public vsa::hw::Transport {
         },
         std::move(on_error));
   }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return "lying " + inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+  std::string describe() const override { return "lying " + inner().describe(); }
 
   // Sends `m` after the next telemetry frame (on the rig's thread), as another node would.
   void inject(const proto::Message& m) {
@@ -108,7 +104,6 @@ class LyingLink : public vsa::hw::Transport {
   }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   InfoLie info_lie_;
   mutable std::mutex mu_;
   Lie lie_;
@@ -121,28 +116,21 @@ class LyingLink : public vsa::hw::Transport {
 // The host's side of the link with a stall on request: a handler that blocks the host's control
 // thread, as a descheduled process would. Records every command the host wrote, and whether the
 // stall had ended.
-class StallingLink : public vsa::hw::Transport {
+class StallingLink : public vsa::test::ForwardingLink {
  public:
-  explicit StallingLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
+  explicit StallingLink(std::unique_ptr<vsa::hw::Transport> inner)
+      : ForwardingLink(std::move(inner)) {}
   void open(boost::asio::io_context& io) override {
     io_ = &io;
-    inner_->open(io);
+    inner().open(io);
   }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
   void write(const proto::Message& m) override {
     if (m.type == proto::MsgType::kCommand) {
       std::lock_guard<std::mutex> lock(mu_);
       written_.push_back({m.command, stalled_});
     }
-    inner_->write(m);
+    inner().write(m);
   }
-  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(std::move(on_message), std::move(on_error));
-  }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
 
   void stall(std::chrono::milliseconds d) {
     boost::asio::post(*io_, [this, d] {
@@ -157,7 +145,6 @@ class StallingLink : public vsa::hw::Transport {
   }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   boost::asio::io_context* io_ = nullptr;
   mutable std::mutex mu_;
   bool stalled_ = false;
@@ -167,7 +154,7 @@ class StallingLink : public vsa::hw::Transport {
 // The host's side of the link, as the host's clock saw it: when each telemetry frame arrived
 // (steady clock, taken microseconds before the loop takes its own) with the stamp it carried, and
 // each command the host wrote, in one ordered record.
-class HostRecordingLink : public vsa::hw::Transport {
+class HostRecordingLink : public vsa::test::ForwardingLink {
  public:
   struct Event {
     bool is_command = false;
@@ -176,17 +163,14 @@ class HostRecordingLink : public vsa::hw::Transport {
     proto::Command command{};       // command
   };
   explicit HostRecordingLink(std::unique_ptr<vsa::hw::Transport> inner)
-      : inner_(std::move(inner)) {}
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
+      : ForwardingLink(std::move(inner)) {}
   void write(const proto::Message& m) override {
     if (m.type == proto::MsgType::kCommand)
       record({true, std::chrono::steady_clock::now(), 0, m.command});
-    inner_->write(m);
+    inner().write(m);
   }
   void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(
+    inner().async_read(
         [this, on_message](const proto::Message& m) {
           // The loop's clock check starts at the first frame after the rig's info: so here.
           if (m.type == proto::MsgType::kRigInfo) rig_info_seen_ = true;
@@ -197,9 +181,6 @@ class HostRecordingLink : public vsa::hw::Transport {
         },
         std::move(on_error));
   }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
 
   std::vector<Event> events() const {
     std::lock_guard<std::mutex> lock(mu_);
@@ -211,7 +192,6 @@ class HostRecordingLink : public vsa::hw::Transport {
     std::lock_guard<std::mutex> lock(mu_);
     events_.push_back(e);
   }
-  std::unique_ptr<vsa::hw::Transport> inner_;
   bool rig_info_seen_ = false;  // the host's reading thread only
   mutable std::mutex mu_;
   std::vector<Event> events_;
@@ -689,26 +669,17 @@ std::size_t enabled_after_lie(const std::vector<Received>& rx) {
 }
 
 // The host's link with a write that fails on request, as a serial port unplugged mid-write does.
-class FailingWriteLink : public vsa::hw::Transport {
+class FailingWriteLink : public vsa::test::ForwardingLink {
  public:
-  explicit FailingWriteLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
+  explicit FailingWriteLink(std::unique_ptr<vsa::hw::Transport> inner)
+      : ForwardingLink(std::move(inner)) {}
   void write(const proto::Message& m) override {
     if (fail_) throw vsa::hw::TransportError("write to the test port failed: Input/output error");
-    inner_->write(m);
+    inner().write(m);
   }
-  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(std::move(on_message), std::move(on_error));
-  }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
   void fail() { fail_ = true; }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   std::atomic<bool> fail_{false};
 };
 

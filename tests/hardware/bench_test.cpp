@@ -17,6 +17,8 @@
 #include <thread>
 
 #include "../scratch.hpp"
+#include "eventually.hpp"
+#include "socket_link.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/overlay.hpp"
@@ -28,6 +30,7 @@ using namespace std::chrono_literals;
 using vsa::hw::BenchLoop;
 using vsa::hw::BenchState;
 using vsa::hw::DisarmReason;
+using vsa::test::eventually;
 
 namespace {
 
@@ -121,17 +124,6 @@ std::string timeline(const std::vector<vsa::hw::BenchSample>& v) {
   return "longest wait between frames " + std::to_string(gap * 1e3) + " ms, before " + at(gap_at) +
          "; the rig's clock fell " + std::to_string(lag * 1e3) + " ms behind the host's, at " +
          at(lag_at);
-}
-
-// Waits until pred() (generous timeout: the machine may be loaded).
-template <class P>
-bool eventually(P pred, std::chrono::milliseconds timeout = 5000ms) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
 }
 
 // Waits until the rig's clock has advanced `seconds` (the rig paces the loop: this is how long the
@@ -259,17 +251,15 @@ TEST(Bench, DobSmcTracksThePaperReferenceWithinTheSimulationBound) {
   // Over a socket pair, not a pty: in lockstep a pty's frame that the tty layer's kernel worker
   // holds back (seen for 400 ms under two CPU hogs, docs/architecture.md) stalls the whole loop
   // until the host's watchdog disarms it; the law through the bench loop is the point here.
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-  ::signal(SIGPIPE, SIG_IGN);  // a write after the peer closed fails instead of ending the test
-  vsa::hw::VirtualRig rig(sc, vsa::hw::make_fd_transport(sv[0], "virtual-rig"), opt);
+  vsa::test::SocketLink ends = vsa::test::socket_link();
+  vsa::hw::VirtualRig rig(sc, std::move(ends.rig), opt);
   rig.start();
   auto cfg = config();
   cfg.reference = sc.reference;
   cfg.limits.torque_Nm = 30.0;
   cfg.scenario = sc;  // the real law: its gains are verified at the rig's rate before arming
   cfg.allow_unverified_gains = false;
-  BenchLoop bench(vsa::hw::make_fd_transport(sv[1], "host"),
+  BenchLoop bench(std::move(ends.host),
                   vsa::make_controller(sc.controller, vsa::controller_model(sc)), cfg);
   const auto csv = vsa::test::unique_temp("vsa_bench_dob_smc", ".csv");
   vsa::hw::CsvLogger log(csv, {{"scenario", vsa::to_json(sc)}});

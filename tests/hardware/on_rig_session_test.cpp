@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../scratch.hpp"
+#include "forwarding_link.hpp"
 #include "socket_link.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
@@ -35,15 +36,12 @@ namespace {
 // The rig's end of the link: records what the host sent; rewrites the rig's Samples with `lie`
 // (from the moment it is set; returning false drops the frame), RigInfo as a version-1 rig would
 // answer (none to a version-2 Hello, version 1 to a version-1 Hello), and injects messages.
-class RigLink : public vsa::hw::Transport {
+class RigLink : public vsa::test::ForwardingLink {
  public:
   using Lie = std::function<bool(proto::Samples&)>;
   explicit RigLink(std::unique_ptr<vsa::hw::Transport> inner, bool v1_only = false)
-      : inner_(std::move(inner)), v1_only_(v1_only) {}
+      : ForwardingLink(std::move(inner)), v1_only_(v1_only) {}
 
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
   void write(const proto::Message& m) override {
     proto::Message out = m;
     std::vector<proto::Message> injected;
@@ -59,11 +57,11 @@ class RigLink : public vsa::hw::Transport {
         out.rig_info.version = 1;
       }
     }
-    for (const proto::Message& x : injected) inner_->write(x);
-    inner_->write(out);
+    for (const proto::Message& x : injected) inner().write(x);
+    inner().write(out);
   }
   void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(
+    inner().async_read(
         [this, on_message](const proto::Message& m) {
           {
             std::lock_guard<std::mutex> lock(mu_);
@@ -76,9 +74,7 @@ class RigLink : public vsa::hw::Transport {
         },
         std::move(on_error));
   }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return "recorded " + inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
+  std::string describe() const override { return "recorded " + inner().describe(); }
 
   void lie(Lie f) {
     std::lock_guard<std::mutex> lock(mu_);
@@ -106,7 +102,6 @@ class RigLink : public vsa::hw::Transport {
   }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   bool v1_only_;
   mutable std::mutex mu_;
   Lie lie_;

@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "eventually.hpp"
+#include "forwarding_link.hpp"
 #include "socket_link.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
@@ -224,25 +226,16 @@ class SlowEveryHundredthController : public ZeroController {
 
 // The host's end of a link that can fall silent without closing, as a host that hangs does (a
 // host that closes its end ends the rig's link instead).
-class MutableHostLink : public vsa::hw::Transport {
+class MutableHostLink : public vsa::test::ForwardingLink {
  public:
-  explicit MutableHostLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
+  explicit MutableHostLink(std::unique_ptr<vsa::hw::Transport> inner)
+      : ForwardingLink(std::move(inner)) {}
   void write(const vsa::proto::Message& m) override {
-    if (!muted_) inner_->write(m);
+    if (!muted_) inner().write(m);
   }
-  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(std::move(on_message), std::move(on_error));
-  }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
   void mute() { muted_ = true; }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   std::atomic<bool> muted_{false};
 };
 
@@ -293,25 +286,12 @@ TEST(VirtualRig, InLockstepASlowHostIsWaitedForAndASilentOneIsLetGo) {
 
 namespace {
 
-// Waits until pred() holds (`cap` of wall time is a failure bound only).
-template <class P>
-bool eventually(P pred, std::chrono::milliseconds cap = 10000ms) {
-  const auto end = std::chrono::steady_clock::now() + cap;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
-
 // The rig's end of a link with a gate on its telemetry: while the gate is shut the rig's thread
 // waits inside its write, as a rig that is descheduled, or busy, would.
-class GatedRigLink : public vsa::hw::Transport {
+class GatedRigLink : public vsa::test::ForwardingLink {
  public:
-  explicit GatedRigLink(std::unique_ptr<vsa::hw::Transport> inner) : inner_(std::move(inner)) {}
-  void open(boost::asio::io_context& io) override { inner_->open(io); }
-  void close() override { inner_->close(); }
-  bool is_open() const override { return inner_->is_open(); }
+  explicit GatedRigLink(std::unique_ptr<vsa::hw::Transport> inner)
+      : ForwardingLink(std::move(inner)) {}
   void write(const vsa::proto::Message& m) override {
     if (m.type == vsa::proto::MsgType::kTelemetry) {
       std::unique_lock<std::mutex> lock(mu_);
@@ -321,14 +301,8 @@ class GatedRigLink : public vsa::hw::Transport {
         cv_.wait(lock, [this] { return !shut_; });
       }
     }
-    inner_->write(m);
+    inner().write(m);
   }
-  void async_read(MessageHandler on_message, ErrorHandler on_error) override {
-    inner_->async_read(std::move(on_message), std::move(on_error));
-  }
-  vsa::hw::LinkCounters counters() const override { return inner_->counters(); }
-  std::string describe() const override { return inner_->describe(); }
-  void set_impairments(const vsa::hw::Impairments& imp) override { inner_->set_impairments(imp); }
 
   void shut() {
     std::lock_guard<std::mutex> lock(mu_);
@@ -346,7 +320,6 @@ class GatedRigLink : public vsa::hw::Transport {
   }
 
  private:
-  std::unique_ptr<vsa::hw::Transport> inner_;
   std::mutex mu_;
   std::condition_variable cv_;
   bool shut_ = false, waiting_ = false;
@@ -374,14 +347,15 @@ TEST(VirtualRig, AHostThatClosesWhileTheRigWritesIsStillObeyed) {
   ASSERT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
   ASSERT_TRUE(bench.arm());
   ASSERT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
-  ASSERT_TRUE(eventually([&] { return rig.status().enabled && rig.status().T_pm > 0.1; }));
+  ASSERT_TRUE(
+      vsa::test::eventually([&] { return rig.status().enabled && rig.status().T_pm > 0.1; }));
   gate->shut();
   ASSERT_TRUE(gate->wait_until_held());
   bench.stop();  // writes disable at zero torque, then closes its end
   const std::uint64_t before = rig.status().commands;
   gate->open_gate();
-  ASSERT_TRUE(eventually([&] { return !rig.status().error.empty(); }));
-  ASSERT_TRUE(eventually([&] { return !rig.status().enabled; }, 2000ms))
+  ASSERT_TRUE(vsa::test::eventually([&] { return !rig.status().error.empty(); }));
+  ASSERT_TRUE(vsa::test::eventually([&] { return !rig.status().enabled; }, 2000ms))
       << "the rig stopped at its failed write with the host's last commands unread ("
       << rig.status().commands - before << " read after the failure)";
   const vsa::hw::RigStatus st = rig.status();
