@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <qcustomplot.h>
+#include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -56,7 +57,8 @@ TEST(Measure, CursorsDraggedByMouseAndMovedByKeysShowDeltaTAndItsInverse) {
   QTest::keyClick(&w, Qt::Key_Space);  // Run
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }, 20000));
   // Opening Measure moves no button: the toolbars and the side docks keep their places and sizes.
-  QTest::qWait(100);  // the Run button says Run again (the run's end relays the toolbar out)
+  ASSERT_TRUE(test::wait_until(
+      [&] { return test::find<QAction>(w, "action.run")->text() == QStringLiteral("Run"); }));
   std::map<QWidget*, QRect> before;
   for (QWidget* bar : w.findChildren<QToolBar*>()) before[bar] = bar->geometry();
   for (QWidget* dock : w.findChildren<QDockWidget*>()) {

@@ -7,8 +7,10 @@
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QToolBar>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
@@ -276,19 +278,35 @@ TEST(MainWindow, AtFullSpeedTheLivePlotKeepsDrawingTheRun) {
 TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {
   MainWindow w;
   w.model().open_default();
+  ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   test::shorten(w.model(), 0.02, test::LiveSpeed::kKept);
   EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Run"));
+  // Whatever the Run button says, no button of the toolbar moves (nor does it).
+  auto* bar = test::find<QToolBar>(w, "toolbar.run");
+  std::vector<QWidget*> buttons;
+  for (const char* name : {"action.run", "action.reset", "action.step", "action.pin"})
+    buttons.push_back(bar->widgetForAction(test::find<QAction>(w, name)));
+  std::vector<QRect> places;
+  for (QWidget* b : buttons) places.push_back(b->geometry());
+  const auto expect_in_place = [&](const char* when) {
+    QCoreApplication::processEvents();  // the relayout a new text asks for
+    for (std::size_t i = 0; i < buttons.size(); ++i)
+      EXPECT_EQ(buttons[i]->geometry(), places[i]) << when << ": " << i;
+  };
   w.model().set_speed(0.01);
   test::trigger(w, "action.run");
   EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Pause"));
+  expect_in_place("Pause");
   ASSERT_TRUE(test::wait_until([&] { return w.model().live_samples().size() > 2; }));
   test::trigger(w, "action.run");
   EXPECT_EQ(test::find<QAction>(w, "action.run")->text(), QStringLiteral("Resume"));
+  expect_in_place("Resume");
   w.model().set_speed(0.0);
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until([&] { return w.model().worker().finished(); }));
   EXPECT_TRUE(test::wait_until(
       [&] { return test::find<QAction>(w, "action.run")->text() == QStringLiteral("Run"); }));
+  expect_in_place("Run");
   w.model().set_speed(0.01);       // slow enough that the new run is still going when checked
   test::trigger(w, "action.run");  // a finished run starts again from t = 0
   EXPECT_TRUE(w.model().worker().running());

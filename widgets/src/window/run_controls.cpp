@@ -6,6 +6,7 @@
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QToolBar>
+#include <algorithm>
 
 namespace vsa::widgets {
 
@@ -30,6 +31,15 @@ RunControls::RunControls(workbench::Workbench& model, QMainWindow* window)
                showRunState();
                emit runCommanded();
              });
+  // The button is as wide as its widest text, so that Run → Pause → Resume moves no other button.
+  if (QWidget* button = bar->widgetForAction(run_)) {
+    int width = 0;
+    for (const QString& text : {tr("Pause"), tr("Resume"), tr("Run")}) {
+      run_->setText(text);
+      width = std::max(width, button->sizeHint().width());
+    }
+    button->setMinimumWidth(width);
+  }
   add(tr("Reset"), "action.reset", Qt::Key_R, tr("Back to t = 0 (R)"), [this] {
     model_.reset();
     showRunState();
