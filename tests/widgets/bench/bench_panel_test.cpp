@@ -499,8 +499,12 @@ TEST(BenchPanel, ArmedWithPlotsAndLogThePanelKeepsUpWithTheLoop) {
   EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() >= cycles + 1000; }, kTimeoutMs));
   EXPECT_EQ(p.lastStatus().samples_dropped, 0u);
   EXPECT_GT(p.plotted().size(), 500u);
+  const std::uint64_t shown = p.lastStatus().cycles;  // the last the panel showed before Disconnect
   ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
-  EXPECT_GT(hw::read_bench_csv(csv.toStdString()).rows.size(), 1000u);
+  // The log, ticked before Connect, holds every cycle of the link from its first.
+  const std::size_t rows = hw::read_bench_csv(csv.toStdString()).rows.size();
+  EXPECT_GE(rows, shown);
+  EXPECT_GT(rows, 1000u);
 }
 
 TEST(BenchPanel, EStopWithoutALinkSaysSo) {

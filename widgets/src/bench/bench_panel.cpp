@@ -130,8 +130,10 @@ bool BenchPanel::connectLink() {
   on_rig_estopped_ = false;
   gains_pending_ = false;  // the session uploads the gains it was opened with
   plot_.clear();
-  poll_timer_.start();
+  // The log is attached before the loop starts, so that it holds every cycle of the link.
   if (log_->wanted()) setLogging(true);
+  session_.start();
+  poll_timer_.start();
   poll();
   return true;
 }

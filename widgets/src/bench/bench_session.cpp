@@ -15,9 +15,11 @@ BenchSession::~BenchSession() {
 }
 
 void BenchSession::open(const Scenario& scenario, const hw::BenchLinkOptions& options) {
-  auto conn = std::make_shared<hw::BenchConnection>(scenario, options);
-  conn->start();
-  conn_ = std::move(conn);
+  conn_ = std::make_shared<hw::BenchConnection>(scenario, options);
+}
+
+void BenchSession::start() {
+  if (conn_) conn_->start();
 }
 
 void BenchSession::close(const std::string& outcome) {

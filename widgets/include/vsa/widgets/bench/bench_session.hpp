@@ -22,8 +22,11 @@ class BenchSession : public QObject {
   // A live link is shut down (zero torque) at once, then the jobs in flight are waited for.
   ~BenchSession() override;
 
-  // Opens and starts a connection; throws what hw::BenchConnection throws.
+  // Opens a connection, not yet started: what must see every cycle (the log) attaches first.
+  // Throws what hw::BenchConnection throws.
   void open(const Scenario& scenario, const hw::BenchLinkOptions& options);
+  // Starts the opened connection's loop (or on-rig session).
+  void start();
   // Hands the connection to a worker that shuts it down with `outcome` in the log's sidecar.
   void close(const std::string& outcome);
   // Detaches the log (if one is open) and closes it on a worker; `done` runs on the GUI thread.
