@@ -259,11 +259,22 @@ struct OnRigSession::Impl {
   }
 
   void tick() {
+    // One instant for the whole tick: a host stopped inside it (SIGSTOP after this line) must
+    // not find the rig silent over a time it did not run itself.
     const auto now = Clock::now();
+    const auto age = [now](Clock::time_point t) {
+      return std::chrono::duration<double>(now - t).count();
+    };
     // A timer this late means the host did not run (descheduled, SIGSTOP): the rig's silence over
-    // that time is not the rig's; its backlog is still in the port.
-    if (std::chrono::duration<double>(now - last_tick).count() > 5 * hb_period_s) {
+    // that time is not the rig's, its backlog and its Acks are still in the port. The time the
+    // host stood still counts against no timeout.
+    if (age(last_tick) > 5 * hb_period_s) {
+      const Clock::duration stood = now - last_tick;
       last_believed = now;
+      phase_since += stood;
+      arm_since += stood;
+      disarm_since += stood;
+      if (pending) pending->since += stood;
       publish([](OnRigStatus& o) { ++o.stats.host_stalls; });
     }
     last_tick = now;
@@ -280,39 +291,39 @@ struct OnRigSession::Impl {
       hb.seq = hb_seq++;
       send(proto::make_message(hb));
       publish([](OnRigStatus& o) { ++o.stats.heartbeats; });
-      if (since(last_believed) > cfg.silence_timeout_s) {
+      if (age(last_believed) > cfg.silence_timeout_s) {
         fail("the rig is silent: no believable Samples for " +
-             num(std::round(since(last_believed) * 1e3)) + " ms (frozen rig or link)");
+             num(std::round(age(last_believed) * 1e3)) + " ms (frozen rig or link)");
         return;
       }
     }
     if (state == OnRigState::kConnecting) {
-      if (!fallback_hello && since(phase_since) > cfg.handshake_timeout_s / 2) {
+      if (!fallback_hello && age(phase_since) > cfg.handshake_timeout_s / 2) {
         // A version-1 rig refuses a version-2 Hello without an answer: ask again in version 1 so
         // that it can say what it is.
         fallback_hello = true;
         proto::Hello h;
         h.version = proto::kProtocolVersion;
         send(proto::make_message(h));
-      } else if (since(phase_since) > cfg.handshake_timeout_s) {
+      } else if (age(phase_since) > cfg.handshake_timeout_s) {
         fail("no answer to Hello (version 2, then 1) within " + num(cfg.handshake_timeout_s) + " s",
              false);
       }
       return;
     }
-    if (state == OnRigState::kUploading && since(phase_since) > cfg.ack_timeout_s) {
+    if (state == OnRigState::kUploading && age(phase_since) > cfg.ack_timeout_s) {
       fail("no Ack for " + type_name(awaiting) + " within " + num(cfg.ack_timeout_s) + " s", false);
       return;
     }
-    if (arm_pending && since(arm_since) > cfg.ack_timeout_s) {
+    if (arm_pending && age(arm_since) > cfg.ack_timeout_s) {
       fail("the rig did not arm its loop within " + num(cfg.ack_timeout_s) + " s");
       return;
     }
-    if (disarm_pending && since(disarm_since) > cfg.ack_timeout_s) {
+    if (disarm_pending && age(disarm_since) > cfg.ack_timeout_s) {
       fail("the rig's loop still ran " + num(cfg.ack_timeout_s) + " s after the disarm");
       return;
     }
-    if (pending && since(pending->since) > cfg.ack_timeout_s) {
+    if (pending && age(pending->since) > cfg.ack_timeout_s) {
       const std::string t = "no Ack for the gain upload within " + num(cfg.ack_timeout_s) + " s";
       publish([&](OnRigStatus& o) { o.last_ack = t; });
       pending->done.set_value({false, t});
