@@ -29,6 +29,30 @@ void on_signal(int sig) {
   g_signal = sig;
 }
 
+// From the run's start until its result is printed and flushed, Ctrl+C and SIGTERM only ask the
+// run to stop. A signal that comes after the run ended on its own (a fault, say), while the log
+// is closed or the result printed, must not kill the process before it has said how the run
+// ended: the result would be lost in stdout's buffer.
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_signal = 0;
+    old_int_ = std::signal(SIGINT, on_signal);
+    old_term_ = std::signal(SIGTERM, on_signal);
+  }
+  ~StopOnSignal() {
+    std::fflush(stdout);
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  void (*old_int_)(int) = SIG_DFL;
+  void (*old_term_)(int) = SIG_DFL;
+};
+
 struct RigCliOptions {
   std::string port;
   unsigned baud = 3000000;
@@ -145,9 +169,7 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
     session.set_sink(log.get());
   }
 
-  g_signal = 0;
-  auto old_int = std::signal(SIGINT, on_signal);
-  auto old_term = std::signal(SIGTERM, on_signal);
+  const StopOnSignal stop_on_signal;
   session.start();
   int rc = 0;
   std::string outcome = "completed";
@@ -211,8 +233,6 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
   const std::string state_at_end = hw::to_string(session.state());
   session.stop();
   if (vrig) vrig->stop();
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   const hw::OnRigStatus st = session.status();
   const nlohmann::json stats = {{"frames", st.stats.frames},
                                 {"samples", st.stats.samples},
@@ -324,9 +344,7 @@ int rig_command(const RigCliOptions& o) {
                     {"duration_s", o.duration}});
   }
 
-  g_signal = 0;
-  auto old_int = std::signal(SIGINT, on_signal);
-  auto old_term = std::signal(SIGTERM, on_signal);
+  const StopOnSignal stop_on_signal;
   conn.start();
   int rc = 0;
   std::string outcome = "completed";
@@ -409,8 +427,6 @@ int rig_command(const RigCliOptions& o) {
   // and the state the run ended in (after Ctrl+C "e-stopped", which a plain stop is not).
   const std::optional<hw::BenchLogResult> logged = conn.shutdown(
       outcome, {{"max_abs_e1_after_0_5s", max_e1}, {"state_at_end", hw::to_string(bench.state())}});
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   const hw::BenchStatus st = bench.status();
   const nlohmann::json stats = hw::link_stats_json(st);
   // The run's result is printed even when the log could not be completed; the log's failure is
@@ -420,6 +436,8 @@ int rig_command(const RigCliOptions& o) {
     log_error = logged->error;
     finish_log(o, log_error, rc);
   }
+  // Why the run ended, where the user watches, as the on-rig run does (the result is on stdout).
+  if (rc == kExitBenchFault) std::fprintf(stderr, "vsa-sim rig: %s\n", outcome.c_str());
   nlohmann::json result = {{"outcome", outcome},
                            {"port", where},
                            {"rig_time_s", t_run},

@@ -151,8 +151,10 @@ void signal_ends_the_run_with_an_estop(int sig, int exit_code, const std::string
   ::close(out[0]);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), exit_code);
+  // A run that ended on its own before the signal came says so in its result.
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status) << "; printed:\n"
+                                 << text;
+  EXPECT_EQ(WEXITSTATUS(status), exit_code) << text;
   EXPECT_NE(text.find(words), std::string::npos) << text;
   // The log is complete, and it ends disarmed with zero torque commanded.
   const auto log = vsa::hw::read_bench_csv(csv);
