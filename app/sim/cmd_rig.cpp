@@ -128,24 +128,22 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
   cfg.limits.angle_rad = o.angle_limit;
   cfg.limits.velocity_rad_s = o.velocity_limit;
   cfg.realtime_priority = o.rt_priority;
-  std::unique_ptr<hw::VirtualRigOnPty> vrig;
-  std::string port = o.port;
+  std::unique_ptr<hw::VirtualRigInProcess> vrig;
+  std::unique_ptr<hw::Transport> transport;
   if (o.virtual_rig) {
     hw::RigOptions ro;
     ro.velocity = hw::RigVelocity::kEstimated;  // a rig with encoders only
     ro.velocity_cutoff_Hz = sc.loop.velocity_cutoff_Hz;
     ro.realtime_priority = o.rt_priority;
-    vrig = std::make_unique<hw::VirtualRigOnPty>(sc, ro, o.slcan);
-    port = vrig->port();
-    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", port.c_str());
-  }
-  std::unique_ptr<hw::Transport> transport;
-  if (!o.can.empty()) {
+    vrig = std::make_unique<hw::VirtualRigInProcess>(sc, ro, o.slcan, o.can_bitrate);
+    transport = vrig->take_host_link();
+    std::fputs("vsa-sim rig: virtual rig in this process (a socket pair, no tty)\n", stderr);
+  } else if (!o.can.empty()) {
     transport = hw::make_socketcan_transport(o.can);
   } else if (o.slcan) {
-    transport = hw::make_slcan_transport(port, o.baud, o.can_bitrate);
+    transport = hw::make_slcan_transport(o.port, o.baud, o.can_bitrate);
   } else {
-    transport = hw::make_serial_transport(port, o.baud);
+    transport = hw::make_serial_transport(o.port, o.baud);
   }
   const std::string where = transport->describe();
   hw::OnRigSession session(std::move(transport), sc, cfg);  // throws for what cannot travel
@@ -275,7 +273,7 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
 }
 
 // The virtual rig's side of a run: its frames and commands, and what it could not do in time.
-nlohmann::json rig_side_json(hw::VirtualRigOnPty& vrig) {
+nlohmann::json rig_side_json(hw::VirtualRigInProcess& vrig) {
   const hw::RigStatus r = vrig.rig().status();
   return {{"telemetry_sent", r.telemetry_sent},
           {"commands", r.commands},
@@ -327,8 +325,8 @@ int rig_command(const RigCliOptions& o) {
   cfg.limits.velocity_rad_s = o.velocity_limit;
   cfg.realtime_priority = o.rt_priority;
   hw::BenchConnection conn(sc, link);
-  if (hw::VirtualRigOnPty* vrig = conn.virtual_rig()) {
-    std::fprintf(stderr, "vsa-sim rig: virtual rig on %s\n", vrig->port().c_str());
+  if (conn.virtual_rig() != nullptr) {
+    std::fputs("vsa-sim rig: virtual rig in this process (a socket pair, no tty)\n", stderr);
   }
   if (o.allow_unverified_gains) {
     std::fprintf(stderr,
@@ -449,7 +447,8 @@ int rig_command(const RigCliOptions& o) {
                            {"log_rows", logged ? logged->rows : 0},
                            {"log_error", log_error}};
   // The other end of the link, when it is ours: what the virtual rig sent, received and missed.
-  if (hw::VirtualRigOnPty* vrig = conn.virtual_rig()) result["virtual_rig"] = rig_side_json(*vrig);
+  if (hw::VirtualRigInProcess* vrig = conn.virtual_rig())
+    result["virtual_rig"] = rig_side_json(*vrig);
   std::printf("%s\n", result.dump(2).c_str());
   return rc;
 }
@@ -465,7 +464,8 @@ void register_rig(CLI::App& app) {
   cmd->add_flag("--slcan", opts->slcan, "the port is an SLCAN (Lawicel) USB–CAN adapter");
   cmd->add_option("--can-bitrate", opts->can_bitrate, "CAN bit rate for --slcan");
   cmd->add_option("--can", opts->can, "SocketCAN interface (can0, vcan0)");
-  cmd->add_flag("--virtual", opts->virtual_rig, "start an in-process virtual rig on a pty");
+  cmd->add_flag("--virtual", opts->virtual_rig,
+                "start a virtual rig in this process (on a socket pair, not a tty)");
   cmd->add_option("--study", opts->study, "study or scenario JSON with a controller")
       ->required()
       ->check(CLI::ExistingFile);

@@ -8,11 +8,11 @@
 namespace vsa::hw {
 
 namespace {
+// The host's end of a link to a rig outside this process.
 std::unique_ptr<Transport> make_transport(const BenchLinkOptions& o, const std::string& port) {
   switch (o.kind) {
     case BenchLinkKind::kVirtualRig:
-      if (o.virtual_slcan) return make_slcan_transport(port, o.baud, o.can_bitrate);
-      return make_serial_transport(port, o.baud);
+      throw std::logic_error("the virtual rig makes both ends of its link");
     case BenchLinkKind::kSerial:
       return make_serial_transport(port, o.baud);
     case BenchLinkKind::kSlcan:
@@ -53,13 +53,14 @@ BenchConnection::BenchConnection(const Scenario& scenario, const BenchLinkOption
       ro.velocity = RigVelocity::kEstimated;  // a rig with encoders only, as the paper's
       ro.velocity_cutoff_Hz = scenario.loop.velocity_cutoff_Hz;
     }
-    rig_ = std::make_unique<VirtualRigOnPty>(scenario, ro, options.virtual_slcan);
-    port = rig_->port();
+    rig_ = std::make_unique<VirtualRigInProcess>(scenario, ro, options.virtual_slcan,
+                                                 options.can_bitrate);
   } else if (port.empty()) {
     throw std::invalid_argument("no port or CAN interface chosen");
   }
   // A throw from here on destroys the virtual rig, which stops it.
-  std::unique_ptr<Transport> transport = make_transport(options, port);
+  std::unique_ptr<Transport> transport =
+      rig_ ? rig_->take_host_link() : make_transport(options, port);
   transport_description_ = transport->describe();
   describe_ = link_name(options) + " " + transport_description_;
   if (options.on_rig) {

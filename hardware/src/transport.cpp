@@ -96,6 +96,8 @@ class FdTransport : public Transport {
       ::close(fd);
       throw TransportError(name_ + ": fcntl: " + errno_text(e));
     }
+    struct stat st {};
+    socket_ = ::fstat(fd, &st) == 0 && S_ISSOCK(st.st_mode);
     sd_.emplace(io, fd);
     on_open();
   }
@@ -166,7 +168,10 @@ class FdTransport : public Transport {
     std::size_t off = 0;
     int waits = 0;
     while (off < n) {
-      const ssize_t r = ::write(sd_->native_handle(), p + off, n - off);
+      // To a socket whose peer has gone (the in-process virtual rig's, a test's), MSG_NOSIGNAL
+      // makes the write fail with EPIPE instead of raising SIGPIPE, which would end the process.
+      const ssize_t r = socket_ ? ::send(sd_->native_handle(), p + off, n - off, MSG_NOSIGNAL)
+                                : ::write(sd_->native_handle(), p + off, n - off);
       if (r > 0) {
         off += static_cast<std::size_t>(r);
         continue;
@@ -222,6 +227,7 @@ class FdTransport : public Transport {
   ErrorHandler on_error_;
   bool closing_ = false;
   bool failed_ = false;
+  bool socket_ = false;  // the descriptor is a socket: written with send(MSG_NOSIGNAL)
   Impairments imp_{};
   std::mt19937 rng_{1};
 };

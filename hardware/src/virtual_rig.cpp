@@ -1,11 +1,15 @@
 #include "vsa/hardware/virtual_rig.hpp"
 
+#include <sys/socket.h>
+
 #include <algorithm>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <random>
 
@@ -405,6 +409,25 @@ void VirtualRig::close_port() {
     impl_->transport->close();
     impl_->io.stop();
   });
+}
+
+VirtualRigInProcess::VirtualRigInProcess(const Scenario& scenario, RigOptions options, bool slcan,
+                                         unsigned can_bitrate) {
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    throw TransportError(std::string("virtual rig: socketpair: ") + std::strerror(errno));
+  }
+  // Each transport owns its descriptor from here on (a throw below closes both).
+  std::unique_ptr<Transport> rig_end;
+  if (slcan) {
+    rig_end = make_slcan_fd_transport(sv[0], "virtual-rig", SlcanRole::kAdapter);
+    host_ = make_slcan_fd_transport(sv[1], kHostLinkName, SlcanRole::kHost, can_bitrate);
+  } else {
+    rig_end = make_fd_transport(sv[0], "virtual-rig");
+    host_ = make_fd_transport(sv[1], kHostLinkName);
+  }
+  rig_ = std::make_unique<VirtualRig>(scenario, std::move(rig_end), options);
+  rig_->start();
 }
 
 VirtualRigOnPty::VirtualRigOnPty(const Scenario& scenario, RigOptions options, bool slcan)

@@ -37,15 +37,15 @@ endif()
 # The command line end to end: vsa-sim rig against its in-process virtual rig (lockstep, so the
 # outcome does not depend on the machine's load), with the CSV log and the .mat export. Each case
 # checks the exit code and the outcome's words (rig_cli_case.sh). The two completed runs give the
-# host 2 s (4000 periods) of silence and frame age: the virtual rig's pty goes through the tty
-# layer, whose kernel worker was traced delivering a frame 1.17 s late under two CPU hogs (with
-# 200 ms, 3 runs in 29 stopped on the host's watchdog or stale check).
+# host 0.5 s (1000 periods) of silence and frame age: the virtual rig's link is a socket pair (no
+# tty worker to hold a frame back), but under two CPU hogs a user's process was seen waiting
+# 133 ms at a time for a core and a frame arrived 229 ms old (docs/architecture.md).
 set(VSA_RIG_CLI ${CMAKE_CURRENT_SOURCE_DIR}/rig_cli_case.sh)
 set(VSA_STUDIES ${VSA_RESOURCE_DIR}/studies)
 add_test(NAME vsa_sim_rig_virtual
          COMMAND bash ${VSA_RIG_CLI} 0 "\"outcome\": \"completed\"" $<TARGET_FILE:vsa-sim> rig
                  --virtual --lockstep --study ${VSA_STUDIES}/fig12_experiment.json --variant 1
-                 --rate 2000 --watchdog-periods 4000 --duration 1 --torque-limit 60
+                 --rate 2000 --watchdog-periods 1000 --duration 1 --torque-limit 60
                  --log ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.csv
                  --mat ${CMAKE_CURRENT_BINARY_DIR}/rig_cli.mat)
 # The same run checked by what it wrote: the log's rows and values, the sidecar and the .mat.

@@ -63,6 +63,8 @@ TEST(BenchConnection, RunsTheVirtualRigLogsAndClosesTheSidecarWithTheRun) {
   ASSERT_NE(conn.virtual_rig(), nullptr);
   EXPECT_NE(conn.describe().find("virtual rig"), std::string::npos) << conn.describe();
   EXPECT_NE(conn.describe().find(conn.transport_description()), std::string::npos);
+  // Its link is the in-process socket pair, not a tty whose flush worker can hold a frame back.
+  EXPECT_EQ(conn.transport_description(), vsa::hw::VirtualRigInProcess::kHostLinkName);
   // Logging before start() records the run from its first cycle.
   conn.start_log(csv, sc, {{"study", "test-study"}});
   EXPECT_TRUE(conn.logging());

@@ -18,12 +18,12 @@
 
 #include "../identify_expect.hpp"
 #include "../scratch.hpp"
+#include "socket_link.hpp"
 #include "vsa/core/identify.hpp"
 #include "vsa/core/resources.hpp"
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/identify_log.hpp"
 #include "vsa/hardware/log.hpp"
-#include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
 using namespace std::chrono_literals;
@@ -79,8 +79,9 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   opt.noise_rad = kNoise_rad;
   opt.noise_rad_s = 0.0;
   opt.torque_limit_Nm = 100.0;
-  hw::PtyPair pty;
-  hw::VirtualRig rig(truth, hw::make_fd_transport(pty.release_master(), "virtual-rig"), opt);
+  // A socket pair, not a pty: this records a run, it does not test a tty (socket_link.hpp).
+  vsa::test::SocketLink link = vsa::test::socket_link();
+  hw::VirtualRig rig(truth, std::move(link.rig), opt);
   rig.start();
   // A recording, not a test of the watchdog (BenchSafety.* test that): the host's limits on silence
   // and frame age are 2 s of wall time. With 400 ms the closed-loop record failed twice in the
@@ -89,8 +90,7 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   cfg.watchdog_periods = 2000;
   const std::filesystem::path csv = vsa::test::unique_temp("vsa_identify_rig_" + name, ".csv");
   {
-    BenchLoop bench(hw::make_serial_transport(pty.slave_path(), 3000000), std::move(controller),
-                    cfg);
+    BenchLoop bench(std::move(link.host), std::move(controller), cfg);
     hw::CsvLogger log(csv, {{"scenario", to_json(truth)}});
     bench.set_sink(&log);
     bench.start();

@@ -13,7 +13,7 @@ csv=$dir/rig_log_check.csv
 mat=$dir/rig_log_check.mat
 rm -f "$csv" "$csv.json" "$mat"
 out=$("$sim" rig --virtual --lockstep --study "$study" --variant 1 --rate 2000 \
-  --watchdog-periods 4000 --duration 1 --torque-limit 60 --log "$csv" --mat "$mat" 2>&1)
+  --watchdog-periods 1000 --duration 1 --torque-limit 60 --log "$csv" --mat "$mat" 2>&1)
 rc=$?
 [ "$rc" -eq 0 ] || fail "exit $rc: $out"
 # The virtual rig's side, in the printed result: in lockstep every frame waited for its command.

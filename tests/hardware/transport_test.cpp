@@ -9,6 +9,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
+#include <csignal>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,28 @@ TEST(TransportSerial, APortThatDisappearsUnderAWriteSaysSoToo) {
     EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
     EXPECT_NE(what.find(pty.slave_path()), std::string::npos) << what;
   }
+}
+
+// The in-process virtual rig's link is a socket pair: a write to an end whose peer has gone is
+// the same "write failed", not a SIGPIPE that ends the process (the GUI, vsa-sim).
+TEST(TransportSerial, AWriteToASocketWhosePeerHasGoneFailsAndTheProcessLives) {
+  const auto old = ::signal(SIGPIPE, SIG_DFL);  // as a process that never asked for SIG_IGN
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  boost::asio::io_context io;
+  auto host = vsa::hw::make_fd_transport(sv[0], "host");
+  host->open(io);
+  ::close(sv[1]);
+  try {
+    host->write(command(1));
+    ADD_FAILURE() << "a write to a closed peer succeeded";
+  } catch (const vsa::hw::TransportError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("write failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(host->is_open());
+  ::signal(SIGPIPE, old);
 }
 
 TEST(TransportSerial, InjectedCorruptionIsCaughtByTheReceiver) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
@@ -19,8 +20,10 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,6 +31,7 @@
 #include "../../port_denied.hpp"
 #include "../../scratch.hpp"
 #include "test_support.hpp"
+#include "vsa/hardware/log.hpp"
 #include "vsa/hardware/pty.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
@@ -194,7 +198,8 @@ TEST(BenchUserPath, APortThatCannotBeOpenedNamesThePermissionAndTheGroupToJoin) 
   expect_alarm(b, {"Could not connect", "Permission denied", join.c_str(), denied.c_str()});
   EXPECT_FALSE(b.panel->connected());
   EXPECT_FALSE(b.everArmed());
-  EXPECT_TRUE(b.child<QPushButton>("bench.connect")->isEnabled());  // the user can try again
+  // The user can try again (once the link that never ran is closed, off the GUI thread).
+  EXPECT_TRUE(test::wait_until([&] { return b.child<QPushButton>("bench.connect")->isEnabled(); }));
   std::filesystem::remove_all(scratch);
 }
 
@@ -204,6 +209,47 @@ TEST(BenchUserPath, APortThatDoesNotExistSaysSo) {
   b.click(b.child<QPushButton>("bench.connect"));
   expect_alarm(b, {"Could not connect", "usb-no-such-rig-if00-port0", "no such port"});
   EXPECT_FALSE(b.panel->connected());
+}
+
+// With Log ticked, the log is opened before the port (so that it holds every cycle): a port that
+// cannot be opened leaves a log whose sidecar says why the link never ran, and the user can
+// connect again.
+TEST(BenchUserPath, ALogTickedForAPortThatDoesNotExistSaysWhyItHasNoRows) {
+  const auto scratch = vsa::test::unique_temp("vsa_bench_no_port");
+  std::filesystem::create_directories(scratch);
+  const std::string csv = (scratch / "never.csv").string();
+  BenchWindow b;
+  // The panel's Log tab, then the file and the tick.
+  QTabWidget* tabs = nullptr;
+  int index = -1;
+  for (QTabWidget* t : b.panel->findChildren<QTabWidget*>()) {
+    for (int i = 0; i < t->count(); ++i) {
+      if (t->widget(i)->isAncestorOf(b.panel->logBox())) {
+        tabs = t;
+        index = i;
+      }
+    }
+  }
+  ASSERT_NE(tabs, nullptr) << "the Log tab";
+  BenchWindow::clickTab(tabs->tabBar(), index);
+  ASSERT_TRUE(test::wait_until([&] { return b.panel->logBox()->isVisible(); }));
+  b.panel->logPath()->setText(QString::fromStdString(csv));
+  QTest::mouseClick(b.panel->logBox(), Qt::LeftButton);
+  ASSERT_TRUE(b.panel->logBox()->isChecked());
+  b.typePort("/dev/serial/by-id/usb-no-such-rig-if00-port0");
+  b.click(b.child<QPushButton>("bench.connect"));
+  expect_alarm(b, {"Could not connect", "no such port"});
+  EXPECT_FALSE(b.panel->connected());
+  ASSERT_TRUE(test::wait_until([&] { return b.child<QPushButton>("bench.connect")->isEnabled(); }));
+  const auto log = hw::read_bench_csv(csv);
+  EXPECT_TRUE(log.rows.empty());
+  std::ifstream sidecar(csv + ".json");
+  const nlohmann::json meta = nlohmann::json::parse(sidecar, nullptr, false);
+  ASSERT_TRUE(meta.is_object());
+  const std::string outcome = meta.value("outcome", std::string());
+  EXPECT_NE(outcome.find("could not connect"), std::string::npos) << outcome;
+  EXPECT_NE(outcome.find("no such port"), std::string::npos) << outcome;
+  std::filesystem::remove_all(scratch);
 }
 
 TEST(BenchUserPath, AnEmptyPortSaysSo) {

@@ -125,14 +125,24 @@ bool BenchPanel::connectLink() {
     emit alarm(bannerText());
     return false;
   }
+  // The log is attached before the loop starts, so that it holds every cycle of the link.
+  if (log_->wanted()) setLogging(true);
+  try {
+    session_.start();  // opens the port
+  } catch (const std::exception& e) {
+    // A log already opened is closed saying why the link never ran.
+    const std::string why = e.what();
+    log_->noteDisconnect();
+    session_.close("could not connect: " + why);
+    showBanner(tr("Could not connect: %1").arg(QString::fromStdString(why)), true);
+    emit alarm(bannerText());
+    return false;
+  }
   showBanner(QString(), false);
   on_rig_status_ = {};
   on_rig_estopped_ = false;
   gains_pending_ = false;  // the session uploads the gains it was opened with
   plot_.clear();
-  // The log is attached before the loop starts, so that it holds every cycle of the link.
-  if (log_->wanted()) setLogging(true);
-  session_.start();
   poll_timer_.start();
   poll();
   return true;

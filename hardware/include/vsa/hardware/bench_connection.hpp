@@ -23,7 +23,7 @@
 namespace vsa::hw {
 
 enum class BenchLinkKind {
-  kVirtualRig,  // VirtualRigOnPty in this process, backed by the core plant
+  kVirtualRig,  // VirtualRigInProcess: in this process, on a socket pair, backed by the core plant
   kSerial,      // COBS frames over a tty (USB serial adapter)
   kSlcan,       // SLCAN (Lawicel) USB–CAN adapter on a tty
   kSocketCan,   // SocketCAN interface (can0, vcan0)
@@ -39,7 +39,7 @@ struct BenchLinkOptions {
   bool lockstep = true;
   double rig_watchdog_s = RigOptions{}.watchdog_s;
   int rig_realtime_priority = 0;
-  bool virtual_slcan = false;  // the virtual rig plays an SLCAN adapter (CAN frames on the pty)
+  bool virtual_slcan = false;  // the virtual rig plays an SLCAN adapter (SLCAN lines on its link)
   BenchConfig config{};        // rate, host watchdog, limits, reference, nominal model
   // The controller on the rig (protocol v2): an OnRigSession with these settings and
   // config.limits; config's rate, watchdog, model and gain override do not apply. The virtual
@@ -74,7 +74,7 @@ class BenchConnection {
   const BenchLoop& loop() const { return *loop_; }
   OnRigSession& session() { return *session_; }
   const OnRigSession& session() const { return *session_; }
-  VirtualRigOnPty* virtual_rig() { return rig_.get(); }
+  VirtualRigInProcess* virtual_rig() { return rig_.get(); }
   // The loop's settings as connected (rate, watchdog, handshake timeout, limits).
   const BenchConfig& config() const { return config_; }
   const OnRigSettings& on_rig_settings() const { return on_rig_settings_; }  // on_rig
@@ -114,7 +114,7 @@ class BenchConnection {
   BenchLogResult finish_log(CsvLogger& log, nlohmann::json info, const nlohmann::json& extra);
 
   BenchConfig config_;
-  std::unique_ptr<VirtualRigOnPty> rig_;
+  std::unique_ptr<VirtualRigInProcess> rig_;
   BenchLogSink sink_;
   std::unique_ptr<CsvLogger> logger_;
   std::unique_ptr<BenchLoop> loop_;

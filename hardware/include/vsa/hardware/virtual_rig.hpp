@@ -106,8 +106,30 @@ class VirtualRig {
   std::thread thread_;
 };
 
-// The virtual rig on its own pseudo-terminal, running: what the GUI's "virtual rig" entry and
-// `vsa-sim rig --virtual` use. Connect a bench loop to port() (serial framing, or SLCAN).
+// The virtual rig in this process, running, joined to its host by a socket pair: what the GUI's
+// "virtual rig" entry and `vsa-sim rig --virtual` use. The bytes are a serial port's (COBS
+// frames, or SLCAN lines as from an adapter) without the tty layer, whose flush worker was traced
+// holding a frame for up to 1.17 s on a loaded machine (docs/architecture.md, "A pty can hold a
+// frame back"): lockstep's promise, exactly the sampled loop however loaded, holds only without
+// it. The tty path is vsa-rig-sim's (a separate process on a pty) and VirtualRigOnPty's.
+class VirtualRigInProcess {
+ public:
+  // slcan: the rig plays an SLCAN adapter and the host's end speaks to it at can_bitrate.
+  VirtualRigInProcess(const Scenario& scenario, RigOptions options, bool slcan = false,
+                      unsigned can_bitrate = 1000000);
+  // The host's end of the link, once (null afterwards). Its describe() is kHostLinkName.
+  std::unique_ptr<Transport> take_host_link() { return std::move(host_); }
+  static constexpr const char* kHostLinkName = "an in-process socket";
+  VirtualRig& rig() { return *rig_; }
+  void stop() { rig_->stop(); }
+
+ private:
+  std::unique_ptr<Transport> host_;
+  std::unique_ptr<VirtualRig> rig_;
+};
+
+// The virtual rig on its own pseudo-terminal, running: for a host in another process, and for the
+// tests about a tty. Connect a bench loop to port() (serial framing, or SLCAN).
 class VirtualRigOnPty {
  public:
   VirtualRigOnPty(const Scenario& scenario, RigOptions options, bool slcan = false);
