@@ -53,6 +53,10 @@ class StopOnSignal {
   void (*old_term_)(int) = SIG_DFL;
 };
 
+// Said on stderr when --virtual starts the rig in this process.
+constexpr const char* kVirtualRigNotice =
+    "vsa-sim rig: virtual rig in this process (a socket pair, no tty)\n";
+
 struct RigCliOptions {
   std::string port;
   unsigned baud = 3000000;
@@ -137,7 +141,7 @@ int on_rig_command(const RigCliOptions& o, const Study& study, const Scenario& s
     ro.realtime_priority = o.rt_priority;
     vrig = std::make_unique<hw::VirtualRigInProcess>(sc, ro, o.slcan, o.can_bitrate);
     transport = vrig->take_host_link();
-    std::fputs("vsa-sim rig: virtual rig in this process (a socket pair, no tty)\n", stderr);
+    std::fputs(kVirtualRigNotice, stderr);
   } else if (!o.can.empty()) {
     transport = hw::make_socketcan_transport(o.can);
   } else if (o.slcan) {
@@ -326,7 +330,7 @@ int rig_command(const RigCliOptions& o) {
   cfg.realtime_priority = o.rt_priority;
   hw::BenchConnection conn(sc, link);
   if (conn.virtual_rig() != nullptr) {
-    std::fputs("vsa-sim rig: virtual rig in this process (a socket pair, no tty)\n", stderr);
+    std::fputs(kVirtualRigNotice, stderr);
   }
   if (o.allow_unverified_gains) {
     std::fprintf(stderr,

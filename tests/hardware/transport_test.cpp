@@ -81,6 +81,19 @@ void exchange(Transport& a, Transport& b, boost::asio::io_context& io, int n) {
   EXPECT_EQ(b.counters().tx_dropped, 0u);
 }
 
+// A write to a port whose other end has gone throws "<name>: write failed … disappeared".
+void expect_write_fails_as_gone(Transport& t, const std::string& name) {
+  try {
+    t.write(command(1));
+    ADD_FAILURE() << "a write to a vanished port succeeded";
+  } catch (const vsa::hw::TransportError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("write failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
+    EXPECT_NE(what.find(name), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 
 TEST(TransportSerial, CarriesMessagesBothWaysOverAPty) {
@@ -127,15 +140,7 @@ TEST(TransportSerial, APortThatDisappearsUnderAWriteSaysSoToo) {
   auto host = vsa::hw::make_serial_transport(pty.slave_path(), 0);
   host->open(io);
   pty.close_master();
-  try {
-    host->write(command(1));
-    ADD_FAILURE() << "a write to a vanished port succeeded";
-  } catch (const vsa::hw::TransportError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("write failed"), std::string::npos) << what;
-    EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
-    EXPECT_NE(what.find(pty.slave_path()), std::string::npos) << what;
-  }
+  expect_write_fails_as_gone(*host, pty.slave_path());
 }
 
 // The in-process virtual rig's link is a socket pair: a write to an end whose peer has gone is
@@ -148,14 +153,7 @@ TEST(TransportSerial, AWriteToASocketWhosePeerHasGoneFailsAndTheProcessLives) {
   auto host = vsa::hw::make_fd_transport(sv[0], "host");
   host->open(io);
   ::close(sv[1]);
-  try {
-    host->write(command(1));
-    ADD_FAILURE() << "a write to a closed peer succeeded";
-  } catch (const vsa::hw::TransportError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("write failed"), std::string::npos) << what;
-    EXPECT_NE(what.find("disappeared"), std::string::npos) << what;
-  }
+  expect_write_fails_as_gone(*host, "host");
   EXPECT_FALSE(host->is_open());
   ::signal(SIGPIPE, old);
 }

@@ -118,12 +118,15 @@ bool BenchPanel::connectLink() {
   limits_->applyTo(options.config);
   options.config.reference = sc.reference;
   options.config.model = controller_model(sc);
+  const auto refused = [this](const char* why) {
+    showBanner(tr("Could not connect: %1").arg(QString::fromUtf8(why)), true);
+    emit alarm(bannerText());
+    return false;
+  };
   try {
     session_.open(sc, options);
   } catch (const std::exception& e) {
-    showBanner(tr("Could not connect: %1").arg(QString::fromUtf8(e.what())), true);
-    emit alarm(bannerText());
-    return false;
+    return refused(e.what());
   }
   // The log is attached before the loop starts, so that it holds every cycle of the link.
   if (log_->wanted()) setLogging(true);
@@ -131,12 +134,9 @@ bool BenchPanel::connectLink() {
     session_.start();  // opens the port
   } catch (const std::exception& e) {
     // A log already opened is closed saying why the link never ran.
-    const std::string why = e.what();
     log_->noteDisconnect();
-    session_.close("could not connect: " + why);
-    showBanner(tr("Could not connect: %1").arg(QString::fromStdString(why)), true);
-    emit alarm(bannerText());
-    return false;
+    session_.close(std::string("could not connect: ") + e.what());
+    return refused(e.what());
   }
   showBanner(QString(), false);
   on_rig_status_ = {};
