@@ -70,7 +70,7 @@ struct VirtualRig::Impl final : rig::RigPort {
         timer(io),
         core(*this, core_config(opt, s)) {
     x = s.initial;
-    rng.seed(s.loop.seed + 17);
+    rng.seed(noise_seed());
     sync_rate();
   }
 
@@ -161,7 +161,11 @@ struct VirtualRig::Impl final : rig::RigPort {
 
   void on_message(const proto::Message& m) {
     if (silent_) return;
+    const bool was_enabled = core.enabled();
     core.handle(m);
+    // The noise restarts at each enable (RigOptions::noise_rad): what the rig measures from an
+    // enable on does not depend on how many frames it sent before.
+    if (!was_enabled && core.enabled()) rng.seed(noise_seed());
     if (m.type == proto::MsgType::kHello || m.type == proto::MsgType::kMode) sync_rate();
     if (m.type == proto::MsgType::kCommand) {
       awaiting_command = false;
@@ -259,6 +263,8 @@ struct VirtualRig::Impl final : rig::RigPort {
       plant_failed = true;
     }
   }
+
+  std::uint32_t noise_seed() const { return static_cast<std::uint32_t>(sc.loop.seed + 17); }
 
   double noisy(double v, double sigma) {
     if (sigma <= 0) return v;

@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "../identify_expect.hpp"
 #include "../scratch.hpp"
@@ -49,27 +51,49 @@ Scenario rig_truth(Scenario s) {
   return s;
 }
 
-// The open-loop excitation as a bench controller: the study's multisine T_pm at the loop's time,
-// whatever the measurement.
+// The open-loop excitation as a bench controller: the study's multisine T_pm from the arm (the
+// loop resets its law there), whatever the measurement.
 class OpenLoopInput : public Controller {
  public:
   explicit OpenLoopInput(Signal input) : input_(std::move(input)) {}
   Command update(const Measurement& y, const ReferenceSample&, double) override {
+    if (!std::isfinite(t0_)) t0_ = y.t;
     Command c;
-    c.T_pm = input_.value(y.t);
+    c.T_pm = input_.value(y.t - t0_);
     return c;
   }
-  void reset() override {}
+  void reset() override { t0_ = std::numeric_limits<double>::quiet_NaN(); }
   void set_gains(const ControllerGains&) override {}
   void set_model(const ControllerModel&) override {}
 
  private:
   Signal input_;
+  double t0_ = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The armed rows of a bench log from the first the rig measured enabled (the row the loop armed
+// on was measured before), kRecord_s of them at 1 kHz. With the rig's noise restarting at the
+// enable and lockstep, these rows are the same however loaded the machine was: the test fits one
+// realisation, not one that changes with the frames streamed before the arm (an outlier of those
+// failed 2 runs in 20 under two CPU hogs, T_c at 3.0 standard errors).
+IdentRecord armed_record(const std::filesystem::path& csv) {
+  hw::BenchLog log = hw::read_bench_csv(csv);
+  const std::size_t armed = hw::column_index(log, "armed");
+  const auto rows = static_cast<std::size_t>(std::lround(kRecord_s * 1000.0));
+  hw::BenchLog cut{log.columns, {}};
+  bool first = true;
+  for (const std::vector<double>& row : log.rows) {
+    if (row.at(armed) == 0.0) continue;
+    if (std::exchange(first, false)) continue;
+    if (cut.rows.size() < rows) cut.rows.push_back(row);
+  }
+  EXPECT_EQ(cut.rows.size(), rows) << "armed rows in " << csv;
+  return hw::record_from_bench_log(cut, csv.string());
+}
 
 // Runs `controller` on the virtual rig of `truth` for kRecord_s of armed rig time in lockstep
 // (the rig waits for each command: the same sampled loop however loaded the machine is) and
-// returns the bench log read as an identification record.
+// returns the bench log's armed rows as an identification record.
 IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> controller,
                           hw::BenchConfig cfg, const std::string& name) {
   hw::RigOptions opt;
@@ -101,7 +125,7 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
     const double armed_at_s = rig.status().rig_time;
     const auto end = std::chrono::steady_clock::now() + 30s;
     while (std::chrono::steady_clock::now() < end && bench.state() == BenchState::kArmed &&
-           rig.status().rig_time < armed_at_s + kRecord_s) {
+           rig.status().rig_time < armed_at_s + kRecord_s + 0.1) {
       std::this_thread::sleep_for(20ms);
     }
     const auto st = bench.status();
@@ -110,8 +134,9 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
     EXPECT_EQ(st.state, BenchState::kArmed) << st.message;
     EXPECT_EQ(st.link.dropped, 0u);
   }
+  EXPECT_EQ(rig.status().lockstep_misses, 0u) << "the rig ran on without the host's command";
   rig.stop();
-  IdentRecord r = hw::read_identification_record(csv);
+  IdentRecord r = armed_record(csv);
   std::filesystem::remove(csv);
   std::filesystem::remove(std::filesystem::path(csv).replace_extension(".json"));
   return r;

@@ -109,6 +109,58 @@ TEST(VirtualRig, InjectedNoiseHasTheRequestedSpread) {
   EXPECT_LT(sd, 1.3e-3);
 }
 
+namespace {
+
+// The angles the host measured in its first `n` armed cycles after `frames_before` disarmed ones,
+// from a lockstep rig at rest with angle noise (no torque: the angles are the noise alone).
+std::vector<double> armed_angles_after(std::uint64_t frames_before, std::size_t n) {
+  vsa::hw::RigOptions opt;
+  opt.lockstep = true;
+  opt.noise_rad = 1e-4;  // within the host's twist check (a few mrad)
+  opt.encoder_bits = 0;
+  vsa::Scenario sc;
+  sc.stiffness = vsa::StiffnessProfile::constant(5.0);
+  LinkedRig rig(sc, opt);
+  vsa::hw::BenchConfig cfg;
+  cfg.allow_unverified_gains = true;  // a scripted law, not a scenario
+  cfg.watchdog_periods = 2000;
+  vsa::hw::BenchLoop bench(rig.host(), std::make_unique<ZeroController>(), cfg);
+  bench.start();
+  EXPECT_EQ(bench.wait_for({BenchState::kDisarmed}, 5), BenchState::kDisarmed);
+  EXPECT_TRUE(vsa::test::eventually([&] { return bench.status().cycles >= frames_before; }, 30s));
+  EXPECT_TRUE(bench.arm());
+  EXPECT_EQ(bench.wait_for({BenchState::kArmed}, 5), BenchState::kArmed);
+  std::vector<double> got;
+  vsa::hw::BenchSample s;
+  EXPECT_TRUE(vsa::test::eventually(
+      [&] {
+        while (got.size() < n && bench.pop_sample(s)) {
+          if (s.armed) got.push_back(s.theta);
+        }
+        return got.size() == n || bench.state() != BenchState::kArmed;
+      },
+      30s));
+  EXPECT_EQ(bench.state(), BenchState::kArmed)
+      << bench.status().reason_text << " / " << bench.status().message;
+  bench.stop();
+  rig.rig.stop();
+  return got;
+}
+
+}  // namespace
+
+// A record from an arm on is the same however long the rig streamed before (RigOptions::noise_rad):
+// an identification test fits the same realisation on an idle and on a loaded machine.
+TEST(VirtualRig, NoiseRestartsAtEachEnable) {
+  const std::vector<double> soon = armed_angles_after(20, 300);
+  const std::vector<double> late = armed_angles_after(400, 300);
+  ASSERT_EQ(soon.size(), 300u);
+  ASSERT_EQ(late.size(), 300u);
+  // The first armed cycle is the frame the host armed on, measured before the rig enabled.
+  EXPECT_NE(soon[0], late[0]);
+  for (std::size_t i = 1; i < soon.size(); ++i) ASSERT_EQ(soon[i], late[i]) << "armed cycle " << i;
+}
+
 TEST(VirtualRig, DroppedFramesAreCountedAsSequenceGaps) {
   vsa::hw::RigOptions opt;
   opt.impairments.drop_probability = 0.1;

@@ -29,6 +29,9 @@ struct RigOptions {
   double h = 1e-6;                    // s, RK4 step of the plant
   double watchdog_s = 0.02;           // no command for this many s of rig time → zero torque
   double latency_s = 0.0;             // telemetry held back (rounded up to whole periods)
+  // Gaussian noise on the measured angles and velocities, drawn from loop.seed; the draws restart
+  // at each enable, so that a record from an enable on is the same however long the rig streamed
+  // before it (a test's record does not change with the machine's load).
   double noise_rad = -1.0;            // angle noise σ; < 0 → the scenario's loop.noise_rad
   double noise_rad_s = -1.0;          // velocity noise σ; < 0 → the scenario's loop.noise_rad_s
   int encoder_bits = -1;              // < 0 → the scenario's loop.encoder_bits (0 = ideal)
