@@ -8,13 +8,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "csv_fields.hpp"
 #include "fftw_plans.hpp"
+#include "vsa/core/constants.hpp"
 
 namespace vsa {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Bisection of a sign change of g on [a, b] (g(a) and g(b) of opposite signs), 60 halvings.
@@ -255,35 +256,6 @@ Frf estimate_frf(const std::vector<double>& u, const std::vector<double>& y, dou
 }
 
 namespace {
-
-// The cells of one CSV line; a quoted cell may hold commas and doubled quotes.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(std::move(cell));
-      cell.clear();
-    } else if (c != '\r') {
-      cell += c;
-    }
-  }
-  cells.push_back(std::move(cell));
-  return cells;
-}
 
 double parse_number(const std::string& path, std::size_t row, const std::string& column,
                     const std::string& cell) {

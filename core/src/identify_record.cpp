@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "csv_fields.hpp"
 #include "vsa/core/identify.hpp"
 
 namespace vsa {
@@ -21,32 +22,6 @@ void check_column(const IdentRecord& r, const std::vector<double>& v, std::strin
                           std::string(name) + ": not a finite number");
     }
   }
-}
-
-// The fields of one CSV line; a field in double quotes may hold commas ("" is a quote).
-std::vector<std::string> split_csv(std::string_view line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
 }
 
 double parse_number(const std::string& field, const std::string& origin, std::size_t line,

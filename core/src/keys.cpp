@@ -7,12 +7,11 @@
 #include <utility>
 
 #include "json_reader.hpp"
+#include "vsa/core/constants.hpp"
 
 namespace vsa {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 // A field of any scalar type as the registry's double, and back.
 template <class T>

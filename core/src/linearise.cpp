@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "vsa/core/constants.hpp"
+
 namespace vsa {
 
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Root make_root(std::complex<double> s) {
   Root r;

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <set>
 
+#include "vsa/core/constants.hpp"
+
 namespace vsa::sweep {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 std::string in_quotes(std::string_view s) {
   return "'" + std::string(s) + "'";

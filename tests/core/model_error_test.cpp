@@ -17,7 +17,7 @@ namespace vsa {
 namespace {
 
 // Figure 7's DOB-SMC for 1 s at 10 µs, samples every 0.1 ms.
-Scenario fig7(const std::vector<std::string>& sets = {}) {
+Scenario fig7_with(const std::vector<std::string>& sets = {}) {
   std::vector<std::string> all = {"sim.dt=1e-5", "sim.duration=1", "sim.output_dt=1e-4"};
   all.insert(all.end(), sets.begin(), sets.end());
   return load_study(test::study_path("fig7_tracking_constant_k.json"), all).variants.at(0).scenario;
@@ -31,8 +31,8 @@ std::vector<Sample> run_all(const Scenario& s) {
 }
 
 TEST(ModelError, RatioOneIsTheRunWithoutTheKeyBitForBit) {
-  const Scenario plain = fig7();
-  const Scenario one = fig7({"controller.model_J_ratio=1"});
+  const Scenario plain = fig7_with();
+  const Scenario one = fig7_with({"controller.model_J_ratio=1"});
   EXPECT_EQ(plain.model_J_ratio, 1.0);
   EXPECT_EQ(controller_model(one).J, plain.plant.J);
   const std::vector<Sample> a = run_all(plain), b = run_all(one);
@@ -45,7 +45,7 @@ TEST(ModelError, RatioOneIsTheRunWithoutTheKeyBitForBit) {
 }
 
 TEST(ModelError, RatioTwoPutsTheInertiaErrorIntoTheObserversEstimate) {
-  const Scenario s = fig7({"controller.model_J_ratio=2"});
+  const Scenario s = fig7_with({"controller.model_J_ratio=2"});
   const ControllerModel m = controller_model(s);
   ASSERT_EQ(m.J, 2.0 * s.plant.J);
   const std::vector<Sample> run = run_all(s);

@@ -13,14 +13,14 @@
 namespace vsa {
 namespace {
 
-using Runs = std::map<std::string, std::vector<Sample>>;
+using SampleRuns = std::map<std::string, std::vector<Sample>>;
 
 // Each study is run once for the whole suite.
-const Runs& runs_of(const std::string& file) {
-  static std::map<std::string, Runs> cache;
+const SampleRuns& sample_runs_of(const std::string& file) {
+  static std::map<std::string, SampleRuns> cache;
   auto it = cache.find(file);
   if (it != cache.end()) return it->second;
-  Runs r;
+  SampleRuns r;
   for (const Variant& v : load_study(test::study_path(file)).variants) r[v.label] = run(v.scenario);
   return cache[file] = std::move(r);
 }
@@ -74,7 +74,7 @@ bool soft(double K) {
 }  // and the soft one
 
 TEST(Section3, FrictionLowersTheAmplitudeOfThetaAndThetaPm) {
-  const Runs& r = runs_of("fig2_friction_constant_k.json");
+  const SampleRuns& r = sample_runs_of("fig2_friction_constant_k.json");
   const auto& with = r.at("with friction");
   const auto& without = r.at("without friction");
   EXPECT_LT(test::max_abs(with, &Sample::theta, after(1.0)),
@@ -84,17 +84,17 @@ TEST(Section3, FrictionLowersTheAmplitudeOfThetaAndThetaPm) {
 }
 
 TEST(Section3, FrictionDelaysThePeaks) {
-  const Runs& r = runs_of("fig2_friction_constant_k.json");
+  const SampleRuns& r = sample_runs_of("fig2_friction_constant_k.json");
   EXPECT_GT(first_peak_time(r.at("with friction")), first_peak_time(r.at("without friction")));
 }
 
 TEST(Section3, WithFrictionTheLoadDwellsNearZeroVelocityAtReversals) {
-  const Runs& r = runs_of("fig2_friction_constant_k.json");
+  const SampleRuns& r = sample_runs_of("fig2_friction_constant_k.json");
   EXPECT_GT(dwell_fraction(r.at("with friction")), 3.0 * dwell_fraction(r.at("without friction")));
 }
 
 TEST(Section3, ThetaAndThetaPmDifferBecauseTheTransmissionIsCompliant) {
-  const auto& v = runs_of("fig2_friction_constant_k.json").at("with friction");
+  const auto& v = sample_runs_of("fig2_friction_constant_k.json").at("with friction");
   double worst = 0.0;
   for (const Sample& s : v) {
     if (s.t >= kSettled) worst = std::max(worst, std::abs(s.theta_pm - s.theta));
@@ -106,7 +106,7 @@ TEST(Section3, ThetaAndThetaPmDifferBecauseTheTransmissionIsCompliant) {
 
 TEST(Section3, GravityLowersTheAmplitude) {
   for (const char* file : {"fig3_gravity_constant_k.json", "fig5_gravity_variable_k.json"}) {
-    const Runs& r = runs_of(file);
+    const SampleRuns& r = sample_runs_of(file);
     EXPECT_LT(test::max_abs(r.at("with gravity"), &Sample::theta, after(1.0)),
               test::max_abs(r.at("without gravity"), &Sample::theta, after(1.0)))
         << file;
@@ -116,8 +116,8 @@ TEST(Section3, GravityLowersTheAmplitude) {
 // K = 100 + 50·sin 2πt is stiffer than 100 in the first half of each period and softer in the
 // second: |θ| is smaller, then larger, than at constant stiffness.
 TEST(Section3, VariableStiffnessShrinksTheFirstHalfAndGrowsTheSecondHalf) {
-  const auto& constant = runs_of("fig2_friction_constant_k.json").at("with friction");
-  const auto& variable = runs_of("fig4_friction_variable_k.json").at("with friction");
+  const auto& constant = sample_runs_of("fig2_friction_constant_k.json").at("with friction");
+  const auto& variable = sample_runs_of("fig4_friction_variable_k.json").at("with friction");
   for (int p = 0; p < 4; ++p) {
     EXPECT_LT(test::max_abs(variable, &Sample::theta, within(p, p + 0.5)),
               test::max_abs(constant, &Sample::theta, within(p, p + 0.5)))
@@ -129,7 +129,7 @@ TEST(Section3, VariableStiffnessShrinksTheFirstHalfAndGrowsTheSecondHalf) {
 }
 
 TEST(Section3, FrictionStillLowersTheAmplitudeAtVariableStiffness) {
-  const Runs& r = runs_of("fig4_friction_variable_k.json");
+  const SampleRuns& r = sample_runs_of("fig4_friction_variable_k.json");
   EXPECT_LT(test::max_abs(r.at("with friction"), &Sample::theta, after(1.0)),
             test::max_abs(r.at("without friction"), &Sample::theta, after(1.0)));
 }
@@ -138,9 +138,9 @@ TEST(Section3, FrictionStillLowersTheAmplitudeAtVariableStiffness) {
 // the dwell at the reversals is shorter with gravity, weakly at K = 100 (3.02 % against 3.04 %),
 // by 11 % at variable K (4.03 % against 4.53 %).
 TEST(Section3, GravityShortensTheFrictionDwell) {
-  const Runs& k100 = runs_of("fig3_gravity_constant_k.json");
+  const SampleRuns& k100 = sample_runs_of("fig3_gravity_constant_k.json");
   EXPECT_LT(dwell_fraction(k100.at("with gravity")), dwell_fraction(k100.at("without gravity")));
-  const Runs& variable = runs_of("fig5_gravity_variable_k.json");
+  const SampleRuns& variable = sample_runs_of("fig5_gravity_variable_k.json");
   EXPECT_LT(dwell_fraction(variable.at("with gravity")),
             0.95 * dwell_fraction(variable.at("without gravity")));
 }
@@ -148,21 +148,22 @@ TEST(Section3, GravityShortensTheFrictionDwell) {
 // Paper (Figure 4, enlarged view A): the friction hysteresis is more obvious at variable
 // stiffness. Model: the dwell is 4.03 % at variable K against 3.02 % at K = 100.
 TEST(Section3, FrictionHysteresisIsLargerAtVariableStiffness) {
-  EXPECT_GT(dwell_fraction(runs_of("fig4_friction_variable_k.json").at("with friction")),
-            1.2 * dwell_fraction(runs_of("fig2_friction_constant_k.json").at("with friction")));
+  EXPECT_GT(
+      dwell_fraction(sample_runs_of("fig4_friction_variable_k.json").at("with friction")),
+      1.2 * dwell_fraction(sample_runs_of("fig2_friction_constant_k.json").at("with friction")));
 }
 
 // Paper (Figure 4b): the velocity fluctuates less as K rises. Model: max |θ̇| is 1.15 rad/s
 // where K > 125 against 3.23 rad/s where K < 75.
 TEST(Section3, TheLoadVelocitySwingsLessWhereTheStiffnessIsHigh) {
-  const auto& v = runs_of("fig4_friction_variable_k.json").at("with friction");
+  const auto& v = sample_runs_of("fig4_friction_variable_k.json").at("with friction");
   EXPECT_LT(max_abs_where(v, &Sample::omega, stiff), 0.5 * max_abs_where(v, &Sample::omega, soft));
 }
 
 // Paper (Figure 5a): gravity's effect is reduced at the high-stiffness point. Model: gravity moves
 // θ by at most 0.93 mrad where K > 125 against 5.6 mrad where K < 75.
 TEST(Section3, GravityMattersLessWhereTheStiffnessIsHigh) {
-  const Runs& r = runs_of("fig5_gravity_variable_k.json");
+  const SampleRuns& r = sample_runs_of("fig5_gravity_variable_k.json");
   const auto& with = r.at("with gravity");
   const auto& without = r.at("without gravity");
   ASSERT_EQ(with.size(), without.size());

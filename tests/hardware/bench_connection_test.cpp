@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "../scratch.hpp"
+#include "json_file.hpp"
 #include "vsa/core/output_file.hpp"
 #include "vsa/hardware/bench_controller.hpp"
 #include "vsa/hardware/bench_log_sink.hpp"
@@ -22,15 +23,6 @@ using namespace std::chrono_literals;
 using vsa::hw::BenchState;
 
 namespace {
-
-fs::path temp(const std::string& name) {
-  return vsa::test::unique_temp(name);
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 // DOB-SMC with gains stable in a 1 kHz loop against a low stiffness (the GUI's default).
 vsa::Scenario bench_scenario() {
@@ -57,7 +49,7 @@ vsa::hw::BenchLinkOptions virtual_link(const vsa::Scenario& sc) {
 }
 
 TEST(BenchConnection, RunsTheVirtualRigLogsAndClosesTheSidecarWithTheRun) {
-  const fs::path csv = temp("vsa_conn.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_conn.csv");
   const vsa::Scenario sc = bench_scenario();
   vsa::hw::BenchConnection conn(sc, virtual_link(sc));
   ASSERT_NE(conn.virtual_rig(), nullptr);
@@ -87,7 +79,7 @@ TEST(BenchConnection, RunsTheVirtualRigLogsAndClosesTheSidecarWithTheRun) {
   EXPECT_FALSE(conn.shutdown().has_value()) << "idempotent";
   EXPECT_EQ(conn.loop().state(), BenchState::kStopped) << "the loop stays readable";
 
-  const nlohmann::json j = read_json(fs::path(csv.string() + ".json"));
+  const nlohmann::json j = vsa::test::read_json(fs::path(csv.string() + ".json"));
   EXPECT_TRUE(j.at("complete").get<bool>());
   EXPECT_EQ(j.at("rows").get<std::uint64_t>(), logged->rows);
   // What ran, from the connection's own configuration.
@@ -111,7 +103,7 @@ TEST(BenchConnection, RunsTheVirtualRigLogsAndClosesTheSidecarWithTheRun) {
 // The controller on the rig: an OnRigSession with the paper's gains at 10 kHz on an encoder-only
 // virtual rig, its Samples into the same log (the same columns), the sidecar saying on-rig.
 TEST(BenchConnection, OnRigRunsTheSessionAndLogsItsSamplesInTheSameColumns) {
-  const fs::path csv = temp("vsa_conn_on_rig.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_conn_on_rig.csv");
   vsa::Scenario sc = bench_scenario();
   sc.controller = vsa::ControllerGains{};  // Table 2, unscaled
   sc.controller.torque_limit_Nm = 100.0;
@@ -144,7 +136,7 @@ TEST(BenchConnection, OnRigRunsTheSessionAndLogsItsSamplesInTheSameColumns) {
   EXPECT_GE(logged->rows, 1000u);
   const vsa::hw::BenchLog log = vsa::hw::read_bench_csv(csv.string());
   EXPECT_EQ(log.rows.size(), logged->rows);
-  const nlohmann::json j = read_json(fs::path(csv.string() + ".json"));
+  const nlohmann::json j = vsa::test::read_json(fs::path(csv.string() + ".json"));
   EXPECT_EQ(j.at("mode"), "on-rig");
   EXPECT_EQ(j.at("on_rig").at("control_rate_hz").get<unsigned>(), 10000u);
   EXPECT_EQ(j.at("limits").at("torque_Nm").get<double>(), 100.0);
@@ -177,7 +169,7 @@ TEST(BenchConnection, ARealLinkNeedsAPort) {
 }
 
 TEST(BenchLogSink, ForwardsToTheAttachedLoggerOnly) {
-  const fs::path csv = temp("vsa_sink.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_sink.csv");
   vsa::hw::BenchLogSink sink;
   vsa::hw::BenchSample s;
   EXPECT_TRUE(sink.push(s));  // nothing attached: dropped silently

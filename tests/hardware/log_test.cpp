@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../scratch.hpp"
+#include "json_file.hpp"
 #include "vsa/core/output_file.hpp"
 
 #ifdef VSA_HAVE_MATIO
@@ -29,10 +30,6 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 namespace {
-
-fs::path temp(const std::string& name) {
-  return vsa::test::unique_temp(name);
-}
 
 vsa::hw::BenchSample sample(std::uint64_t i) {
   vsa::hw::BenchSample s;
@@ -47,19 +44,14 @@ vsa::hw::BenchSample sample(std::uint64_t i) {
   return s;
 }
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
 }  // namespace
 
 TEST(Log, RowsAndSidecarRoundTrip) {
-  const fs::path csv = temp("vsa_log_rt.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_rt.csv");
   {
     vsa::hw::CsvLogger log(csv, {{"scenario", {{"name", "x"}}}, {"gains", {{"kp1", 1500}}}});
     // The sidecar exists from the start (a crash still leaves it), marked incomplete.
-    const auto early = read_json(log.sidecar_path());
+    const auto early = vsa::test::read_json(log.sidecar_path());
     EXPECT_FALSE(early.at("complete").get<bool>());
     EXPECT_EQ(early.at("protocol_version").get<int>(), vsa::proto::kProtocolVersion);
     EXPECT_EQ(early.at("scenario").at("name"), "x");
@@ -75,7 +67,7 @@ TEST(Log, RowsAndSidecarRoundTrip) {
     ASSERT_EQ(parsed.rows[i][3], static_cast<double>(i));  // seq
     ASSERT_DOUBLE_EQ(parsed.rows[i][4], 0.1 + 1e-7 * static_cast<double>(i));
   }
-  const auto j = read_json(fs::path(csv.string() + ".json"));
+  const auto j = vsa::test::read_json(fs::path(csv.string() + ".json"));
   EXPECT_TRUE(j.at("complete").get<bool>());
   EXPECT_EQ(j.at("rows").get<int>(), 1000);
   EXPECT_EQ(j.at("link").at("dropped").get<int>(), 0);
@@ -87,7 +79,7 @@ TEST(Log, RowsAndSidecarRoundTrip) {
 }
 
 TEST(Log, ReplayGivesBackTheSamples) {
-  const fs::path csv = temp("vsa_log_replay.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_replay.csv");
   {
     vsa::hw::CsvLogger log(csv, {});
     for (std::uint64_t i = 0; i < 50; ++i) {
@@ -178,7 +170,7 @@ std::vector<NamedField> distinct_fields(vsa::hw::BenchSample& s, double base, bo
 }  // namespace
 
 TEST(Log, EveryColumnReadsBackItsOwnField) {
-  const fs::path csv = temp("vsa_log_fields.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_fields.csv");
   vsa::hw::BenchSample rows[2];
   const std::vector<NamedField> want[2] = {distinct_fields(rows[0], 0.0, true),
                                            distinct_fields(rows[1], 100.0, false)};
@@ -205,7 +197,7 @@ TEST(Log, EveryColumnReadsBackItsOwnField) {
     }
   }
   // The sidecar lists the same columns in the same order, with units and docs.
-  const auto j = read_json(fs::path(csv.string() + ".json"));
+  const auto j = vsa::test::read_json(fs::path(csv.string() + ".json"));
   const auto& cols = j.at("columns");
   ASSERT_EQ(cols.size(), back.columns.size());
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -215,7 +207,7 @@ TEST(Log, EveryColumnReadsBackItsOwnField) {
   }
 #ifdef VSA_HAVE_MATIO
   // The .mat variables carry the CSV's names: each holds its own field.
-  const fs::path mat = temp("vsa_log_fields.mat");
+  const fs::path mat = vsa::test::unique_temp("vsa_log_fields.mat");
   vsa::hw::export_mat(back, mat);
   mat_t* m = Mat_Open(mat.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(m, nullptr);
@@ -265,7 +257,7 @@ TEST(Log, TheProtocolDocListsEveryColumnAsTheTableHasIt) {
 }
 
 TEST(Log, ReaderRejectsMalformedRowsAndIgnoresAnUnfinishedLastLine) {
-  const fs::path csv = temp("vsa_log_bad.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_bad.csv");
   {
     std::ofstream out(csv);
     out << "a,b\n1,2\n3,4\n5,";
@@ -289,7 +281,7 @@ TEST(Log, KeepsUpWithFiveKilohertzWithoutDroppingRows) {
   // 2 s of a 5 kHz loop, paced as the control thread would push it (50 rows every 10 ms), into a
   // ring of only 2048 rows (0.4 s): the writer must keep up, or rows are dropped. A writer that
   // stopped would drop ~8000 of the 10 000; the ring outlasts this machine's ~250 ms stalls.
-  const fs::path csv = temp("vsa_log_5k.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_5k.csv");
   vsa::hw::LogOptions opt;
   opt.ring = 2048;
   vsa::hw::CsvLogger log(csv, {}, opt);
@@ -309,7 +301,7 @@ TEST(Log, KeepsUpWithFiveKilohertzWithoutDroppingRows) {
 }
 
 TEST(Log, KillMinusNineLosesAtMostTheLast100MsAndNoRowIsTorn) {
-  const fs::path csv = temp("vsa_log_kill.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_kill.csv");
   // Shared with the child: how many rows it has pushed.
   auto* pushed = static_cast<std::atomic<std::uint64_t>*>(
       ::mmap(nullptr, sizeof(std::atomic<std::uint64_t>), PROT_READ | PROT_WRITE,
@@ -352,7 +344,7 @@ TEST(Log, KillMinusNineLosesAtMostTheLast100MsAndNoRowIsTorn) {
   EXPECT_GE(parsed.rows.size(), before) << "pushed " << at_kill << " by the kill";
   EXPECT_LE(parsed.rows.size(), at_kill);
   // The sidecar written at start survives, marked incomplete.
-  EXPECT_FALSE(read_json(fs::path(csv.string() + ".json")).at("complete").get<bool>());
+  EXPECT_FALSE(vsa::test::read_json(fs::path(csv.string() + ".json")).at("complete").get<bool>());
   RecordProperty("rows_lost", std::to_string(at_kill - parsed.rows.size()));
   ::munmap(pushed, sizeof(std::atomic<std::uint64_t>));
   fs::remove(csv);
@@ -398,7 +390,7 @@ void copy_error(ChildReport& rep, const std::string& e) {
 }
 
 TEST(Log, AFailedWriteKeepsWholeRowsStopsTheLogAndCountsNoLostRow) {
-  const fs::path csv = temp("vsa_log_full.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_full.csv");
   const ChildReport rep = with_file_size_limit(64 * 1024, [&](ChildReport& r) {
     vsa::hw::CsvLogger log(csv, {});
     // A first batch that fits, flushed on its own; then far more than the limit allows.
@@ -435,7 +427,7 @@ TEST(Log, AFailedWriteKeepsWholeRowsStopsTheLogAndCountsNoLostRow) {
     ASSERT_EQ(parsed.rows[i][3], static_cast<double>(i)) << "row " << i;  // seq
   }
   // The sidecar says so.
-  const auto j = read_json(fs::path(csv.string() + ".json"));
+  const auto j = vsa::test::read_json(fs::path(csv.string() + ".json"));
   EXPECT_FALSE(j.at("complete").get<bool>());
   EXPECT_EQ(j.at("rows").get<std::uint64_t>(), rep.written);
   EXPECT_EQ(j.at("rows_failed").get<std::uint64_t>(), rep.failed_rows);
@@ -447,7 +439,7 @@ TEST(Log, AFailedWriteKeepsWholeRowsStopsTheLogAndCountsNoLostRow) {
 
 TEST(Log, ASidecarThatCannotBeWrittenFailsTheStartAndLeavesNothing) {
   // The header fits under 1 KiB, the sidecar does not.
-  const fs::path dir = temp("vsa_log_sidecar_dir");
+  const fs::path dir = vsa::test::unique_temp("vsa_log_sidecar_dir");
   fs::create_directories(dir);
   const fs::path csv = dir / "bench.csv";
   const ChildReport rep = with_file_size_limit(1024, [&](ChildReport& r) {
@@ -482,7 +474,8 @@ TEST(Log, DevFullIsAnErrorAtTheStartNamingThePath) {
 TEST(Log, FlushIntervalAbove100MsIsRefused) {
   vsa::hw::LogOptions o;
   o.flush_interval = 250ms;
-  EXPECT_THROW(vsa::hw::CsvLogger(temp("vsa_log_slow.csv"), {}, o), std::invalid_argument);
+  EXPECT_THROW(vsa::hw::CsvLogger(vsa::test::unique_temp("vsa_log_slow.csv"), {}, o),
+               std::invalid_argument);
 }
 
 #ifdef VSA_HAVE_MATIO
@@ -490,7 +483,7 @@ TEST(Log, ExportsEveryColumnToMat) {
   vsa::hw::BenchLog log;
   log.columns = {"t", "theta"};
   log.rows = {{0.0, 1.5}, {0.001, 2.5}, {0.002, -3.5}};
-  const fs::path mat = temp("vsa_log.mat");
+  const fs::path mat = vsa::test::unique_temp("vsa_log.mat");
   vsa::hw::export_mat(log, mat);
   mat_t* f = Mat_Open(mat.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(f, nullptr);
@@ -509,7 +502,7 @@ TEST(Log, AMatExportThatFailsNamesThePathAndLeavesThePreviousFile) {
   vsa::hw::BenchLog log;
   log.columns = {"t", "theta"};
   for (int i = 0; i < 20000; ++i) log.rows.push_back({1e-3 * i, 0.5 * i});  // 320 kB of data
-  const fs::path dir = temp("vsa_mat_dir");
+  const fs::path dir = vsa::test::unique_temp("vsa_mat_dir");
   fs::create_directories(dir);
   const fs::path mat = dir / "bench.mat";
   { std::ofstream(mat) << "previous"; }
@@ -548,7 +541,7 @@ TEST(Log, AMatExportThatFailsNamesThePathAndLeavesThePreviousFile) {
 TEST(Log, AFullRingDropsAndCountsRowsAndTheFileHoldsTheRest) {
   // 20 000 rows pushed at once into a ring of 16: the writer cannot keep up, push() says so, the
   // rows it refused are counted, and the file and the sidecar account for every row pushed.
-  const fs::path csv = temp("vsa_log_overflow.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_overflow.csv");
   vsa::hw::LogOptions opt;
   opt.ring = 16;
   vsa::hw::CsvLogger log(csv, {}, opt);
@@ -560,7 +553,7 @@ TEST(Log, AFullRingDropsAndCountsRowsAndTheFileHoldsTheRest) {
   const auto parsed = vsa::hw::read_bench_csv(csv);
   EXPECT_EQ(parsed.rows.size() + log.rows_dropped(), 20000u);
   EXPECT_EQ(parsed.rows.size(), log.rows_written());
-  const auto side = read_json(log.sidecar_path());
+  const auto side = vsa::test::read_json(log.sidecar_path());
   EXPECT_EQ(side.at("rows_dropped").get<std::uint64_t>(), log.rows_dropped());
   EXPECT_EQ(side.at("rows").get<std::uint64_t>(), log.rows_written());
   fs::remove(csv);
@@ -568,7 +561,7 @@ TEST(Log, AFullRingDropsAndCountsRowsAndTheFileHoldsTheRest) {
 }
 
 TEST(Log, AFileWithoutAHeaderIsRefusedWithItsName) {
-  const fs::path csv = temp("vsa_log_empty.csv");
+  const fs::path csv = vsa::test::unique_temp("vsa_log_empty.csv");
   { std::ofstream out(csv); }
   try {
     vsa::hw::read_bench_csv(csv);

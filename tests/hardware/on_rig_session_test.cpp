@@ -20,6 +20,7 @@
 
 #include "../scratch.hpp"
 #include "forwarding_link.hpp"
+#include "max_abs_e1.hpp"
 #include "socket_link.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/log.hpp"
@@ -189,18 +190,7 @@ std::string sci(double v) {
   return b;
 }
 
-double max_abs_e1(const std::vector<vsa::Sample>& run, double t0, double t1) {
-  double m = 0.0;
-  for (const auto& s : run)
-    if (s.t > t0 && s.t <= t1) m = std::max(m, std::abs(s.e1));
-  return m;
-}
-double max_abs_e1(const std::vector<vsa::hw::BenchSample>& run, double t0, double t1) {
-  double m = 0.0;
-  for (const auto& s : run)
-    if (s.armed && s.t > t0 && s.t <= t1) m = std::max(m, std::abs(s.e1));
-  return m;
-}
+using vsa::test::max_abs_e1;
 
 std::vector<proto::Command> commands(const std::vector<RigLink::Received>& rx, bool after_lie) {
   std::vector<proto::Command> out;

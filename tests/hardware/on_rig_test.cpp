@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "link_peer.hpp"
+#include "max_abs_e1.hpp"
 #include "vsa/core/simulation.hpp"
 #include "vsa/hardware/on_rig.hpp"
 #include "vsa/hardware/transport.hpp"
@@ -106,12 +107,7 @@ void run_until(LinkPeer& host, double t_end, std::uint32_t period_us, std::uint1
   FAIL() << "the rig's loop time never reached " << t_end << " s";
 }
 
-double max_abs_e1(const std::vector<vsa::Sample>& run, double t0, double t1) {
-  double m = 0.0;
-  for (const auto& s : run)
-    if (s.t > t0 && s.t <= t1) m = std::max(m, std::abs(s.e1));
-  return m;
-}
+using vsa::test::max_abs_e1;
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "frames.hpp"
 #include "vsa/hardware/crc.hpp"
 
 namespace proto = vsa::proto;
@@ -58,27 +59,9 @@ std::vector<Message> every_message() {
   return v;
 }
 
-// Field-wise comparison of the member that `type` names.
-bool same(const Message& a, const Message& b) {
-  if (a.type != b.type) return false;
-  std::uint8_t ba[proto::kMaxBodySize], bb[proto::kMaxBodySize];
-  const std::size_t na = proto::encode_body(a, ba), nb = proto::encode_body(b, bb);
-  return na == nb && std::memcmp(ba, bb, na) == 0;
-}
-
-struct Collector {
-  std::vector<Message> got;
-  proto::StreamDecoder<vsa::hw::BoostCrc16> dec;
-  void feed(const std::vector<std::uint8_t>& bytes) {
-    dec.feed(bytes.data(), bytes.size(), [this](const Message& m) { got.push_back(m); });
-  }
-};
-
-std::vector<std::uint8_t> frame(const Message& m) {
-  std::vector<std::uint8_t> out(proto::kMaxWireFrame);
-  out.resize(proto::encode_frame<vsa::hw::BoostCrc16>(m, out.data(), out.size()));
-  return out;
-}
+using vsa::test::Collector;
+using vsa::test::frame;
+using vsa::test::same;
 
 // A frame with a valid CRC over arbitrary raw content (to reach the checks behind the CRC).
 std::vector<std::uint8_t> frame_raw(std::vector<std::uint8_t> raw) {

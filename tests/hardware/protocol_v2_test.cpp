@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "frames.hpp"
 #include "vsa/hardware/crc.hpp"
 #include "vsa/hardware/protocol.hpp"
 
@@ -75,26 +76,9 @@ std::vector<Message> every_v2_message() {
   return v;
 }
 
-bool same(const Message& a, const Message& b) {
-  if (a.type != b.type) return false;
-  std::uint8_t ba[proto::kMaxBodySize], bb[proto::kMaxBodySize];
-  const std::size_t na = proto::encode_body(a, ba), nb = proto::encode_body(b, bb);
-  return na == nb && std::memcmp(ba, bb, na) == 0;
-}
-
-struct Collector {
-  std::vector<Message> got;
-  proto::StreamDecoder<vsa::hw::BoostCrc16> dec;
-  void feed(const std::vector<std::uint8_t>& bytes) {
-    dec.feed(bytes.data(), bytes.size(), [this](const Message& m) { got.push_back(m); });
-  }
-};
-
-std::vector<std::uint8_t> frame(const Message& m) {
-  std::vector<std::uint8_t> out(proto::kMaxWireFrame);
-  out.resize(proto::encode_frame<vsa::hw::BoostCrc16>(m, out.data(), out.size()));
-  return out;
-}
+using vsa::test::Collector;
+using vsa::test::frame;
+using vsa::test::same;
 
 // The body of m with one byte changed, framed with a valid CRC (to reach the value checks).
 std::vector<std::uint8_t> frame_with(const Message& m, std::size_t offset, std::uint8_t value) {

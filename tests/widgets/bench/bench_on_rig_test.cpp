@@ -16,6 +16,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "bench_wait.hpp"
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/on_rig_session.hpp"
@@ -31,7 +32,7 @@ using hw::BenchState;
 using hw::OnRigState;
 
 // Generous: the machine is loaded (2 cores shared with builds).
-constexpr int kTimeoutMs = 20000;
+constexpr int kOnRigTimeoutMs = 20000;
 
 void choose_on_rig(BenchPanel& p) {
   const int on_rig = p.modeBox()->findData(true);
@@ -51,7 +52,7 @@ void connect_ready(BenchPanel& p) {
   ASSERT_TRUE(p.connection()->on_rig());
   ASSERT_TRUE(test::wait_until(
       [&] { return p.state() == BenchState::kDisarmed || p.state() == BenchState::kError; },
-      kTimeoutMs));
+      kOnRigTimeoutMs));
   ASSERT_EQ(session_state(p), OnRigState::kReady) << p.lastOnRigStatus().reason;
 }
 
@@ -59,13 +60,8 @@ void arm_by_click(BenchPanel& p) {
   QTest::mouseClick(p.armButton(), Qt::LeftButton);
   ASSERT_TRUE(test::wait_until(
       [&] { return p.state() == BenchState::kArmed || p.state() == BenchState::kError; },
-      kTimeoutMs));
+      kOnRigTimeoutMs));
   ASSERT_EQ(session_state(p), OnRigState::kArmed) << p.lastOnRigStatus().reason;
-}
-
-void disconnect_and_wait(BenchPanel& p) {
-  p.disconnectLink();
-  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
 }
 
 QString state_label(BenchPanel& p) {
@@ -101,7 +97,7 @@ TEST(BenchOnRig, ThePapersGainsRunOnTheVirtualRigArmedByAClick) {
   EXPECT_TRUE(state_label(p).contains(QStringLiteral("ARMED"))) << state_label(p).toStdString();
   const std::uint64_t at_arm = p.samplesReceived();
   ASSERT_TRUE(test::wait_until(
-      [&] { return p.lastSample().armed && p.samplesReceived() > at_arm + 500; }, kTimeoutMs));
+      [&] { return p.lastSample().armed && p.samplesReceived() > at_arm + 500; }, kOnRigTimeoutMs));
   EXPECT_GT(p.plotted().size(), 500u);
   // The rig's last Ack and the gains in force are in the status box.
   const std::string ack = p.lastOnRigStatus().last_ack;
@@ -110,7 +106,7 @@ TEST(BenchOnRig, ThePapersGainsRunOnTheVirtualRigArmedByAClick) {
       shows(p, QStringLiteral("last Ack: ") +
                    QString::fromStdString(ack.substr(0, std::min<std::size_t>(20, ack.size())))));
   EXPECT_TRUE(shows(p, QStringLiteral("gains in force: k_p1 1500 · k_p2 50")));
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, AGainOutsideTheLmiBandIsRefusedAndTheGainsInForceStay) {
@@ -120,7 +116,7 @@ TEST(BenchOnRig, AGainOutsideTheLmiBandIsRefusedAndTheGainsInForceStay) {
   X->setSliderPosition(ParamSlider::kSteps);  // X = 100, far above the LMI band (as a user drags)
   ASSERT_TRUE(test::wait_until(
       [&] { return p.bannerText().contains(QStringLiteral("keeps the gains in force")); },
-      kTimeoutMs))
+      kOnRigTimeoutMs))
       << p.bannerText().toStdString();
   EXPECT_TRUE(p.bannerText().contains(QStringLiteral("controller.X")))
       << p.bannerText().toStdString();
@@ -129,18 +125,18 @@ TEST(BenchOnRig, AGainOutsideTheLmiBandIsRefusedAndTheGainsInForceStay) {
   EXPECT_DOUBLE_EQ(st.gains.kp1, 1500.0);
   EXPECT_EQ(st.state, OnRigState::kReady);
   // The panel shows the gains in force again; a good edit then goes through.
-  ASSERT_TRUE(test::wait_until([&] { return X->value() == 3.9; }, kTimeoutMs));
+  ASSERT_TRUE(test::wait_until([&] { return X->value() == 3.9; }, kOnRigTimeoutMs));
   ParamSlider* kp2 = p.controllerPanel()->kp2();
   kp2->setSliderPosition(kp2->sliderPosition() - 50);
   const double wanted = p.scenario().controller.kp2;
   ASSERT_NE(wanted, 50.0);
   ASSERT_TRUE(test::wait_until(
-      [&] { return p.connection()->session().status().gains.kp2 == wanted; }, kTimeoutMs));
+      [&] { return p.connection()->session().status().gains.kp2 == wanted; }, kOnRigTimeoutMs));
   EXPECT_TRUE(test::wait_until(
-      [&] { return p.bannerText().contains(QStringLiteral("Gains accepted")); }, kTimeoutMs))
+      [&] { return p.bannerText().contains(QStringLiteral("Gains accepted")); }, kOnRigTimeoutMs))
       << p.bannerText().toStdString();
   EXPECT_DOUBLE_EQ(p.connection()->session().status().gains.X, 3.9);
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, TheEStopDisarmsTheRigsLoopAndLatches) {
@@ -150,12 +146,14 @@ TEST(BenchOnRig, TheEStopDisarmsTheRigsLoopAndLatches) {
   ASSERT_NO_FATAL_FAILURE(arm_by_click(p));
   auto* rig = p.connection()->virtual_rig();
   ASSERT_NE(rig, nullptr);
-  ASSERT_TRUE(test::wait_until([&] { return rig->rig().status().enabled; }, kTimeoutMs));
+  ASSERT_TRUE(test::wait_until([&] { return rig->rig().status().enabled; }, kOnRigTimeoutMs));
   QTest::keyClick(p.controllerPanel(), Qt::Key_Escape);  // focus anywhere in the window
-  ASSERT_TRUE(test::wait_until([&] { return session_state(p) == OnRigState::kReady; }, kTimeoutMs))
+  ASSERT_TRUE(
+      test::wait_until([&] { return session_state(p) == OnRigState::kReady; }, kOnRigTimeoutMs))
       << hw::to_string(session_state(p));
-  EXPECT_TRUE(test::wait_until([&] { return !rig->rig().status().enabled; }, kTimeoutMs));
-  EXPECT_TRUE(test::wait_until([&] { return p.state() == BenchState::kEStopped; }, kTimeoutMs));
+  EXPECT_TRUE(test::wait_until([&] { return !rig->rig().status().enabled; }, kOnRigTimeoutMs));
+  EXPECT_TRUE(
+      test::wait_until([&] { return p.state() == BenchState::kEStopped; }, kOnRigTimeoutMs));
   EXPECT_FALSE(p.armButton()->isEnabled());
   EXPECT_FALSE(p.arm()) << "latched until Clear E-STOP";
   EXPECT_EQ(session_state(p), OnRigState::kReady);
@@ -164,9 +162,10 @@ TEST(BenchOnRig, TheEStopDisarmsTheRigsLoopAndLatches) {
   // The button works as well as the key, and again after a clear.
   ASSERT_NO_FATAL_FAILURE(arm_by_click(p));
   QTest::mousePress(p.estopButton(), Qt::LeftButton);
-  EXPECT_TRUE(test::wait_until([&] { return session_state(p) == OnRigState::kReady; }, kTimeoutMs));
+  EXPECT_TRUE(
+      test::wait_until([&] { return session_state(p) == OnRigState::kReady; }, kOnRigTimeoutMs));
   QTest::mouseRelease(p.estopButton(), Qt::LeftButton);
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, ARigThatDiesIsReportedWithTheSessionsReasonAndCannotBeArmed) {
@@ -176,7 +175,7 @@ TEST(BenchOnRig, ARigThatDiesIsReportedWithTheSessionsReasonAndCannotBeArmed) {
   ASSERT_NO_FATAL_FAILURE(connect_ready(p));
   ASSERT_NO_FATAL_FAILURE(arm_by_click(p));
   p.connection()->virtual_rig()->stop();  // the rig dies
-  ASSERT_TRUE(test::wait_until([&] { return p.state() == BenchState::kError; }, kTimeoutMs));
+  ASSERT_TRUE(test::wait_until([&] { return p.state() == BenchState::kError; }, kOnRigTimeoutMs));
   EXPECT_EQ(session_state(p), OnRigState::kFailed);
   const std::string reason = p.connection()->session().status().reason;
   ASSERT_FALSE(reason.empty());
@@ -186,7 +185,7 @@ TEST(BenchOnRig, ARigThatDiesIsReportedWithTheSessionsReasonAndCannotBeArmed) {
   EXPECT_TRUE(state_label(p).contains(QStringLiteral("failed"))) << state_label(p).toStdString();
   EXPECT_FALSE(p.armButton()->isEnabled());
   EXPECT_FALSE(p.arm());
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, AReferenceEditWhileConnectedWaitsForTheNextConnect) {
@@ -197,9 +196,10 @@ TEST(BenchOnRig, AReferenceEditWhileConnectedWaitsForTheNextConnect) {
   p.referencePanel()->amplitude()->findChild<QDoubleSpinBox*>()->setValue(0.1);
   EXPECT_DOUBLE_EQ(p.scenario().reference.amplitude, 0.1);
   const std::uint64_t before = p.samplesReceived();
-  EXPECT_TRUE(test::wait_until([&] { return p.samplesReceived() > before + 500; }, kTimeoutMs));
+  EXPECT_TRUE(
+      test::wait_until([&] { return p.samplesReceived() > before + 500; }, kOnRigTimeoutMs));
   EXPECT_EQ(session_state(p), OnRigState::kArmed);
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, TheLogHasTheSessionsSamplesAndSaysOnRig) {
@@ -211,8 +211,8 @@ TEST(BenchOnRig, TheLogHasTheSessionsSamplesAndSaysOnRig) {
   ASSERT_NO_FATAL_FAILURE(connect_ready(p));
   ASSERT_TRUE(p.setLogging(true)) << p.bannerText().toStdString();
   ASSERT_NO_FATAL_FAILURE(arm_by_click(p));
-  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 0.2; }, kTimeoutMs));
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_TRUE(test::wait_until([&] { return p.lastSample().t > 0.2; }, kOnRigTimeoutMs));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
   const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
   ASSERT_GT(log.rows.size(), 1000u);  // 5000 samples/s
   const std::vector<hw::BenchSample> rows = hw::samples_from_log(log);
@@ -231,9 +231,9 @@ TEST(BenchOnRig, ConnectAndArmArmsTheRigsLoopOnceItIsReady) {
   ASSERT_TRUE(p.connectAndArm()) << p.bannerText().toStdString();
   ASSERT_TRUE(test::wait_until(
       [&] { return p.state() == BenchState::kArmed || p.state() == BenchState::kError; },
-      kTimeoutMs));
+      kOnRigTimeoutMs));
   EXPECT_EQ(session_state(p), OnRigState::kArmed) << p.lastOnRigStatus().reason;
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
 }
 
 TEST(BenchOnRig, TheModeCannotChangeWhileConnected) {
@@ -246,7 +246,7 @@ TEST(BenchOnRig, TheModeCannotChangeWhileConnected) {
   QTest::keyClick(p.modeBox(), Qt::Key_Up);  // a disabled box takes no key
   EXPECT_TRUE(p.onRig());
   EXPECT_DOUBLE_EQ(p.controllerPanel()->kp1()->value(), 1500.0);
-  ASSERT_NO_FATAL_FAILURE(disconnect_and_wait(p));
+  ASSERT_NO_FATAL_FAILURE(test::disconnect_and_wait(p, kOnRigTimeoutMs));
   EXPECT_TRUE(p.modeBox()->isEnabled());
   p.modeBox()->setCurrentIndex(p.modeBox()->findData(false));
   EXPECT_FALSE(p.onRig());

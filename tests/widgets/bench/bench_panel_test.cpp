@@ -29,6 +29,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "bench_wait.hpp"
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/widgets/bench/bench_text.hpp"
@@ -44,7 +45,8 @@ namespace {
 using hw::BenchState;
 
 // Generous: the machine is loaded (2 cores shared with builds).
-constexpr int kTimeoutMs = 10000;
+using test::disconnect_and_wait;
+using test::kTimeoutMs;
 
 bool wait_state(BenchPanel& p, std::initializer_list<BenchState> wanted, int ms = kTimeoutMs) {
   return test::wait_until(
@@ -65,11 +67,6 @@ void connect_disarmed(BenchPanel& p) {
 void arm_and_wait(BenchPanel& p) {
   ASSERT_TRUE(p.arm()) << p.bannerText().toStdString();
   ASSERT_TRUE(wait_state(p, {BenchState::kArmed}));
-}
-
-void disconnect_and_wait(BenchPanel& p) {
-  p.disconnectLink();
-  ASSERT_TRUE(test::wait_until([&] { return !p.disconnecting(); }, kTimeoutMs));
 }
 
 TEST(BenchPanel, ConnectToTheVirtualRigFillsThePlotsAndTheLinkStatus) {

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bench_wait.hpp"
 #include "test_support.hpp"
 #include "vsa/widgets/bench/bench_panel.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
@@ -24,7 +25,7 @@ namespace {
 
 using hw::BenchState;
 
-constexpr int kTimeoutMs = 10000;  // the machine is loaded (2 cores shared with builds)
+using test::kTimeoutMs;
 constexpr double kWindowS = 0.4;
 
 bool wait_state(BenchPanel& p, BenchState wanted) {

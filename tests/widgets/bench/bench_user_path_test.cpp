@@ -30,6 +30,7 @@
 
 #include "../../port_denied.hpp"
 #include "../../scratch.hpp"
+#include "bench_wait.hpp"
 #include "test_support.hpp"
 #include "vsa/hardware/log.hpp"
 #include "vsa/hardware/pty.hpp"
@@ -42,7 +43,7 @@ namespace {
 
 using hw::BenchState;
 
-constexpr int kTimeoutMs = 10000;  // the machine is loaded (2 cores shared with builds)
+using test::kTimeoutMs;
 const QColor kAlarmRed(0xc0, 0x39, 0x2b);
 
 // The window with the Bench tab picked by a click on its tab, as a user opens it.
