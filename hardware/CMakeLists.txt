@@ -7,6 +7,10 @@ add_subdirectory(rig)
 
 file(GLOB VSA_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(vsa_hardware STATIC ${VSA_HARDWARE_SOURCES})
+# <asm/termbits.h> (termios2, for any bit rate) and <termios.h> define the same struct: the file
+# cannot share a unity batch with another that includes <termios.h>.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/serial_baud.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(vsa::hardware ALIAS vsa_hardware)
 target_include_directories(vsa_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsa_hardware PUBLIC vsa::core vsa::rig_core Boost::headers Threads::Threads
