@@ -1,8 +1,8 @@
 // Identification against the virtual rig (issue 15): the bench loop records the identification
 // study's excitation from a rig whose plant is not the fit's starting point (J + 30 %, C × 2,
-// T_c × 0.6), with the rig's 16-bit encoders and angle noise, through the serial link in
-// lockstep; the bench log is read back as the fit reads it (hw::read_identification_record) and
-// fitted from the study's values. The estimates within 3 % (plant) and 10 % (friction) of the
+// T_c × 0.6), with the rig's 16-bit encoders and angle noise, through a socket pair in lockstep;
+// the bench log's armed rows are read back as the fit reads a log (hw::record_from_bench_log)
+// and fitted from the study's values. The estimates within 3 % (plant) and 10 % (friction) of the
 // rig's truth, and the truth within 3 standard errors (docs/model.md, "Identification"; the
 // open-loop record leaves K_a out, why is stated there).
 #include <gtest/gtest.h>
