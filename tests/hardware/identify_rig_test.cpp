@@ -26,6 +26,7 @@
 #include "vsa/hardware/bench.hpp"
 #include "vsa/hardware/identify_log.hpp"
 #include "vsa/hardware/log.hpp"
+#include "vsa/hardware/protocol.hpp"
 #include "vsa/hardware/virtual_rig.hpp"
 
 using namespace std::chrono_literals;
@@ -71,20 +72,22 @@ class OpenLoopInput : public Controller {
   double t0_ = std::numeric_limits<double>::quiet_NaN();
 };
 
-// The armed rows of a bench log from the first the rig measured enabled (the row the loop armed
-// on was measured before), kRecord_s of them at 1 kHz. With the rig's noise restarting at the
-// enable and lockstep, these rows are the same however loaded the machine was: the test fits one
-// realisation, not one that changes with the frames streamed before the arm (an outlier of those
-// failed 2 runs in 20 under two CPU hogs, T_c at 3.0 standard errors).
+// The armed rows of a bench log that the rig measured enabled, kRecord_s of them at 1 kHz. With the
+// rig's noise restarting at the enable and lockstep, these rows are the same however loaded the
+// machine was: the test fits one realisation, not one that changes with the frames streamed before
+// the arm (an outlier of those failed 2 runs in 20 under two CPU hogs, T_c at 3.0 standard errors).
 IdentRecord armed_record(const std::filesystem::path& csv) {
   hw::BenchLog log = hw::read_bench_csv(csv);
   const std::size_t armed = hw::column_index(log, "armed");
+  const std::size_t status = hw::column_index(log, "status");
   const auto rows = static_cast<std::size_t>(std::lround(kRecord_s * 1000.0));
   hw::BenchLog cut{log.columns, {}};
-  bool first = true;
   for (const std::vector<double>& row : log.rows) {
-    if (row.at(armed) == 0.0) continue;
-    if (std::exchange(first, false)) continue;
+    // The rows the rig measured enabled: the cycle the host arms on carries a frame measured
+    // before the enable or, on a loaded machine, the first one after; skipping one armed row
+    // gave a record one sample off now and then (three outcomes in 20 runs under load).
+    const auto bits = static_cast<unsigned>(row.at(status));
+    if (row.at(armed) == 0.0 || (bits & proto::kStatusEnabled) == 0) continue;
     if (cut.rows.size() < rows) cut.rows.push_back(row);
   }
   EXPECT_EQ(cut.rows.size(), rows) << "armed rows in " << csv;
@@ -113,9 +116,11 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   // 400 ms)"): the lockstep rig's clock lags the wall clock while the host is late.
   cfg.watchdog_periods = 2000;
   const std::filesystem::path csv = vsa::test::unique_temp("vsa_identify_rig_" + name, ".csv");
+  std::filesystem::path sidecar;
   {
     BenchLoop bench(std::move(link.host), std::move(controller), cfg);
     hw::CsvLogger log(csv, {{"scenario", to_json(truth)}});
+    sidecar = log.sidecar_path();
     bench.set_sink(&log);
     bench.start();
     EXPECT_EQ(bench.wait_for({BenchState::kDisarmed, BenchState::kError}, 5), BenchState::kDisarmed)
@@ -138,7 +143,7 @@ IdentRecord record_on_rig(const Scenario& truth, std::unique_ptr<Controller> con
   rig.stop();
   IdentRecord r = armed_record(csv);
   std::filesystem::remove(csv);
-  std::filesystem::remove(std::filesystem::path(csv).replace_extension(".json"));
+  std::filesystem::remove(sidecar);
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 #include "../port_denied.hpp"
 #include "../scratch.hpp"
@@ -33,12 +34,24 @@ std::string open_failure(const std::string& device) {
   return "opened";
 }
 
-fs::path scratch_dir(const char* name) {
-  const fs::path d = vsa::test::unique_temp(name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh folder, removed with its contents when the test ends: also when it skips or fails (a
+// skipped test as a user had left one in /tmp per run).
+class ScratchDir {
+ public:
+  explicit ScratchDir(const char* name) : path_(vsa::test::unique_temp(name)) {
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;  // a test's leftovers are not worth a failure
+    fs::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 }  // namespace
 
@@ -50,22 +63,21 @@ TEST(PortOpen, APortThatDoesNotExistSaysSo) {
 }
 
 TEST(PortOpen, APermissionDeniedNamesTheGroupToJoin) {
-  const fs::path dir = scratch_dir("vsa_port_open_");
-  const std::string denied = vsa::test::path_denied(dir);
+  const ScratchDir dir("vsa_port_open_");
+  const std::string denied = vsa::test::path_denied(dir.path());
   if (denied.empty()) GTEST_SKIP() << "no path this process is refused (EACCES) on this machine";
   const std::string what = open_failure(denied);
   EXPECT_NE(what.find("cannot open " + denied + ": Permission denied"), std::string::npos) << what;
   const std::string join = vsa::test::group_to_join(denied);
   EXPECT_NE(what.find("usermod -aG " + join + " $USER"), std::string::npos) << what;
-  fs::remove_all(dir);
 }
 
 TEST(PortOpen, APermissionDeniedNamesTheGroupThatOwnsThePort) {
   // A port owned by another group than root is named by that group (uucp on Arch, say). The
   // message is made from the errno and the port's owner, tested here without needing the kernel
   // to refuse (the tests may run as root).
-  const fs::path dir = scratch_dir("vsa_port_group_");
-  const std::string port = (dir / "ttyFAKE0").string();
+  const ScratchDir dir("vsa_port_group_");
+  const std::string port = (dir.path() / "ttyFAKE0").string();
   std::ofstream(port).put('x');
   const group* g = ::getgrnam("dialout");
   if (g == nullptr) g = ::getgrnam("nogroup");
@@ -76,38 +88,35 @@ TEST(PortOpen, APermissionDeniedNamesTheGroupThatOwnsThePort) {
   const std::string what = vsa::hw::port_open_error(port, EACCES);
   EXPECT_NE(what.find("the port belongs to the group " + name), std::string::npos) << what;
   EXPECT_NE(what.find("sudo usermod -aG " + name + " $USER"), std::string::npos) << what;
-  fs::remove_all(dir);
 }
 
 TEST(PortOpen, AFileIsNotASerialPort) {
-  const fs::path dir = scratch_dir("vsa_port_file_");
-  const std::string file = (dir / "rig.log").string();
+  const ScratchDir dir("vsa_port_file_");
+  const std::string file = (dir.path() / "rig.log").string();
   std::ofstream(file).put('x');
   EXPECT_NE(open_failure(file).find("not a serial port"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(PortText, PathsAreSerialPortsAsTypedAndBareNamesAreLookedUp) {
-  const fs::path root = scratch_dir("vsa_port_text_");
-  fs::create_directories(root / "sys/class/net/can0");
+  const ScratchDir root("vsa_port_text_");
+  fs::create_directories(root.path() / "sys/class/net/can0");
   using Kind = vsa::hw::PortInfo::Kind;
-  const auto pty = vsa::hw::port_from_text("  /dev/pts/7 \n", root);
+  const auto pty = vsa::hw::port_from_text("  /dev/pts/7 \n", root.path());
   ASSERT_TRUE(pty);
   EXPECT_EQ(pty->path, "/dev/pts/7");
   EXPECT_EQ(pty->kind, Kind::kSerial);
-  const auto link = vsa::hw::port_from_text("/tmp/vsa-rig", root);
+  const auto link = vsa::hw::port_from_text("/tmp/vsa-rig", root.path());
   ASSERT_TRUE(link);
   EXPECT_EQ(link->path, "/tmp/vsa-rig");
-  const auto uart = vsa::hw::port_from_text("ttyAMA0", root);
+  const auto uart = vsa::hw::port_from_text("ttyAMA0", root.path());
   ASSERT_TRUE(uart);
   EXPECT_EQ(uart->path, "/dev/ttyAMA0");
   EXPECT_EQ(uart->kind, Kind::kSerial);
-  const auto can = vsa::hw::port_from_text("can0", root);
+  const auto can = vsa::hw::port_from_text("can0", root.path());
   ASSERT_TRUE(can);
   EXPECT_EQ(can->path, "can0");
   EXPECT_EQ(can->kind, Kind::kCan);
-  EXPECT_FALSE(vsa::hw::port_from_text("  ", root));
-  fs::remove_all(root);
+  EXPECT_FALSE(vsa::hw::port_from_text("  ", root.path()));
 }
 
 TEST(PortOpen, APtyIsHeldByItsHostAloneAndFreeTheMomentTheHostIsGone) {

@@ -111,8 +111,10 @@ TEST(VirtualRig, InjectedNoiseHasTheRequestedSpread) {
 
 namespace {
 
-// The angles the host measured in its first `n` armed cycles after `frames_before` disarmed ones,
-// from a lockstep rig at rest with angle noise (no torque: the angles are the noise alone).
+// The angles the host measured in its first `n` armed cycles that the rig measured enabled, after
+// `frames_before` disarmed ones, from a lockstep rig at rest with angle noise (no torque: the
+// angles are the noise alone). The status bit, not the armed flag alone: the cycle the host arms
+// on may carry a frame measured before the enable or, on a loaded machine, the first one after.
 std::vector<double> armed_angles_after(std::uint64_t frames_before, std::size_t n) {
   vsa::hw::RigOptions opt;
   opt.lockstep = true;
@@ -135,7 +137,7 @@ std::vector<double> armed_angles_after(std::uint64_t frames_before, std::size_t 
   EXPECT_TRUE(vsa::test::eventually(
       [&] {
         while (got.size() < n && bench.pop_sample(s)) {
-          if (s.armed) got.push_back(s.theta);
+          if (s.armed && (s.status & vsa::proto::kStatusEnabled) != 0) got.push_back(s.theta);
         }
         return got.size() == n || bench.state() != BenchState::kArmed;
       },
@@ -156,9 +158,12 @@ TEST(VirtualRig, NoiseRestartsAtEachEnable) {
   const std::vector<double> late = armed_angles_after(400, 300);
   ASSERT_EQ(soon.size(), 300u);
   ASSERT_EQ(late.size(), 300u);
-  // The first armed cycle is the frame the host armed on, measured before the rig enabled.
-  EXPECT_NE(soon[0], late[0]);
-  for (std::size_t i = 1; i < soon.size(); ++i) ASSERT_EQ(soon[i], late[i]) << "armed cycle " << i;
+  // Which cycle is the first enabled one depends on the machine's load (a host that armed on a
+  // frame measured before the enable, or the first one after: the repeat of 2026-12-25 saw both,
+  // "3.6e-05 vs 3.6e-05" for what had been asserted to differ); from the enable on, the noise is
+  // the same draw for draw.
+  for (std::size_t i = 0; i < soon.size(); ++i)
+    ASSERT_EQ(soon[i], late[i]) << "enabled cycle " << i;
 }
 
 TEST(VirtualRig, DroppedFramesAreCountedAsSequenceGaps) {

@@ -281,9 +281,7 @@ TEST(BenchPanel, EStopButtonWhileArmedAndLoggingZerosTheTorque) {
   // The log is closed intact: every row parses, the sidecar says how it ended.
   const hw::BenchLog log = hw::read_bench_csv(csv.toStdString());
   EXPECT_GT(log.rows.size(), 200u);
-  EXPECT_TRUE(
-      std::filesystem::exists(csv.toStdString() + ".json") ||
-      std::filesystem::exists(std::filesystem::path(csv.toStdString()).replace_extension(".json")));
+  EXPECT_TRUE(std::filesystem::exists(csv.toStdString() + ".json"));
 }
 
 TEST(BenchPanel, EscapeKeyIsAnEStop) {
