@@ -241,6 +241,12 @@ TEST(BenchUserPath, ALogTickedForAPortThatDoesNotExistSaysWhyItHasNoRows) {
   b.click(b.child<QPushButton>("bench.connect"));
   expect_alarm(b, {"Could not connect", "no such port"});
   EXPECT_FALSE(b.panel->connected());
+  // What the Log tab says: closed because the link never ran, not "at Disconnect".
+  const QString said = b.child<QLabel>("bench.log_text")->text();
+  EXPECT_TRUE(said.contains(QStringLiteral("the link never ran"))) << said.toStdString();
+  EXPECT_TRUE(said.contains(QStringLiteral("no such port"))) << said.toStdString();
+  EXPECT_FALSE(said.contains(QStringLiteral("Disconnect"))) << said.toStdString();
+  EXPECT_TRUE(said.contains(QString::fromStdString(csv))) << said.toStdString();
   ASSERT_TRUE(test::wait_until([&] { return b.child<QPushButton>("bench.connect")->isEnabled(); }));
   const auto log = hw::read_bench_csv(csv);
   EXPECT_TRUE(log.rows.empty());

@@ -24,6 +24,7 @@ BenchLogBox::BenchLogBox(BenchSession& session, QWidget* parent)
   row->addWidget(path_, 1);
   row->addWidget(browse_);
   label_ = new QLabel;
+  label_->setObjectName(QStringLiteral("bench.log_text"));
   label_->setWordWrap(true);
   v->addWidget(log_);
   v->addLayout(row);
@@ -90,11 +91,11 @@ bool BenchLogBox::wanted() const {
   return log_->isChecked();
 }
 
-void BenchLogBox::noteDisconnect() {
+void BenchLogBox::noteClose(const QString& why) {
   const hw::BenchConnection* conn = session_.connection();
   if (conn && conn->logging()) {
     label_->setText(
-        tr("Log closed at Disconnect: %1 (+ .json)").arg(QString::fromStdString(conn->log_path())));
+        tr("Log closed %1: %2 (+ .json)").arg(why, QString::fromStdString(conn->log_path())));
   }
 }
 

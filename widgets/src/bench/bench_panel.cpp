@@ -134,7 +134,7 @@ bool BenchPanel::connectLink() {
     session_.start();  // opens the port
   } catch (const std::exception& e) {
     // A log already opened is closed saying why the link never ran.
-    log_->noteDisconnect();
+    log_->noteClose(tr("with no rows, the link never ran (%1)").arg(QString::fromUtf8(e.what())));
     session_.close(std::string("could not connect: ") + e.what());
     return refused(e.what());
   }
@@ -164,7 +164,7 @@ void BenchPanel::disconnectLink() {
                 (on_rig_status_.reason.empty() ? std::string() : ", " + on_rig_status_.reason)
           : "disconnected while " + hw::to_string(status_.state) +
                 ", last disarm: " + hw::to_string(status_.reason);
-  log_->noteDisconnect();
+  log_->noteClose(tr("at Disconnect"));
   session_.close(outcome);
   poll_timer_.stop();
   state_ = hw::BenchState::kStopped;

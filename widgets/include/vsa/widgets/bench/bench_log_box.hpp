@@ -25,8 +25,10 @@ class BenchLogBox : public QWidget {
   // live link (else it starts at Connect). Off: closes the log on a worker. False, with the
   // reason through problem(), when it cannot start.
   bool setLogging(bool on, const Scenario& running);
-  bool wanted() const;    // ticked: starts at Connect
-  void noteDisconnect();  // says that the log closes with the link
+  bool wanted() const;  // ticked: starts at Connect
+  // The link is closing and its log with it: says where the log is and `why` it closed ("at
+  // Disconnect", or that the link never ran).
+  void noteClose(const QString& why);
   // Polled: a log that stopped writing (a full disk) is reported once, the run goes on.
   void checkFailure();
   void showText(const QString& text);
