@@ -86,6 +86,7 @@ void print_loaded(const vsa::widgets::MainWindow& window) {
       << "tab: " << kTabs.value(window.tabs()->currentIndex()) << '\n'
       << "running: " << (model.worker().running() ? "yes" : "no") << '\n'
       << "bench: " << (window.benchPanel()->connected() ? "connected" : "not connected") << '\n'
+      << "logs: " << model.logs().size() << '\n'
       << "title: " << window.windowTitle() << '\n'
       << "status: " << (status != nullptr ? status->text() : QString()) << '\n';
 }
@@ -127,6 +128,10 @@ int main(int argc, char** argv) {
       QStringLiteral("trigger"),
       QStringLiteral("Live tab: trigger on COLUMN rising through LEVEL, e.g. e1:0.01 (for demos)."),
       QStringLiteral("COLUMN:LEVEL"));
+  const QCommandLineOption log(
+      QStringLiteral("log"),
+      QStringLiteral("Lay this bench log or run CSV beside the study's runs (its arm at t = 0)."),
+      QStringLiteral("FILE"));
   const QCommandLineOption print(
       QStringLiteral("print-loaded"),
       QStringLiteral("Open what the other options say, print what was opened and exit."));
@@ -140,7 +145,7 @@ int main(int argc, char** argv) {
   SplitArguments args =
       split_arguments(argc, argv,
                       {QStringLiteral("study"), QStringLiteral("session"), QStringLiteral("tab"),
-                       QStringLiteral("trigger")},
+                       QStringLiteral("trigger"), QStringLiteral("log")},
                       {QStringLiteral("run"), QStringLiteral("bench-arm"),
                        QStringLiteral("print-loaded"), QStringLiteral("quit-after-first-frame")},
                       {QStringLiteral("s")});
@@ -154,7 +159,7 @@ int main(int argc, char** argv) {
   cli.setApplicationDescription(
       QStringLiteral("Workbench for the two-inertia variable stiffness actuator"));
   cli.addHelpOption();
-  cli.addOptions({version, study, session, run, tab, bench_arm, trigger, print, first_frame});
+  cli.addOptions({version, study, session, run, tab, bench_arm, trigger, log, print, first_frame});
   cli.process(args.ours + QApplication::arguments().mid(1));
   if (cli.isSet(version)) {
     std::printf("%s\n", vsa::version_text("vsa-workbench").c_str());
@@ -183,6 +188,11 @@ int main(int argc, char** argv) {
   vsa::widgets::MainWindow window;
   // A file that cannot be opened is reported (status bar and stderr) and the default opens.
   if (!window.openAtStart(cli.value(study), cli.value(session))) {
+    const auto* status = window.findChild<QLabel*>(QStringLiteral("status.message"));
+    std::fprintf(stderr, "vsa-workbench: %s\n", qPrintable(status->text()));
+  }
+  // A log that cannot be read is reported as one opened from the Logs dock, and the run goes on.
+  if (cli.isSet(log) && !window.model().import_log(cli.value(log).toStdString())) {
     const auto* status = window.findChild<QLabel*>(QStringLiteral("status.message"));
     std::fprintf(stderr, "vsa-workbench: %s\n", qPrintable(status->text()));
   }

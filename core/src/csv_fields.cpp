@@ -1,5 +1,5 @@
-// The fields of one CSV line (csv_fields.hpp).
-#include "csv_fields.hpp"
+// The fields of one CSV line (vsa/core/csv_fields.hpp).
+#include "vsa/core/csv_fields.hpp"
 
 namespace vsa {
 

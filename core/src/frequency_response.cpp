@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "csv_fields.hpp"
 #include "fftw_plans.hpp"
 #include "vsa/core/constants.hpp"
+#include "vsa/core/csv_fields.hpp"
 
 namespace vsa {
 

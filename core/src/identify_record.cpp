@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "csv_fields.hpp"
+#include "vsa/core/csv_fields.hpp"
 #include "vsa/core/identify.hpp"
 
 namespace vsa {

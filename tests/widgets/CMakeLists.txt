@@ -48,4 +48,7 @@ vsa_workbench_start_test(bench_arm "bench: connected\n" --bench-arm)
 vsa_workbench_start_test(default "study: [^\n]*fig7_tracking_constant_k.json\nvariants: [1-9][^\n]*\nvariant: [^\n]+\nsession: \\(none\\)\ntab: live\nrunning: no\n")
 # Issue 11, item 6: a bad session says why and the default study opens, fully built.
 vsa_workbench_start_test(bad_session "study: [^\n]*fig7_tracking_constant_k.json\nvariants: [1-9].*status: Session not opened[^\n]*missing.vsa.json[^\n]*default study instead" --session ${CMAKE_CURRENT_BINARY_DIR}/missing.vsa.json)
+# Issue 16: --log lays a bench log beside the runs (on the Study tab); a bad one says why.
+vsa_workbench_start_test(log "tab: study\n.*logs: 1\n.*status: Imported start_log.csv: 4 rows[^\n]*armed at 12.002 s" --log ${CMAKE_CURRENT_SOURCE_DIR}/window/start_log.csv)
+vsa_workbench_start_test(bad_log "logs: 0\n.*status: Log not imported: [^\n]*start_session.vsa.json: no time column" --log ${VSA_START_SESSION})
 vsa_workbench_start_test(unknown_tab "unknown tab \"nope\"" --tab nope)

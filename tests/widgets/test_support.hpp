@@ -6,9 +6,12 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSize>
 #include <QTest>
+#include <QTimer>
 #include <QWidget>
 #include <algorithm>
 #include <functional>
@@ -78,6 +81,26 @@ inline bool wait_until(const std::function<bool()>& pred, int timeout_ms = 5000)
     ok = pred();
   }
   return ok;
+}
+
+// Answers the next file dialog by typing `path` into its name field and accepting; records the
+// folder it opened in.
+inline void answer_file_dialog(QObject& owner, const QString& path, QString& opened_in) {
+  auto* timer = new QTimer(&owner);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, path, &opened_in] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (dialog == nullptr) return;
+    timer->deleteLater();
+    timer->stop();
+    opened_in = dialog->directory().absolutePath();
+    if (path.isEmpty()) {
+      dialog->reject();
+      return;
+    }
+    dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))->setText(path);
+    static_cast<QDialog*>(dialog)->accept();
+  });
+  timer->start(20);
 }
 
 }  // namespace vsa::test

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "../scratch.hpp"
 #include "support.hpp"
@@ -49,6 +51,37 @@ TEST(StudyDocument, CountsTheAcceptedEditsSinceTheStudyWasLoaded) {
   EXPECT_EQ(doc.edits(), 2u);  // a session's edited scenario is loaded, not edited
   doc.load(default_study(), std::string(), 0);
   EXPECT_EQ(doc.edits(), 0u);
+}
+
+// A result whose store holds `n` samples, spilled past `memory_samples`.
+RunResult stored_run(const std::string& label, std::size_t n, std::size_t memory_samples) {
+  TraceStore::Options options;
+  options.memory_samples = memory_samples;
+  TraceStore store(options);
+  Sample s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.t = 1e-6 * static_cast<double>(i);
+    store.append(s);
+  }
+  return RunResult{label, store, std::string(), nullptr};
+}
+
+TEST(StudyDocument, ASpilledGhostKeepsItsEnvelopeAndGivesItsFileBack) {
+  StudyDocument doc;
+  doc.set_results({stored_run("every step", 1000, 100), stored_run("coarse", 50, 100)});
+  const std::vector<RunResult> first = doc.results();
+  doc.set_results({stored_run("every step", 1000, 100), stored_run("coarse", 50, 100)});
+  ASSERT_EQ(doc.ghost().size(), 2u);
+  // The spilled one: the envelope, no raw samples, and a reason.
+  EXPECT_FALSE(first[0].samples.raw_available());
+  EXPECT_EQ(doc.ghost()[0].samples.size(), 1000u);
+  EXPECT_NE(doc.ghost()[0].samples.error().find("ghost"), std::string::npos);
+  // One held in memory costs no file: it keeps its samples.
+  EXPECT_TRUE(doc.ghost()[1].samples.raw_available());
+  EXPECT_EQ(doc.ghost()[1].samples.read(0, 50).size(), 50u);
+  // The new results are whole.
+  EXPECT_TRUE(doc.results()[0].samples.raw_available());
+  EXPECT_EQ(doc.results()[0].samples.read(0, 1000).size(), 1000u);
 }
 
 }  // namespace

@@ -75,13 +75,14 @@ inline bool wait_until(const std::function<bool()>& pred, int timeout_ms = 10000
 // Records what the model says, as the window's status bar and plots would.
 struct Recorder : workbench::WorkbenchObserver {
   std::vector<std::string> messages;
-  int results = 0, restarts = 0, edits = 0, finished = 0, pinned = 0;
+  int results = 0, restarts = 0, edits = 0, finished = 0, pinned = 0, logs = 0;
   void message(const std::string& text, bool /*error*/) override { messages.push_back(text); }
   void results_changed() override { ++results; }
   void live_restarted(bool /*layout_changed*/) override { ++restarts; }
   void scenario_edited() override { ++edits; }
   void live_finished() override { ++finished; }
   void reference_pinned() override { ++pinned; }
+  void logs_changed() override { ++logs; }
   std::string last() const { return messages.empty() ? std::string() : messages.back(); }
 };
 

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -86,6 +88,28 @@ TEST(TraceStore, ASpilledRunKeepsOnlyItsEnvelopeAndABufferInMemory) {
   expect_equal(store.read(n - 5000, 5000), run(n - 5000, 5000));
 }
 
+TEST(TraceStore, AReservedStoreHoldsItsMemoryPartFromTheFirstSampleSoAppendsNeverGrowIt) {
+  // The live run's store: a drain must not copy the history, so the memory part is allocated
+  // whole at the start and appending up to memory_samples leaves its size where it was.
+  TraceStore::Options options;
+  options.memory_samples = 20000;
+  options.reserve = true;
+  TraceStore reserved(options);
+  reserved.append(numbered(0));
+  const std::size_t at_start = reserved.bytes();
+  EXPECT_GE(at_start, (options.memory_samples + 1) * sizeof(Sample));
+  for (std::size_t i = 1; i < options.memory_samples; ++i) reserved.append(numbered(i));
+  EXPECT_FALSE(reserved.spilled());
+  // What grew is the envelopes and the bins' times (60–120 kB): under a tenth of the raw samples.
+  EXPECT_LT(reserved.bytes() - at_start, options.memory_samples * sizeof(Sample) / 10);
+  expect_equal(reserved.read(0, options.memory_samples), run(0, options.memory_samples));
+  // Without the reservation the vector grows as samples come (and copies itself as it does).
+  options.reserve = false;
+  TraceStore grown(options);
+  grown.append(numbered(0));
+  EXPECT_LT(grown.bytes(), at_start / 100);
+}
+
 TEST(TraceStore, CopiesShareTheSamples) {
   TraceStore a;
   a.append(run(0, 10));
@@ -108,6 +132,46 @@ TEST(TraceStore, AFullDiskGivesAMessageAndTheEnvelopeNotACrash) {
   EXPECT_EQ(store.size(), 1000u);
   EXPECT_EQ(store.envelope(&Sample::T_pm).query(0, 1000).hi, 1.0f);
   EXPECT_EQ(store.back().t, numbered(999).t);
+}
+
+TEST(TraceStore, DroppingTheRawSamplesKeepsTheEnvelopeAndClosesTheFile) {
+  const std::filesystem::path file = vsa::test::unique_temp("vsa_trace_drop", ".raw");
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  ASSERT_GE(fd, 0);
+  std::filesystem::remove(file);  // the store's file is unlinked, as its own would be
+  TraceStore::Options options;
+  options.memory_samples = 100;
+  options.spill_fd = fd;
+  TraceStore store(options);
+  store.append(run(0, 1000));
+  ASSERT_TRUE(store.spilled());
+  ASSERT_TRUE(store.raw_available());
+  const TraceStore shared = store;  // the results' handle, the ghost's: one store
+  store.drop_raw("the ghost keeps its envelope only");
+  EXPECT_FALSE(shared.raw_available());
+  EXPECT_EQ(shared.error(), "the ghost keeps its envelope only");
+  EXPECT_TRUE(shared.read(0, 10).empty());
+  EXPECT_EQ(shared.size(), 1000u);
+  EXPECT_EQ(shared.envelope(&Sample::T_pm).query(0, 1000).lo, -1.0f);
+  EXPECT_EQ(shared.envelope(&Sample::theta1).query(0, 1000).hi, 999.0f);
+  // The file is closed, so its blocks are free.
+  EXPECT_EQ(::fcntl(fd, F_GETFD), -1);
+  EXPECT_EQ(errno, EBADF);
+  EXPECT_LT(shared.bytes(), std::size_t{64} << 10);
+}
+
+TEST(TraceStore, SpillsToTmpdirWhenSetElseToVarTmpNotToATmpfsTmp) {
+  const char* was = std::getenv("TMPDIR");
+  const std::string saved = was != nullptr ? was : "";
+  ::setenv("TMPDIR", "/some/where", 1);
+  EXPECT_EQ(default_spill_dir(), std::filesystem::path("/some/where"));
+  ::unsetenv("TMPDIR");
+  if (::access("/var/tmp", W_OK | X_OK) == 0) {
+    EXPECT_EQ(default_spill_dir(), std::filesystem::path("/var/tmp"));
+  } else {
+    EXPECT_EQ(default_spill_dir(), std::filesystem::temp_directory_path());
+  }
+  if (was != nullptr) ::setenv("TMPDIR", saved.c_str(), 1);
 }
 
 TEST(TraceStore, AFolderThatCannotHoldTheFileGivesAMessage) {

@@ -32,33 +32,39 @@ void rename(std::vector<std::string>& header, std::string_view from, std::string
   }
 }
 
+void add_sample(IdentRecord& r, const Sample& x) {
+  r.t_s.push_back(x.t);
+  r.theta_rad.push_back(x.theta);
+  r.theta_pm_rad.push_back(x.theta_pm);
+  r.T_pm_Nm.push_back(x.T_pm);
+  r.omega_rad_s.push_back(x.omega);
+  r.omega_pm_rad_s.push_back(x.omega_pm);
+}
+
 }  // namespace
 
 InputHold hold_for(const Scenario& s) {
   return s.closed_loop() ? InputHold::kZeroOrder : InputHold::kSmooth;
 }
 
-IdentifySource record_from_samples(const SampleLog& samples, const Scenario& s,
+IdentifySource record_from_samples(const TraceStore& samples, const Scenario& s,
                                    const std::string& origin) {
-  const std::vector<Sample> copy = samples.to_vector();
-  return record_from_samples(std::span<const Sample>(copy), s, origin);
+  if (!samples.raw_available()) throw IdentifyError(origin + ": " + samples.error());
+  IdentifySource src{IdentRecord{}, hold_for(s), false};
+  src.record.origin = origin;
+  samples.for_each_piece(0, samples.size(), [&](std::span<const Sample> piece) {
+    for (const Sample& x : piece) add_sample(src.record, x);
+  });
+  validate_record(src.record);
+  return src;
 }
 
 IdentifySource record_from_samples(std::span<const Sample> samples, const Scenario& s,
                                    const std::string& origin) {
-  IdentifySource src;
-  src.hold = hold_for(s);
-  IdentRecord& r = src.record;
-  r.origin = origin;
-  for (const Sample& x : samples) {
-    r.t_s.push_back(x.t);
-    r.theta_rad.push_back(x.theta);
-    r.theta_pm_rad.push_back(x.theta_pm);
-    r.T_pm_Nm.push_back(x.T_pm);
-    r.omega_rad_s.push_back(x.omega);
-    r.omega_pm_rad_s.push_back(x.omega_pm);
-  }
-  validate_record(r);
+  IdentifySource src{IdentRecord{}, hold_for(s), false};
+  src.record.origin = origin;
+  for (const Sample& x : samples) add_sample(src.record, x);
+  validate_record(src.record);
   return src;
 }
 

@@ -106,6 +106,13 @@ bool StudyDocument::select_variant(int index) {
 
 void StudyDocument::set_results(std::vector<RunResult> results) {
   if (!results_.empty()) ghost_ = std::move(results_);
+  // A spilled run keeps its raw samples in a temporary file (576 MB for Figure 7 at every step);
+  // the ghost is drawn from its envelope, so its files go and the disk holds one study, not two.
+  for (RunResult& g : ghost_) {
+    if (g.samples.spilled() && g.samples.raw_available()) {
+      g.samples.drop_raw("the previous run (the ghost) keeps its envelope only");
+    }
+  }
   results_ = std::move(results);
 }
 

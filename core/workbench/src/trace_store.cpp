@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -36,6 +37,13 @@ int open_unlinked(const std::filesystem::path& dir, std::string& error) {
   return fd;
 }
 }  // namespace
+
+std::filesystem::path default_spill_dir() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  if (tmpdir != nullptr && *tmpdir != '\0') return tmpdir;
+  if (::access("/var/tmp", W_OK | X_OK) == 0) return "/var/tmp";
+  return std::filesystem::temp_directory_path();
+}
 
 struct TraceStore::State {
   Options options;
@@ -95,6 +103,8 @@ struct TraceStore::State {
 
 TraceStore::TraceStore(Options options) : state_(std::make_shared<State>()) {
   state_->options = std::move(options);
+  // One more than memory_samples: the store spills when it would hold more.
+  if (state_->options.reserve) state_->memory.reserve(state_->options.memory_samples + 1);
 }
 
 TraceStore TraceStore::from(std::span<const Sample> samples, Options options) {
@@ -121,6 +131,13 @@ void TraceStore::append(const Sample& s) {
 
 void TraceStore::append(std::span<const Sample> samples) {
   for (const Sample& s : samples) append(s);
+}
+
+void TraceStore::drop_raw(const std::string& why) {
+  State& st = *state_;
+  st.fail(why);
+  if (st.fd >= 0) ::close(st.fd);
+  st.fd = -1;
 }
 
 std::size_t TraceStore::size() const {

@@ -1,6 +1,7 @@
 #include "vsa/workbench/workbench.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <sstream>
 #include <utility>
@@ -14,6 +15,24 @@ namespace vsa::workbench {
 
 namespace {
 constexpr const char* kDefaultStudy = "fig7_tracking_constant_k.json";
+
+// The live run's store: its first 64 k samples in memory (the shipped studies' live runs at
+// their own output step, 40 001 samples for Figure 7: 5.8 MB), reserved at once so that no drain
+// copies the history; beyond that, the raw samples go to the temporary file (a 9.4 MB write once).
+TraceStore live_store() {
+  TraceStore::Options options;
+  options.memory_samples = std::size_t{1} << 16;
+  options.reserve = true;
+  return TraceStore(options);
+}
+
+// A store with the samples of `run` as they are now (the pinned reference must not grow with a
+// live run that goes on).
+TraceStore copy_of(const TraceStore& run) {
+  TraceStore copy;
+  run.for_each_piece(0, run.size(), [&](std::span<const Sample> piece) { copy.append(piece); });
+  return copy;
+}
 
 std::string with_count(const std::string& name, std::size_t variants) {
   std::ostringstream out;
@@ -66,7 +85,9 @@ void Workbench::load_live(bool layout_changed) {
 }
 
 void Workbench::restart_live(bool layout_changed) {
-  live_samples_.clear();
+  live_samples_ = live_store();
+  live_summary_.emplace(scenario());
+  live_summary_stale_ = false;
   was_finished_ = false;
   worker_.load(doc_.live());
   if (observer_ != nullptr) observer_->live_restarted(layout_changed);
@@ -102,6 +123,7 @@ EditResult Workbench::apply_edit(const Edit& edit) {
     if (was_running) worker_.run();
   } else {
     worker_.tune(doc_.live());
+    live_summary_stale_ = true;
   }
   if (observer_ != nullptr) observer_->scenario_edited();
   say(edit.what, false);
@@ -156,8 +178,11 @@ bool Workbench::pin_reference() {
     say("Nothing to pin yet: run the simulation first");
     return false;
   }
-  doc_.pin_reference(
-      RunResult{"reference", TraceStore::from(live_samples_.to_vector()), std::string(), nullptr});
+  if (!live_samples_.raw_available()) {
+    say("Cannot pin the run: " + live_samples_.error());
+    return false;
+  }
+  doc_.pin_reference(RunResult{"reference", copy_of(live_samples_), std::string(), nullptr});
   if (observer_ != nullptr) observer_->reference_pinned();
   std::ostringstream msg;
   msg << "Pinned the run up to t = " << live_samples_.back().t << " s as the reference";
@@ -168,7 +193,12 @@ bool Workbench::pin_reference() {
 std::span<const Sample> Workbench::drain() {
   batch_.clear();
   worker_.drain([this](const Sample& s) { batch_.push_back(s); });
+  const bool had_raw = live_samples_.raw_available();
   live_samples_.append(batch_);
+  if (had_raw && !live_samples_.raw_available()) say("Live run: " + live_samples_.error());
+  if (live_summary_) {
+    for (const Sample& s : batch_) live_summary_->add(s);
+  }
   if (auto error = worker_.take_error()) say("Simulation stopped: " + *error);
   if (worker_.finished() && !was_finished_) {
     was_finished_ = true;
@@ -183,14 +213,21 @@ RunState Workbench::run_state() const {
 }
 
 std::vector<MetricsColumn> Workbench::metrics() const {
-  // The study's columns were summarised on the study threads; only the live run is scanned here.
+  // The study's columns were summarised on the study threads, the live run's as it was drained.
   std::vector<MetricsColumn> columns;
   for (const RunResult& r : doc_.results()) columns.push_back({r.label, r.summary});
-  if (live_samples_.size() > 1) {
-    RunSummary live(scenario());  // equals summarize() of the samples, without copying them
-    live_samples_.for_each([&](const Sample& s) { live.add(s); });
-    columns.push_back({"live", live.result()});
+  if (live_samples_.size() < 2) return columns;
+  // After a tuning edit the whole run is summed again with the scenario as it is now (as the
+  // metrics always were), unless its raw samples are gone: then the summed one is what there is.
+  if (live_summary_ && (!live_summary_stale_ || !live_samples_.raw_available())) {
+    columns.push_back({"live", live_summary_->result()});
+    return columns;
   }
+  RunSummary live(scenario());  // equals summarize() of the samples, without copying them
+  live_samples_.for_each_piece(0, live_samples_.size(), [&](std::span<const Sample> piece) {
+    for (const Sample& s : piece) live.add(s);
+  });
+  columns.push_back({"live", live.result()});
   return columns;
 }
 
@@ -200,11 +237,60 @@ void Workbench::write_csv(const std::filesystem::path& file, bool study, double 
   if (study) {
     workbench::write_csv(file, doc_.results(), closed_loop, t0, t1);
   } else {
-    workbench::write_csv(
-        file,
-        {RunResult{"live", TraceStore::from(live_samples_.to_vector()), std::string(), nullptr}},
-        closed_loop, t0, t1);
+    workbench::write_csv(file, {RunResult{"live", live_samples_, std::string(), nullptr}},
+                         closed_loop, t0, t1);
   }
+}
+
+bool Workbench::import_log(const std::filesystem::path& file) {
+  std::vector<ImportedLog> read;
+  try {
+    read = read_logs(file);
+  } catch (const std::exception& e) {
+    say(std::string("Log not imported: ") + e.what());
+    return false;
+  }
+  std::ostringstream msg;
+  msg << "Imported " << file.filename().string() << ": ";
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    msg << (i > 0 ? "; " : "") << read[i].samples.size() << " rows, t " << read[i].samples.front().t
+        << "–" << read[i].samples.back().t << " s";
+    if (read[i].arm_t_s) msg << ", armed at " << *read[i].arm_t_s << " s";
+    const double offset_s = aligning_offset_s(read[i]);  // aligned at once, as Align does
+    logs_.push_back(LogOverlay{std::move(read[i]), offset_s});
+  }
+  msg << (read.size() > 1 ? "; each" : "; drawn") << " with its arm (or first row) at t = 0";
+  if (observer_ != nullptr) observer_->logs_changed();
+  say(msg.str(), false);
+  return true;
+}
+
+bool Workbench::set_log_offset(std::size_t index, double offset_s) {
+  if (index >= logs_.size()) return false;
+  if (!std::isfinite(offset_s)) {
+    say("Log offset not applied: it must be a finite number of seconds");
+    return false;
+  }
+  logs_[index].offset_s = offset_s;
+  if (observer_ != nullptr) observer_->logs_changed();
+  return true;
+}
+
+void Workbench::align_log(std::size_t index) {
+  if (index >= logs_.size()) return;
+  LogOverlay& o = logs_[index];
+  o.offset_s = aligning_offset_s(o.log);
+  if (observer_ != nullptr) observer_->logs_changed();
+  std::ostringstream msg;
+  msg << o.log.label << ": " << (o.log.arm_t_s ? "its arm" : "its first row")
+      << " at t = 0 (offset " << o.offset_s << " s)";
+  say(msg.str(), false);
+}
+
+void Workbench::remove_log(std::size_t index) {
+  if (index >= logs_.size()) return;
+  logs_.erase(logs_.begin() + static_cast<std::ptrdiff_t>(index));
+  if (observer_ != nullptr) observer_->logs_changed();
 }
 
 bool Workbench::start_lesson(const Lesson& lesson) {

@@ -19,6 +19,7 @@
 #include <QToolButton>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "test_support.hpp"
 #include "vsa/core/resources.hpp"
@@ -335,7 +336,8 @@ TEST(PlotsUserPath, TheXYTabPlotsTheTransmissionTorqueAgainstTheDeflectionWithTh
   EXPECT_TRUE(
       xy->axisRect(1)->axis(QCPAxis::atBottom)->label().startsWith(QStringLiteral("θ_pm − θ")))
       << xy->axisRect(1)->axis(QCPAxis::atBottom)->label().toStdString();
-  const auto& samples = w.model().live_samples();
+  const std::vector<Sample> samples =
+      w.model().live_samples().read(0, w.model().live_samples().size());
   auto* curve = static_cast<QCPCurve*>(xy->plottable(0, 1, 0));
   ASSERT_EQ(curve->dataCount(), int(samples.size()));
   const std::size_t mid = samples.size() / 2;

@@ -1,6 +1,7 @@
 // The workbench window driven like a user: live tuning, invalid input, divergence, studies.
 #include <gtest/gtest.h>
 
+#include <qcustomplot.h>
 #include <QAction>
 #include <QMenu>
 #include <QPushButton>
@@ -8,6 +9,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QToolBar>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -131,6 +133,7 @@ TEST(MainWindow, PlantResetRestoresTheValuesOfTheOpenStudy) {
 
 TEST(MainWindow, DivergenceShowsAMessageAndStopsTheRun) {
   MainWindow w;
+  w.show();  // a hidden plot draws nothing (it draws the run once it is shown)
   w.model().open_default();
   // h = 1 ms is far too coarse for the stiff transmission (K_a/J_pm): the run diverges at once.
   ASSERT_TRUE(test::applied(w.model(), {"h",
@@ -270,9 +273,30 @@ TEST(MainWindow, AtFullSpeedTheLivePlotKeepsDrawingTheRun) {
   const long long frames = tabs->framesDrawn();
   ASSERT_TRUE(test::wait_until([&] { return tabs->framesDrawn() >= frames + 5; }, 20000));
   EXPECT_TRUE(w.model().worker().running() || w.model().worker().finished());
-  // Every drained sample is on the plot.
-  EXPECT_EQ(live->pointCount(0, 0, 0), static_cast<int>(w.model().live_samples().size()));
-  EXPECT_GT(w.model().live_samples().size(), 100u);
+  // The next frame holds the run drained so far: it reaches the newest sample (within a pixel
+  // column: the plot draws the min and max of each column from the model's store) and the
+  // extremes of θ are drawn (the store's envelope keeps floats).
+  live->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  const workbench::TraceStore& run = w.model().live_samples();
+  ASSERT_GT(run.size(), 100u);
+  const auto* theta = static_cast<const QCPGraph*>(live->plottable(0, 0, 0));
+  ASSERT_GT(theta->dataCount(), 0);
+  const QCPRange shown = live->axisRect(0)->axis(QCPAxis::atBottom)->range();
+  const double column_s = shown.size() / live->axisRect(0)->width();
+  EXPECT_NEAR((theta->data()->constEnd() - 1)->key, run.back().t, column_s);
+  const std::vector<Sample> raw = run.read(0, run.size());
+  double lo = raw.front().theta, hi = lo, drawn_lo = theta->data()->constBegin()->value,
+         drawn_hi = drawn_lo;
+  for (const Sample& x : raw) {
+    lo = std::min(lo, x.theta);
+    hi = std::max(hi, x.theta);
+  }
+  for (auto it = theta->data()->constBegin(); it != theta->data()->constEnd(); ++it) {
+    drawn_lo = std::min(drawn_lo, it->value);
+    drawn_hi = std::max(drawn_hi, it->value);
+  }
+  EXPECT_EQ(drawn_lo, static_cast<double>(static_cast<float>(lo)));
+  EXPECT_EQ(drawn_hi, static_cast<double>(static_cast<float>(hi)));
 }
 
 TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {

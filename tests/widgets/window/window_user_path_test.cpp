@@ -99,26 +99,6 @@ void answer_message_box(QObject& owner, QMessageBox::StandardButton button,
   timer->start(20);
 }
 
-// Answers the next file dialog by typing `path` into its name field and accepting; records the
-// folder it opened in.
-void answer_file_dialog(QObject& owner, const QString& path, QString& opened_in) {
-  auto* timer = new QTimer(&owner);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, path, &opened_in] {
-    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-    if (dialog == nullptr) return;
-    timer->deleteLater();
-    timer->stop();
-    opened_in = dialog->directory().absolutePath();
-    if (path.isEmpty()) {
-      dialog->reject();
-      return;
-    }
-    dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))->setText(path);
-    static_cast<QDialog*>(dialog)->accept();
-  });
-  timer->start(20);
-}
-
 // Types a value into a key's spin box and presses Enter, as a user tunes a gain.
 void type_value(MainWindow& w, const char* key, double value) {
   auto* slider = test::find<QDockWidget>(w, "dock.controller")
@@ -185,7 +165,7 @@ TEST(StatusBar, AnOldRedErrorAndTheReadoutGoWithTheStateTheyDescribed) {
   // An export the window refuses (an unknown format): the error is shown in red.
   QTemporaryDir dir;
   QString unused;
-  answer_file_dialog(w, dir.filePath(QStringLiteral("plots.bmp")), unused);
+  test::answer_file_dialog(w, dir.filePath(QStringLiteral("plots.bmp")), unused);
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
   ASSERT_TRUE(test::wait_until([&] { return shows_red(w); })) << test::status(w);
   EXPECT_TRUE(test::status_message(w).contains(QStringLiteral("bmp"))) << test::status(w);
@@ -269,7 +249,7 @@ TEST(DiscardQuestion, SaveKeepsTheEditsInASessionThenOpens) {
   MessageBoxAnswer save;
   answer_message_box(w, QMessageBox::Save, save);
   QString unused;
-  answer_file_dialog(w, session, unused);  // no session yet: "Save as" asks where
+  test::answer_file_dialog(w, session, unused);  // no session yet: "Save as" asks where
   ASSERT_TRUE(click_menu_entry(w, QStringLiteral("Studies"), QStringLiteral("fig2_")));
   ASSERT_TRUE(test::wait_until([&] { return save.seen; }));
   ASSERT_TRUE(test::wait_until(
@@ -395,7 +375,7 @@ TEST(ExportDialog, OpensWhereTheUserLastExportedAcrossRestartsElseInTheSessionsF
     ASSERT_TRUE(w.model().save_session(session.toStdString())) << test::status(w);
     QString opened_in;
     const QString png = exports.filePath(QStringLiteral("first.png"));
-    answer_file_dialog(w, png, opened_in);
+    test::answer_file_dialog(w, png, opened_in);
     QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
     ASSERT_TRUE(test::wait_until([&] { return QFileInfo::exists(png); })) << test::status(w);
     EXPECT_EQ(opened_in, QDir(sessions.path()).absolutePath());  // nothing exported before
@@ -404,7 +384,7 @@ TEST(ExportDialog, OpensWhereTheUserLastExportedAcrossRestartsElseInTheSessionsF
   w.model().open_default();
   ASSERT_NO_FATAL_FAILURE(test::show_active(w));
   QString opened_in;
-  answer_file_dialog(w, QString(), opened_in);
+  test::answer_file_dialog(w, QString(), opened_in);
   QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier);
   ASSERT_TRUE(test::wait_until([&] { return !opened_in.isEmpty(); }));
   EXPECT_EQ(opened_in, QDir(exports.path()).absolutePath());

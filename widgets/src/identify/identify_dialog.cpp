@@ -181,7 +181,7 @@ void IdentifyDialog::buildKeys() {
 void IdentifyDialog::showLiveRun() {
   const QSignalBlocker block(source_);
   source_->clear();
-  const workbench::SampleLog& live = model_.live_samples();
+  const workbench::TraceStore& live = model_.live_samples();
   source_->addItem(live.empty() ? tr("Live run (no samples yet)")
                                 : tr("Live run: %1 samples, t %2–%3 s")
                                       .arg(live.size())

@@ -447,8 +447,8 @@ void PlotView::setSeriesData(int series, const workbench::TraceStore& samples) {
       // Autoscale's bounds from the envelope's top: the whole run without reading it.
       const workbench::MinMaxPyramid::Bin all = samples.envelope(trace.y).query(0, n);
       if (n == 0 || all.empty()) continue;
-      trace.x_lo = samples.front().t;
-      trace.x_hi = samples.back().t;
+      trace.x_lo = samples.front().t + s.t_offset_s;
+      trace.x_hi = samples.back().t + s.t_offset_s;
       trace.y_lo = all.lo;
       trace.y_hi = all.hi;
     }
@@ -479,10 +479,13 @@ void PlotView::fillWindow(Series& s, const QCPRange& range, int width_px) {
   const workbench::TraceStore& store = *s.store;
   const std::size_t n = store.size();
   if (n == 0 || width_px <= 0 || range.size() <= 0.0) return;
+  // The range on the store's own clock; the points are drawn back at t + offset.
+  const double off = s.t_offset_s;
+  const double lower = range.lower - off;
   // One sample beyond each end of the range, so that the lines run to the edges.
-  std::size_t first = store.lower_bound(range.lower);
+  std::size_t first = store.lower_bound(lower);
   first = first > 0 ? first - 1 : 0;
-  const std::size_t last = std::min(n, store.lower_bound(range.upper) + 1);
+  const std::size_t last = std::min(n, store.lower_bound(range.upper - off) + 1);
   const bool raw = store.raw_available() &&
                    last - first <= static_cast<std::size_t>(kRawSamplesPerPixel) * width_px;
   std::vector<Sample> window;
@@ -494,7 +497,7 @@ void PlotView::fillWindow(Series& s, const QCPRange& range, int width_px) {
   if (!raw) {
     const std::vector<double>& bin_t = store.bin_start_t();
     for (int k = 0; k <= width_px; ++k) {
-      const auto after = std::upper_bound(bin_t.begin(), bin_t.end(), range.lower + k * px_s);
+      const auto after = std::upper_bound(bin_t.begin(), bin_t.end(), lower + k * px_s);
       edges.push_back(after == bin_t.begin() ? 0
                                              : static_cast<std::size_t>(after - bin_t.begin()) - 1);
     }
@@ -505,17 +508,17 @@ void PlotView::fillWindow(Series& s, const QCPRange& range, int width_px) {
       QVector<QCPGraphData> points;
       if (raw) {
         points.reserve(static_cast<qsizetype>(window.size()));
-        for (const Sample& x : window) points.append(QCPGraphData(x.t, x.*trace.y));
+        for (const Sample& x : window) points.append(QCPGraphData(x.t + off, x.*trace.y));
       } else {
         const workbench::MinMaxPyramid& envelope = store.envelope(trace.y);
         points.reserve(2 * width_px);
         for (int k = 0; k < width_px; ++k) {
-          const double left = range.lower + k * px_s;
+          const double left = lower + k * px_s;
           if (left + px_s < store.front().t || left > store.back().t) continue;  // no data there
           const workbench::MinMaxPyramid::Bin b = envelope.query_bins(edges[k], edges[k + 1] + 1);
           if (b.empty()) continue;
           // Min then max at the column's centre: a vertical stroke per column, a band overall.
-          const double t = left + 0.5 * px_s;
+          const double t = range.lower + (k + 0.5) * px_s;
           points.append(QCPGraphData(t, b.lo));
           points.append(QCPGraphData(t, b.hi));
         }
@@ -523,6 +526,21 @@ void PlotView::fillWindow(Series& s, const QCPRange& range, int width_px) {
       static_cast<QCPGraph*>(trace.plottable)->data()->set(points, true);
     }
   }
+}
+
+void PlotView::setSeriesOffset(int series, double t_offset_s) {
+  Series& s = series_.at(static_cast<std::size_t>(series));
+  const double shift = t_offset_s - s.t_offset_s;
+  s.t_offset_s = t_offset_s;
+  for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
+    if (!panels_[pi].time_axis) continue;
+    for (Trace& trace : s.traces[pi]) {
+      if (trace.x_lo > trace.x_hi) continue;  // no data: nothing to move
+      trace.x_lo += shift;
+      trace.x_hi += shift;
+    }
+  }
+  filled_.reset();
 }
 
 void PlotView::hideZeroTraces(Series& s) {
@@ -559,18 +577,34 @@ void PlotView::appendTrace(Trace& trace, std::span<const Sample> samples) {
     const double y = samples[i].*trace.y;
     xs[static_cast<int>(i)] = x;
     ys[static_cast<int>(i)] = y;
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;  // QCustomPlot draws a gap
-    if (trace.x_lo > trace.x_hi) {
-      trace.x_lo = trace.x_hi = x;
-      trace.y_lo = trace.y_hi = y;
-    } else {
-      trace.x_lo = std::min(trace.x_lo, x);
-      trace.x_hi = std::max(trace.x_hi, x);
-      trace.y_lo = std::min(trace.y_lo, y);
-      trace.y_hi = std::max(trace.y_hi, y);
-    }
+    widenBounds(trace, x, y);
   }
   appendPoints(trace, xs, ys);
+}
+
+void PlotView::widenBounds(Trace& trace, double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;  // QCustomPlot draws a gap
+  if (trace.x_lo > trace.x_hi) {
+    trace.x_lo = trace.x_hi = x;
+    trace.y_lo = trace.y_hi = y;
+  } else {
+    trace.x_lo = std::min(trace.x_lo, x);
+    trace.x_hi = std::max(trace.x_hi, x);
+    trace.y_lo = std::min(trace.y_lo, y);
+    trace.y_hi = std::max(trace.y_hi, y);
+  }
+}
+
+void PlotView::storeGrew(int series, std::span<const Sample> samples) {
+  Series& s = series_.at(static_cast<std::size_t>(series));
+  if (samples.empty() || !s.store) return;
+  for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
+    if (!panels_[pi].time_axis) continue;  // X–Y traces of a store are drawn from it once
+    for (Trace& trace : s.traces[pi]) {
+      for (const Sample& x : samples) widenBounds(trace, x.t + s.t_offset_s, x.*trace.y);
+    }
+  }
+  filled_.reset();  // the next frame reads the window again, with the new samples
 }
 
 void PlotView::appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys) {
@@ -952,10 +986,11 @@ void PlotView::rawWindow(const TraceRef& ref, double t0_s, double t1_s, std::vec
     y.push_back(v);
   };
   if (s.store) {
-    const std::size_t first = s.store->lower_bound(t0_s);
-    const std::size_t last = s.store->lower_bound(std::nextafter(t1_s, INFINITY));
+    const double off = s.t_offset_s;  // the store's clock is the drawn time − off
+    const std::size_t first = s.store->lower_bound(t0_s - off);
+    const std::size_t last = s.store->lower_bound(std::nextafter(t1_s - off, INFINITY));
     s.store->for_each_piece(first, last, [&](std::span<const Sample> piece) {
-      for (const Sample& x : piece) keep(x.t, x.*trace.y);
+      for (const Sample& x : piece) keep(x.t + off, x.*trace.y);
     });
     return;
   }

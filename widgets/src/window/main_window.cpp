@@ -157,6 +157,13 @@ void MainWindow::reference_pinned() {
   measure_->scheduleRefresh();  // a row for the reference's traces
 }
 
+void MainWindow::logs_changed() {
+  tabs_->showResults(model_.document().results());  // the logs are drawn beside the runs
+  tabs_->showStudyTab();
+  docks_->showLogs();
+  measure_->scheduleRefresh();  // a row for each log's traces
+}
+
 void MainWindow::addMeasure() {
   // Below the plots, hidden until asked for: the table and the spectrum do not cover the data,
   // and the toolbars and docks beside the plots keep their places.

@@ -64,6 +64,10 @@ void PlotTabs::showStudy() {
   study_->redraw();
 }
 
+void PlotTabs::showStudyTab() {
+  setCurrentWidget(study_);
+}
+
 void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
   const auto range = study_->timeRange();
   const bool zoomed = !study_->autoscale();
@@ -71,6 +75,14 @@ void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
   for (const workbench::RunResult& g : model_.document().ghost()) {  // faint, under the new one
     const int i = study_->addSeries(QString::fromStdString(g.label), SeriesRole::kGhost);
     study_->setSeriesData(i, g.samples);
+  }
+  // Imported logs beside the runs, each in a colour after the variants', at its offset.
+  int colour = static_cast<int>(runs.size());
+  for (const workbench::LogOverlay& o : model_.logs()) {
+    const int i =
+        study_->addSeries(QString::fromStdString(o.log.label), SeriesRole::kRun, colour++);
+    study_->setSeriesData(i, o.log.samples);
+    study_->setSeriesOffset(i, o.offset_s);
   }
   if (zoomed) study_->zoomTime(range.first, range.second);  // the user's zoom stays
   study_->redraw();
@@ -81,13 +93,16 @@ void PlotTabs::restartLive(bool layout_changed) {
   if (layout_changed || !live_->panelCount()) live_->setPanels(live_panels(s));
   live_->clearSeries();
   xy_->clearSeries();
-  // The whole run's samples, up to a bound (beyond it the traces grow as they must): a reset
-  // allocates at most 100 000 points per trace (1.6 MB; 14 + 2 traces) on the GUI thread.
-  constexpr double kMaxReserved = 100000.0;
-  const int expected =
-      static_cast<int>(std::min(s.sim.duration / s.sim.output_dt + 2.0, kMaxReserved));
-  live_->reserveSeries(live_->addSeries(QString(), SeriesRole::kRun), expected);
-  xy_->reserveSeries(xy_->addSeries(QString(), SeriesRole::kRun), expected);
+  // The Live tab draws from the model's store (its window, or the envelope per pixel column): a
+  // run recorded at every step does not grow the plot. The X–Y curves hold every n-th sample,
+  // at most 100 000 points per curve (2.4 MB; reserved, so a drain never copies them).
+  live_->setSeriesData(live_->addSeries(QString(), SeriesRole::kRun), model_.live_samples());
+  constexpr double kMaxXyPoints = 100000.0;
+  const double expected = s.sim.duration / s.sim.output_dt + 2.0;
+  xy_stride_ = static_cast<std::size_t>(std::max(1.0, std::ceil(expected / kMaxXyPoints)));
+  xy_seen_ = 0;
+  xy_->reserveSeries(xy_->addSeries(QString(), SeriesRole::kRun),
+                     static_cast<int>(std::ceil(expected / static_cast<double>(xy_stride_))));
   live_->setTimeRange(0.0, s.sim.duration);
   live_t_s_ = 0.0;
   live_trigger_->restart();  // the new run's time starts at 0 again
@@ -136,8 +151,8 @@ void PlotTabs::drain() {
   }
   live_running_ = running;
   if (batch.empty()) return;
-  live_->appendSeriesData(0, batch);
-  xy_->appendSeriesData(0, batch);
+  live_->storeGrew(0, batch);
+  appendXy(batch);
   const double t = batch.back().t;
   live_t_s_ = t;
   // The samples drawn are the ones the trigger watches; a capture is shown by showLiveCapture().
@@ -154,8 +169,16 @@ void PlotTabs::drain() {
   emit timeShown(t);
 }
 
+void PlotTabs::appendXy(std::span<const Sample> batch) {
+  xy_points_.clear();
+  for (const Sample& x : batch) {
+    if (xy_seen_++ % xy_stride_ == 0) xy_points_.push_back(x);
+  }
+  xy_->appendSeriesData(0, xy_points_);
+}
+
 void PlotTabs::showLiveCapture() {
-  // The run's series holds every sample, so the capture's window of it is the capture itself.
+  // The run's store holds every sample, so the window drawn from it is the capture itself.
   const TriggeredCapture& c = *live_trigger_->capture();
   const TriggerSettings& s = c.settings();
   const double t0_s = c.trigger_time() - s.pre_fraction * s.window_s;

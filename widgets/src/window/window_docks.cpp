@@ -13,6 +13,7 @@
 #include "vsa/core/resources.hpp"
 #include "vsa/widgets/panels/controller_panel.hpp"
 #include "vsa/widgets/panels/lessons_panel.hpp"
+#include "vsa/widgets/panels/logs_panel.hpp"
 #include "vsa/widgets/panels/metrics_panel.hpp"
 #include "vsa/widgets/panels/plant_panel.hpp"
 #include "vsa/widgets/panels/reference_panel.hpp"
@@ -55,6 +56,7 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window,
   lessons_ = new LessonsPanel;
   metrics_ = new MetricsPanel;
   table2_ = new Table2View;
+  logs_ = new LogsPanel;
 
   auto* controller =
       make_dock(window, tr("Controller"), QStringLiteral("dock.controller"), controller_, true);
@@ -67,6 +69,7 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window,
   auto* lessons = make_dock(window, tr("Lessons"), QStringLiteral("dock.lessons"), lessons_, false);
   auto* metrics = make_dock(window, tr("Metrics"), QStringLiteral("dock.metrics"), metrics_, false);
   auto* table2 = make_dock(window, tr("Table 2"), QStringLiteral("dock.table2"), table2_, false);
+  auto* logs = make_dock(window, tr("Logs"), QStringLiteral("dock.logs"), logs_, true);
   window->addDockWidget(Qt::LeftDockWidgetArea, controller);
   window->addDockWidget(Qt::LeftDockWidgetArea, plant);
   window->tabifyDockWidget(plant, stiffness);
@@ -76,12 +79,13 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window,
   window->addDockWidget(Qt::RightDockWidgetArea, lessons);
   window->addDockWidget(Qt::RightDockWidgetArea, metrics);
   window->tabifyDockWidget(metrics, table2);
+  window->tabifyDockWidget(table2, logs);
   metrics->raise();
   window->resizeDocks({controller, lessons}, {kLeftWidthPx, kRightWidthPx}, Qt::Horizontal);
   left_ = controller;
   right_ = lessons;
   keepTabTitlesWhole({plant, stiffness, reference, sim});
-  keepTabTitlesWhole({metrics, table2});
+  keepTabTitlesWhole({metrics, table2, logs});
   window->installEventFilter(this);
 
   connect(controller_, &ControllerPanel::edited, this, &WindowDocks::forward);
@@ -93,6 +97,15 @@ WindowDocks::WindowDocks(workbench::Workbench& model, QMainWindow* window,
   connect(lessons_, &LessonsPanel::lessonStarted, this, [this](const workbench::Lesson& l) {
     if (may_discard_(tr("Starting the lesson"))) lesson_pending_ = model_.start_lesson(l);
   });
+  connect(logs_, &LogsPanel::importRequested, this,
+          [this](const QString& path) { model_.import_log(path.toStdString()); });
+  connect(logs_, &LogsPanel::offsetChanged, this, [this](int i, double s) {
+    if (!model_.set_log_offset(static_cast<std::size_t>(i), s)) showLogs();  // refused: undo
+  });
+  connect(logs_, &LogsPanel::alignRequested, this,
+          [this](int i) { model_.align_log(static_cast<std::size_t>(i)); });
+  connect(logs_, &LogsPanel::removeRequested, this,
+          [this](int i) { model_.remove_log(static_cast<std::size_t>(i)); });
   connect(table2_, &Table2View::openTable2Requested, this, [this] {
     if (may_discard_(tr("Opening the Table 2 study")))
       model_.open_study(resource_dir() / "studies" / "table2_step_response.json");
@@ -189,6 +202,10 @@ void WindowDocks::showMetrics() {
   const std::vector<workbench::MetricsColumn> columns = model_.metrics();
   metrics_->setColumns(columns);
   lessons_->showMetrics(columns);  // a shown explanation quotes the run's numbers
+}
+
+void WindowDocks::showLogs() {
+  logs_->setLogs(model_.logs());
 }
 
 void WindowDocks::liveFinished() {

@@ -1,5 +1,5 @@
 #pragma once
-// The fields of one CSV line, shared by the readers of run CSVs and FRF files.
+// The fields of one CSV line, shared by the readers of run CSVs, FRF files and imported logs.
 #include <string>
 #include <string_view>
 #include <vector>

@@ -15,7 +15,7 @@
 
 #include "vsa/core/identify.hpp"
 #include "vsa/core/sample.hpp"
-#include "vsa/workbench/sample_log.hpp"
+#include "vsa/workbench/trace_store.hpp"
 
 namespace vsa::workbench {
 
@@ -32,7 +32,9 @@ InputHold hold_for(const Scenario& s);
 
 // The record of a finished run: t, θ, θ_pm, T_pm, θ̇, θ̇_pm of every sample, the hold of `s`.
 // Throws IdentifyError (validate_record's message: too short, a NaN with its row and column).
-IdentifySource record_from_samples(const SampleLog& samples, const Scenario& s,
+// A stored run is read piece by piece (a run recorded at every step is not copied whole); one
+// whose raw samples are gone is refused with the store's reason.
+IdentifySource record_from_samples(const TraceStore& samples, const Scenario& s,
                                    const std::string& origin);
 IdentifySource record_from_samples(std::span<const Sample> samples, const Scenario& s,
                                    const std::string& origin);

@@ -52,7 +52,8 @@ class StudyDocument {
   void replace_live(const Scenario& s);
   // False (nothing changed) when there is no such variant.
   bool select_variant(int index);
-  // The study's new results; the previous ones become the ghost.
+  // The study's new results; the previous ones become the ghost (a spilled one keeps only its
+  // envelope: TraceStore::drop_raw).
   void set_results(std::vector<RunResult> results);
   void pin_reference(RunResult reference) { reference_ = std::move(reference); }
 

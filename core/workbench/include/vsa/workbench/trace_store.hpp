@@ -22,13 +22,21 @@
 
 namespace vsa::workbench {
 
+// Where spilled raw samples go: $TMPDIR when set, else /var/tmp (on disk by the FHS; /tmp is a
+// tmpfs, that is memory, on Arch, Fedora and Debian 13), else temp_directory_path().
+std::filesystem::path default_spill_dir();
+
 // Where a TraceStore keeps its raw samples (outside the class: GCC refuses a nested struct with
 // default member initializers as a default argument of the enclosing class).
 struct TraceStoreOptions {
   // Raw samples kept in memory before they go to the file: 256 k × 144 B = 36 MB, so every
   // shipped study at its own output step stays in memory, as before.
   std::size_t memory_samples = std::size_t{1} << 18;
-  std::filesystem::path spill_dir = std::filesystem::temp_directory_path();
+  // Allocate the memory part whole at the start (address space; its pages are touched only as
+  // samples arrive), so that appending never moves the history: the live run appends on the GUI
+  // thread, where doubling a vector copied up to 18 MB inside one drain.
+  bool reserve = false;
+  std::filesystem::path spill_dir = default_spill_dir();
   // An open file to spill into instead of a new temporary one (taken over and closed by the
   // store): the tests give it /dev/full to see a failing write.
   int spill_fd = -1;
@@ -54,6 +62,10 @@ class TraceStore {
   // False when the spill file could not be written: the envelope is complete, the raw samples
   // are gone (read() returns nothing) and error() says why.
   bool raw_available() const;
+  // Gives the raw samples up: the memory part and the file (its disk space comes back); the
+  // envelope stays and error() says `why`. The study's ghost does this once it has spilled: it is
+  // drawn faintly, from its envelope, at any zoom.
+  void drop_raw(const std::string& why);
   bool spilled() const;
   const std::string& error() const;
 

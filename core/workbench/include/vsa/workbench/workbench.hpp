@@ -5,15 +5,18 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "vsa/core/report.hpp"
+#include "vsa/workbench/imported_log.hpp"
 #include "vsa/workbench/lesson.hpp"
-#include "vsa/workbench/sample_log.hpp"
 #include "vsa/workbench/sim_worker.hpp"
 #include "vsa/workbench/study_document.hpp"
 #include "vsa/workbench/study_run.hpp"
+#include "vsa/workbench/trace_store.hpp"
 
 namespace vsa::workbench {
 
@@ -29,6 +32,7 @@ class WorkbenchObserver {
   virtual void live_finished() {}    // the live run reached its duration
   virtual void results_changed() {}  // the study's re-run is in (the previous one is the ghost)
   virtual void reference_pinned() {}
+  virtual void logs_changed() {}  // a log imported, moved in time or removed
   virtual void speed_changed() {}
   virtual void session_opened() {}  // tab() is the session's shown tab
   virtual void file_used(const std::string& path) { (void)path; }  // opened or saved
@@ -75,13 +79,25 @@ class Workbench {
   std::span<const Sample> drain();
   RunState run_state() const;
 
+  // Logs beside the study's runs (issue 16): bench logs and run CSVs (read_logs), each drawn at
+  // its time + offset, at first the one that puts its arm (or first row) at t = 0. False, with
+  // the reason in a message, when refused (nothing changes).
+  bool import_log(const std::filesystem::path& file);
+  bool set_log_offset(std::size_t index, double offset_s);
+  void align_log(std::size_t index);  // its arm (or first sample) at t = 0
+  void remove_log(std::size_t index);
+  const std::vector<LogOverlay>& logs() const { return logs_; }
+
   // The plot tab shown, kept in sessions.
   void set_tab(int tab) { tab_ = tab; }
   int tab() const { return tab_; }
 
   const StudyDocument& document() const { return doc_; }
   const Scenario& scenario() const { return doc_.scenario(); }
-  const SampleLog& live_samples() const { return live_samples_; }
+  // The live run's samples: the envelope and, past the first 64 k samples, the raw samples in a
+  // temporary file, so that a run recorded at every step does not grow the process (issue 13).
+  // A new store at each restart; the view shares it.
+  const TraceStore& live_samples() const { return live_samples_; }
   const SimWorker& worker() const { return worker_; }
   // The study's runs, then the live run when it has samples.
   std::vector<MetricsColumn> metrics() const;
@@ -99,7 +115,12 @@ class Workbench {
   WorkbenchObserver* observer_;
   Post post_;
   StudyDocument doc_;
-  SampleLog live_samples_;
+  TraceStore live_samples_;
+  // The live run's metrics, summed as it is drained; stale after a tuning edit (the summary reads
+  // the scenario), when metrics() sums the stored run again with the scenario as it is now.
+  std::optional<RunSummary> live_summary_;
+  bool live_summary_stale_ = false;
+  std::vector<LogOverlay> logs_;
   std::vector<Sample> batch_;  // the last drain's samples (its capacity is kept)
   std::string session_path_;
   int tab_ = 0;

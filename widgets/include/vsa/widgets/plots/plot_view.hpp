@@ -60,8 +60,14 @@ class PlotView : public QWidget {
   // one max per pixel column from the store's envelope (a chattering torque is drawn as its band
   // at any zoom). X–Y traces get every n-th raw sample, at most kCurvePoints.
   void setSeriesData(int series, const workbench::TraceStore& samples);
+  // A stored series drawn at its samples' time + t_offset_s (an imported log moved onto the runs'
+  // time); the read-outs, the cursors' statistics and the spectra see it where it is drawn.
+  void setSeriesOffset(int series, double t_offset_s);
   static constexpr int kRawSamplesPerPixel = 4;
   static constexpr int kCurvePoints = 20000;
+  // The store of a series set from a TraceStore has grown by `samples` (the live run, appended
+  // by the model): the bounds take them in and the next frame fills the window from the store.
+  void storeGrew(int series, std::span<const Sample> samples);
   // More samples of a streaming run (every trace stays drawn).
   void appendSeriesData(int series, std::span<const Sample> samples);
   void removeSeries(SeriesRole role);
@@ -164,6 +170,7 @@ class PlotView : public QWidget {
     SeriesRole role = SeriesRole::kRun;
     std::vector<std::vector<Trace>> traces;      // [panel][column]
     std::optional<workbench::TraceStore> store;  // set: the time traces are filled from it
+    double t_offset_s = 0.0;                     // drawn at the store's t + t_offset_s
   };
   // What the stored series' time traces were filled for: a frame with another range or width
   // fills them again.
@@ -196,6 +203,7 @@ class PlotView : public QWidget {
   void dimHiddenEntries();
   void dropTraces(Series& series);
   static void appendTrace(Trace& trace, std::span<const Sample> samples);
+  static void widenBounds(Trace& trace, double x, double y);
   static void appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys);
   void syncTimeAxes(QCPAxisRect* source);
   void showMeasureCursors();

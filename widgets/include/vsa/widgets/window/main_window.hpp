@@ -51,6 +51,7 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   void live_finished() override;
   void results_changed() override;
   void reference_pinned() override;
+  void logs_changed() override;
   void speed_changed() override;
   void session_opened() override;
   void file_used(const std::string& path) override;

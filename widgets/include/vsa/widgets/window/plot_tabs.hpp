@@ -6,6 +6,8 @@
 #include <QString>
 #include <QTabWidget>
 #include <QTimer>
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "vsa/workbench/run_result.hpp"
@@ -38,6 +40,7 @@ class PlotTabs : public QTabWidget {
   void scenarioChanged();
   // The study's layout and title, without runs yet.
   void showStudy();
+  void showStudyTab();  // brings the Study tab forward (where the imported logs are drawn)
   // The study's runs over the ghost of the previous ones; a zoom the user made stays.
   void showResults(const std::vector<workbench::RunResult>& runs);
   // The live plots start again at t = 0 (with the pinned reference, if any); their panels are
@@ -62,6 +65,7 @@ class PlotTabs : public QTabWidget {
   // A trigger's capture on the Live plot (sweep display), or the run rolling in it again.
   void showLiveCapture();
   void showLiveRoll();
+  void appendXy(std::span<const Sample> batch);  // every xy_stride_-th live sample
 
   workbench::Workbench& model_;
   QWidget* live_page_ = nullptr;  // the Live tab: the trigger row above the live plot
@@ -70,6 +74,8 @@ class PlotTabs : public QTabWidget {
   double live_t_s_ = 0.0;  // s, the newest live sample's time
   PlotView* study_ = nullptr;
   PlotView* xy_ = nullptr;
+  std::size_t xy_stride_ = 1, xy_seen_ = 0;  // the X–Y curves keep every xy_stride_-th sample
+  std::vector<Sample> xy_points_;            // the last drain's kept samples (capacity kept)
   BenchPanel* bench_ = nullptr;  // bench mode against the rig or the virtual rig (hardware/)
   FrequencyTab* frequency_ = nullptr;
   SweepTab* sweep_ = nullptr;

@@ -1,8 +1,8 @@
 #pragma once
 // The window's docked panels: controller, plant, stiffness, reference and simulation on the left;
-// lessons, metrics and Table 2 on the right. Forwards every panel edit to the model and shows the
-// scenario the model holds. Keeps the tab titles of the tabbed docks whole, and gives the docks
-// their width back when a shrunk window grows again.
+// lessons, metrics, Table 2 and the imported logs on the right. Forwards every panel edit to the
+// model and shows the scenario the model holds. Keeps the tab titles of the tabbed docks whole, and
+// gives the docks their width back when a shrunk window grows again.
 #include <QObject>
 #include <QString>
 #include <functional>
@@ -19,6 +19,7 @@ namespace vsa::widgets {
 
 class ControllerPanel;
 class LessonsPanel;
+class LogsPanel;
 class MetricsPanel;
 class PlantPanel;
 class ReferencePanel;
@@ -46,6 +47,7 @@ class WindowDocks : public QObject {
   void showSpeed();
   void showResults(const std::vector<workbench::RunResult>& runs);
   void showMetrics();
+  void showLogs();  // the imported logs, after one was imported, moved or removed
   // The live run finished: its metrics, and a lesson's explanation when a lesson started it.
   void liveFinished();
 
@@ -75,6 +77,7 @@ class WindowDocks : public QObject {
   LessonsPanel* lessons_ = nullptr;
   MetricsPanel* metrics_ = nullptr;
   Table2View* table2_ = nullptr;
+  LogsPanel* logs_ = nullptr;
   bool lesson_pending_ = false;  // reveal the lesson's explanation when its run finishes
 };
 
