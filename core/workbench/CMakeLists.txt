@@ -8,3 +8,11 @@ target_include_directories(vsa_workbench_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(vsa_workbench_model PUBLIC vsa::core Threads::Threads nlohmann_json::nlohmann_json
                                           PRIVATE vsa_warnings)
 set_target_properties(vsa_workbench_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# .mat logs for read_logs (imported_log.hpp): libmatio, as the bench's .mat export (hardware/).
+find_library(VSA_MATIO_LIB matio)
+find_path(VSA_MATIO_INCLUDE matio.h)
+if(VSA_MATIO_LIB AND VSA_MATIO_INCLUDE)
+  target_include_directories(vsa_workbench_model SYSTEM PRIVATE ${VSA_MATIO_INCLUDE})
+  target_link_libraries(vsa_workbench_model PRIVATE ${VSA_MATIO_LIB})
+  target_compile_definitions(vsa_workbench_model PUBLIC VSA_HAVE_MATIO=1)
+endif()

@@ -138,6 +138,23 @@ TEST_F(ImportedLogFile, TheModelLaysALogBesideTheRunsAlignedToItsArmOrByHand) {
   EXPECT_FALSE(wb.logs()[0].log.bench_log);
 }
 
+TEST(ImportedLog, AMatFileThatIsNotOneSaysSo) {
+  const std::filesystem::path mat = vsa::test::unique_temp("vsa_imported_log", ".mat");
+  std::ofstream(mat) << "t,theta\n0,1\n";  // a CSV under another name
+  std::string what;
+  try {
+    read_logs(mat);
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  std::filesystem::remove(mat);
+#ifdef VSA_HAVE_MATIO
+  EXPECT_NE(what.find("as a MATLAB file"), std::string::npos) << what;
+#else
+  EXPECT_NE(what.find("need libmatio"), std::string::npos) << what;
+#endif
+}
+
 TEST(ImportedLog, AFileThatIsNotThereOrIsAFolderSaysSo) {
   try {
     read_logs("/nonexistent/log.csv");

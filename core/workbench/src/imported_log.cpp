@@ -14,6 +14,10 @@
 
 #include "vsa/core/csv_fields.hpp"
 
+#ifdef VSA_HAVE_MATIO
+#include <matio.h>
+#endif
+
 namespace vsa::workbench {
 
 namespace {
@@ -83,21 +87,49 @@ std::string read_row(const std::vector<std::string>& header, const std::vector<s
   return std::string();
 }
 
-}  // namespace
+// The logs of one file, a row at a time, whatever the file's format.
+class LogSink {
+ public:
+  LogSink(const std::filesystem::path& file, const Layout& layout) : file_(file), layout_(layout) {}
+  // What is wrong with the row (the time going back), or empty.
+  std::string add(const Sample& s, const std::string& variant, double armed) {
+    const auto [at, fresh] = by_variant_.try_emplace(variant, logs_.size());
+    if (fresh) {
+      std::string label = file_.filename().string();
+      if (!variant.empty()) label += ": " + variant;
+      logs_.push_back(ImportedLog{std::move(label), TraceStore(), layout_.columns, std::nullopt,
+                                  layout_.bench});
+    }
+    ImportedLog& log = logs_[at->second];
+    if (!log.samples.empty() && s.t < log.samples.back().t) {
+      return "the time goes back (" + std::to_string(s.t) + " s after " +
+             std::to_string(log.samples.back().t) + " s)";
+    }
+    if (layout_.armed && !log.arm_t_s && armed != 0.0) log.arm_t_s = s.t;
+    log.samples.append(s);
+    return std::string();
+  }
+  std::vector<ImportedLog> take() {
+    if (logs_.empty()) throw std::runtime_error(file_.string() + ": a header and no rows");
+    return std::move(logs_);
+  }
 
-std::vector<ImportedLog> read_logs(const std::filesystem::path& file) {
+ private:
+  const std::filesystem::path& file_;
+  const Layout& layout_;
+  std::vector<ImportedLog> logs_;
+  std::map<std::string, std::size_t> by_variant_;
+};
+
+std::vector<ImportedLog> read_csv_logs(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::error_code ignored;
-  if (std::filesystem::is_directory(file, ignored))
-    throw std::runtime_error(name + ": a folder, not a log");
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot open " + name + ": " + std::strerror(errno));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(name + ": empty, no header");
   const std::vector<std::string> header = split_csv(line);
   const Layout l = layout_of(header, name);
-  std::vector<ImportedLog> logs;
-  std::map<std::string, std::size_t> by_variant;
+  LogSink sink(file, l);
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -110,28 +142,69 @@ std::vector<ImportedLog> read_logs(const std::filesystem::path& file) {
       if (in.eof()) break;
       bad_row(name, line_no, wrong);
     }
-    const std::string variant = l.variant ? fields[*l.variant] : std::string();
-    const auto [at, fresh] = by_variant.try_emplace(variant, logs.size());
-    if (fresh) {
-      std::string label = file.filename().string();
-      if (!variant.empty()) label += ": " + variant;
-      logs.push_back(ImportedLog{std::move(label), TraceStore(), l.columns, std::nullopt, l.bench});
-    }
-    ImportedLog& log = logs[at->second];
-    if (!log.samples.empty() && s.t < log.samples.back().t) {
-      bad_row(name, line_no,
-              "the time goes back (" + fields[l.fields[0].second] + " s after " +
-                  std::to_string(log.samples.back().t) + " s)");
-    }
     double armed = 0.0;
-    if (l.armed && !log.arm_t_s && parse(fields[*l.armed], armed) && armed != 0.0) {
-      log.arm_t_s = s.t;
-    }
-    log.samples.append(s);
+    if (l.armed && !parse(fields[*l.armed], armed)) armed = 0.0;
+    const std::string back = sink.add(s, l.variant ? fields[*l.variant] : std::string(), armed);
+    if (!back.empty()) bad_row(name, line_no, back);
   }
   if (in.bad()) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
-  if (logs.empty()) throw std::runtime_error(name + ": a header and no rows");
-  return logs;
+  return sink.take();
+}
+
+#ifdef VSA_HAVE_MATIO
+// A MATLAB file of one double vector per column, all of one length (the bench's .mat export).
+std::vector<ImportedLog> read_mat_logs(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  mat_t* mat = Mat_Open(name.c_str(), MAT_ACC_RDONLY);
+  if (mat == nullptr) throw std::runtime_error("cannot open " + name + " as a MATLAB file");
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;
+  std::string wrong;
+  while (matvar_t* v = Mat_VarReadNext(mat)) {
+    const bool vector = v->class_type == MAT_C_DOUBLE && !v->isComplex && v->rank == 2 &&
+                        (v->dims[0] == 1 || v->dims[1] == 1) && v->data != nullptr;
+    const std::size_t n = vector ? v->dims[0] * v->dims[1] : 0;
+    if (vector && (columns.empty() || n == columns.front().size())) {
+      const auto* data = static_cast<const double*>(v->data);
+      header.emplace_back(v->name != nullptr ? v->name : "");
+      columns.emplace_back(data, data + n);
+    } else if (wrong.empty()) {
+      wrong = std::string("variable ") + (v->name != nullptr ? v->name : "?") +
+              (vector ? " has another length than the first" : " is not a vector of doubles");
+    }
+    Mat_VarFree(v);
+  }
+  Mat_Close(mat);
+  if (header.empty()) throw std::runtime_error(name + ": no vector of doubles in it");
+  if (!wrong.empty()) throw std::runtime_error(name + ": " + wrong);
+  const Layout l = layout_of(header, name);
+  LogSink sink(file, l);
+  for (std::size_t row = 0; row < columns.front().size(); ++row) {
+    Sample s;
+    for (const auto& [member, i] : l.fields) s.*member = columns[i][row];
+    if (!std::isfinite(s.t)) bad_row(name, row + 1, "the time is " + std::to_string(s.t));
+    const std::string back = sink.add(s, std::string(), l.armed ? columns[*l.armed][row] : 0.0);
+    if (!back.empty()) bad_row(name, row + 1, back);
+  }
+  return sink.take();
+}
+#endif
+
+}  // namespace
+
+std::vector<ImportedLog> read_logs(const std::filesystem::path& file) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored)) {
+    throw std::runtime_error(file.string() + ": a folder, not a log");
+  }
+  if (file.extension() == ".mat") {
+#ifdef VSA_HAVE_MATIO
+    return read_mat_logs(file);
+#else
+    throw std::runtime_error(file.string() + ": .mat files need libmatio, which this build lacks");
+#endif
+  }
+  return read_csv_logs(file);
 }
 
 double aligning_offset_s(const ImportedLog& log) {

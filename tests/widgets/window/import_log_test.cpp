@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "vsa/hardware/log.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
 #include "vsa/widgets/window/main_window.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -165,6 +166,36 @@ TEST(ImportLog, AFileThatIsNoLogIsRefusedWithTheReasonAndNothingIsDrawn) {
   EXPECT_NE(test::status(w).find("no time column"), std::string::npos) << test::status(w);
   EXPECT_TRUE(w.model().logs().empty());
 }
+
+#ifdef VSA_HAVE_MATIO
+// The bench's .mat export of a log (hw::export_mat) imports as the same log as its CSV.
+TEST(ImportLog, TheMatExportOfABenchLogImportsAsItsCsvDoes) {
+  QTemporaryDir dir;
+  const std::string csv = dir.filePath(QStringLiteral("rig.csv")).toStdString();
+  const std::string mat = dir.filePath(QStringLiteral("rig.mat")).toStdString();
+  write_bench_log(csv);
+  hw::export_mat(hw::read_bench_csv(csv), mat);
+  MainWindow w;
+  w.model().open_default();
+  ASSERT_TRUE(w.model().import_log(csv)) << test::status(w);
+  ASSERT_TRUE(w.model().import_log(mat)) << test::status(w);
+  const workbench::ImportedLog& from_csv = w.model().logs()[0].log;
+  const workbench::ImportedLog& from_mat = w.model().logs()[1].log;
+  EXPECT_EQ(from_mat.label, "rig.mat");
+  EXPECT_TRUE(from_mat.bench_log);
+  ASSERT_TRUE(from_mat.arm_t_s.has_value());
+  EXPECT_EQ(*from_mat.arm_t_s, *from_csv.arm_t_s);
+  EXPECT_EQ(w.model().logs()[1].offset_s, -*from_mat.arm_t_s);
+  ASSERT_EQ(from_mat.samples.size(), static_cast<std::size_t>(kRows));
+  const std::vector<Sample> a = from_csv.samples.read(0, kRows),
+                            b = from_mat.samples.read(0, kRows);
+  for (int i = 0; i < kRows; ++i) {
+    ASSERT_EQ(a[i].t, b[i].t) << i;
+    ASSERT_EQ(a[i].theta, b[i].theta) << i;
+    ASSERT_EQ(a[i].T_pm, b[i].T_pm) << i;
+  }
+}
+#endif
 
 }  // namespace
 }  // namespace vsa::widgets

@@ -274,8 +274,9 @@ TEST(MainWindow, AtFullSpeedTheLivePlotKeepsDrawingTheRun) {
   ASSERT_TRUE(test::wait_until([&] { return tabs->framesDrawn() >= frames + 5; }, 20000));
   EXPECT_TRUE(w.model().worker().running() || w.model().worker().finished());
   // The next frame holds the run drained so far: it reaches the newest sample (within a pixel
-  // column: the plot draws the min and max of each column from the model's store) and the
-  // extremes of θ are drawn (the store's envelope keeps floats).
+  // column) and the extremes of θ are drawn. Up to 4 samples a pixel column the plot draws the
+  // store's raw samples, beyond that each column's min and max from its envelope, which keeps
+  // floats (a loaded machine has drained fewer samples by now: the repeat of 2026-12-25 saw both).
   live->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
   const workbench::TraceStore& run = w.model().live_samples();
   ASSERT_GT(run.size(), 100u);
@@ -295,8 +296,9 @@ TEST(MainWindow, AtFullSpeedTheLivePlotKeepsDrawingTheRun) {
     drawn_lo = std::min(drawn_lo, it->value);
     drawn_hi = std::max(drawn_hi, it->value);
   }
-  EXPECT_EQ(drawn_lo, static_cast<double>(static_cast<float>(lo)));
-  EXPECT_EQ(drawn_hi, static_cast<double>(static_cast<float>(hi)));
+  const bool raw_drawn = theta->dataCount() == static_cast<int>(run.size());
+  EXPECT_EQ(drawn_lo, raw_drawn ? lo : static_cast<double>(static_cast<float>(lo))) << raw_drawn;
+  EXPECT_EQ(drawn_hi, raw_drawn ? hi : static_cast<double>(static_cast<float>(hi))) << raw_drawn;
 }
 
 TEST(MainWindow, RunActionSaysPauseResumeAndRunAgainWhenFinished) {

@@ -33,7 +33,7 @@ LogsPanel::LogsPanel(QWidget* parent) : QWidget(parent) {
   v->addStretch(1);
   connect(import_, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getOpenFileName(this, tr("Import a log"), QString(),
-                                                   tr("Logs and runs (*.csv)"));
+                                                   tr("Logs and runs (*.csv *.mat)"));
     if (!f.isEmpty()) emit importRequested(f);
   });
 }

@@ -1,9 +1,10 @@
 #pragma once
 // A log or a run read from a file to lay beside the runs (issue 16): a bench log (the CSV the
 // bench writes: the rig's clock is its time, the torque the rig reports applying is T_pm, and its
-// first armed row is the arm) or a `vsa-sim run` CSV (one log per variant in it). Columns are
-// matched to vsa::Sample by name (kSampleColumns); the others are left out. The rows go into a
-// TraceStore as they are read, so an hours-long bench log is never held whole.
+// first armed row is the arm), its .mat export (one double vector per column, read with libmatio)
+// or a `vsa-sim run` CSV (one log per variant in it). Columns are matched to vsa::Sample by name
+// (kSampleColumns); the others are left out. A CSV's rows go into a TraceStore as they are read,
+// so an hours-long bench log is never held whole (a .mat file is read whole, as matio reads it).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,7 +32,8 @@ struct LogOverlay {
 // runs start (their controller engages at t = 0).
 double aligning_offset_s(const ImportedLog& log);
 
-// Throws std::runtime_error naming the file and, for a bad row, its line: no header, no time
+// Throws std::runtime_error naming the file and, for a bad row, its line (its row in a .mat
+// file): not a MATLAB file, variables of other lengths or types, no header, no time
 // column, no column of vsa::Sample besides the time, a field that is not a number, a row of
 // another length than the header, a time that is not finite or goes back, no rows.
 std::vector<ImportedLog> read_logs(const std::filesystem::path& file);
