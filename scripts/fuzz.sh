@@ -3,8 +3,8 @@
 #   decoder   the wire decoders (COBS/CRC stream, raw frames, CAN reassembly)
 #   scenario  the scenario / study reader (JSON text plus --set overrides)
 #   slcan     the SLCAN line parser and the SLCAN transport's line splitting
-# Usage: scripts/fuzz.sh [seconds per target] [target…]   (default 20 s each, all three: CI runs
-# it with the default). Corpora are kept in build-fuzz/corpus-<target>; a crash leaves its input
+# Usage: scripts/fuzz.sh [seconds per target] [target…]   (default 20 s each, all three; CI runs
+# it with 10). Corpora are kept in build-fuzz/corpus-<target>; a crash leaves its input
 # in build-fuzz/ (crash-…) and fails the script.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

@@ -32,5 +32,6 @@ stage "test sanitize" ctest --preset sanitize -j "$(nproc)"
 stage "build tsan" bash scripts/build.sh tsan
 stage "test tsan" ctest --preset tsan -LE hardware -j "$(nproc)"
 stage "test tsan hardware" ctest --preset tsan -L hardware -j 1
-# The wire decoder under libFuzzer + ASan/UBSan for a short while (hardware/, issue 5).
-stage fuzz bash scripts/fuzz.sh 20
+# The wire decoders, the scenario reader and the SLCAN parser under libFuzzer + ASan/UBSan, 10 s
+# each (issue 5); 20 s each had the command at 1767 s of its 30 minutes on the 2-core CI (issue 19).
+stage fuzz bash scripts/fuzz.sh 10
