@@ -77,6 +77,34 @@ TEST(SimWorker, PausedRunDoesNotAdvanceAndStepGivesOneSample) {
   EXPECT_EQ(got.size(), 2u);
 }
 
+// A step asked for right after a load is the new run's, however the worker's thread is placed
+// against the calls: it must neither be lost (the worker cleared the requests it had not seen
+// while idle) nor taken by the run the load replaced (then dropped as an old generation's). 300
+// tries, each a load, a wait of 0–300 µs (the worker builds that run meanwhile, or is idle
+// again), a second load and at once a step: each gives the t = 0 sample and the one after it.
+TEST(SimWorker, AStepRightAfterALoadIsNeverLostOrTakenByThePreviousRun) {
+  SimWorker w;
+  const ValidatedScenario s = checked(test::short_closed_loop());
+  for (int attempt = 0; attempt < 300; ++attempt) {
+    w.load(s);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(attempt);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    w.load(s);
+    w.step();
+    std::vector<Sample> got;
+    ASSERT_TRUE(test::wait_until(
+        [&] {
+          w.drain([&](const Sample& x) { got.push_back(x); });
+          return got.size() >= 2;
+        },
+        5000))
+        << "attempt " << attempt << ": " << got.size() << " samples";
+    EXPECT_EQ(got[0].t, 0.0) << "attempt " << attempt;
+    EXPECT_NEAR(got[1].t, 1e-3, 1e-12) << "attempt " << attempt;
+  }
+}
+
 TEST(SimWorker, TuneReachesTheRunningSimulation) {
   SimWorker w;
   w.set_speed(0.5);  // slow enough that the change lands mid-run

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <thread>
 #include <utility>
 
 namespace vsa::workbench {
@@ -102,13 +103,20 @@ void SimWorker::loop() {
         set_error(e.what());
       }
     }
+    // A load posted since this run was taken: take it before anything else, so that a step or
+    // a run asked for after that load is never spent on the run it replaced.
+    if (gen != generation_.load(std::memory_order_acquire)) {
+      std::this_thread::yield();  // load() posts its run right after counting it
+      continue;
+    }
     const bool stepping = steps_requested_.load() > 0;
     if (!sim || sim->finished() || !(running_.load() || stepping)) {
-      if (sim && sim->finished() && gen == generation_.load()) {
+      if (sim && sim->finished()) {
         running_.store(false);  // first: whoever sees finished() also sees !running()
         finished_.store(true);
       }
-      steps_requested_.store(0);
+      // Step requests are not cleared here: one may have come in since they were read. A finished
+      // or failed run keeps them until the next load() clears them.
       idle(kIdleWait);
       continue;
     }
