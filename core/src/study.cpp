@@ -89,24 +89,38 @@ Study parse_study(const json& j, const std::string& origin,
     const json& plots = r.raw("plots");
     if (!plots.is_array()) r.fail("plots", "expected an array");
     for (std::size_t i = 0; i < plots.size(); ++i) {
-      detail::JsonReader p(plots[i], "plots[" + std::to_string(i) + "]", origin);
-      PlotSpec spec;
-      spec.title = p.string("title", "");
-      spec.x = p.string("x", "t");
-      check_column(p, "x", spec.x);
-      const json& y = p.raw("y");
-      if (!y.is_array()) p.fail("y", "expected an array of column names");
-      for (const json& name : y) {
-        if (!name.is_string()) p.fail("y", "column names must be strings");
-        spec.y.push_back(name.get<std::string>());
-        check_column(p, "y", spec.y.back());
-      }
-      p.finish();
-      study.plots.push_back(std::move(spec));
+      study.plots.push_back(parse_plot_spec(plots[i], "plots[" + std::to_string(i) + "]", origin));
     }
   }
   r.finish();
   return study;
+}
+
+PlotSpec parse_plot_spec(const json& j, const std::string& where, const std::string& origin) {
+  detail::JsonReader p(j, where, origin);
+  PlotSpec spec;
+  spec.title = p.string("title", "");
+  spec.x = p.string("x", "t");
+  check_column(p, "x", spec.x);
+  const auto columns = [&](const char* key, std::vector<std::string>& out) {
+    const json& names = p.raw(key);
+    if (!names.is_array()) p.fail(key, "expected an array of column names");
+    for (const json& name : names) {
+      if (!name.is_string()) p.fail(key, "column names must be strings");
+      out.push_back(name.get<std::string>());
+      check_column(p, key, out.back());
+    }
+  };
+  columns("y", spec.y);
+  if (p.has("y2")) columns("y2", spec.y2);
+  p.finish();
+  return spec;
+}
+
+json to_json(const PlotSpec& p) {
+  json j{{"title", p.title}, {"y", p.y}, {"x", p.x}};
+  if (!p.y2.empty()) j["y2"] = p.y2;
+  return j;
 }
 
 Study parse_study_text(std::string_view text, const std::string& origin,

@@ -76,6 +76,7 @@ inline bool wait_until(const std::function<bool()>& pred, int timeout_ms = 10000
 struct Recorder : workbench::WorkbenchObserver {
   std::vector<std::string> messages;
   int results = 0, restarts = 0, edits = 0, finished = 0, pinned = 0, logs = 0;
+  std::vector<workbench::PlotArea> layouts;  // each layout_changed, in order
   void message(const std::string& text, bool /*error*/) override { messages.push_back(text); }
   void results_changed() override { ++results; }
   void live_restarted(bool /*layout_changed*/) override { ++restarts; }
@@ -83,6 +84,7 @@ struct Recorder : workbench::WorkbenchObserver {
   void live_finished() override { ++finished; }
   void reference_pinned() override { ++pinned; }
   void logs_changed() override { ++logs; }
+  void layout_changed(workbench::PlotArea area) override { layouts.push_back(area); }
   std::string last() const { return messages.empty() ? std::string() : messages.back(); }
 };
 

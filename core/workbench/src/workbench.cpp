@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "vsa/core/report.hpp"
@@ -69,6 +70,7 @@ bool Workbench::open_study(const std::filesystem::path& path) {
 
 void Workbench::load(Study study, const std::string& path, int variant) {
   const bool closed_loop = scenario().closed_loop();
+  study_layout_.reset();  // the layout edited was that study's: this one shows its own
   doc_.load(std::move(study), path, variant);
   if (observer_ != nullptr) observer_->study_loaded();
   load_live(scenario().closed_loop() != closed_loop);
@@ -257,7 +259,8 @@ bool Workbench::import_log(const std::filesystem::path& file) {
         << "–" << read[i].samples.back().t << " s";
     if (read[i].arm_t_s) msg << ", armed at " << *read[i].arm_t_s << " s";
     const double offset_s = aligning_offset_s(read[i]);  // aligned at once, as Align does
-    logs_.push_back(LogOverlay{std::move(read[i]), offset_s});
+    logs_.push_back(
+        LogOverlay{std::move(read[i]), offset_s, std::filesystem::absolute(file).string(), i});
   }
   msg << (read.size() > 1 ? "; each" : "; drawn") << " with its arm (or first row) at t = 0";
   if (observer_ != nullptr) observer_->logs_changed();
@@ -293,6 +296,38 @@ void Workbench::remove_log(std::size_t index) {
   if (observer_ != nullptr) observer_->logs_changed();
 }
 
+PanelLayout Workbench::layout(PlotArea area) const {
+  if (area == PlotArea::kLive) return live_layout_ ? *live_layout_ : live_panels(scenario());
+  return study_layout_ ? *study_layout_ : study_panels(doc_.study());
+}
+
+bool Workbench::layout_edited(PlotArea area) const {
+  return area == PlotArea::kLive ? live_layout_.has_value() : study_layout_.has_value();
+}
+
+EditResult Workbench::edit_layout(PlotArea area, const LayoutEdit& edit) {
+  PanelLayout edited = layout(area);
+  if (std::string why = apply_layout_edit(edited, edit); !why.empty()) {
+    say("Layout not changed: " + why);
+    return {false, why};
+  }
+  user_layout(area) = std::move(edited);
+  layout_changed(area);
+  return {true, {}};
+}
+
+void Workbench::reset_layout(PlotArea area) {
+  user_layout(area).reset();
+  layout_changed(area);
+  say(std::string("The ") + (area == PlotArea::kLive ? "Live" : "Study") +
+          " plot has its default panels again",
+      false);
+}
+
+void Workbench::layout_changed(PlotArea area) {
+  if (observer_ != nullptr) observer_->layout_changed(area);
+}
+
 bool Workbench::start_lesson(const Lesson& lesson) {
   if (!open_study(resource_dir() / "studies" / lesson.study)) return false;
   select_variant(lesson.variant);
@@ -307,6 +342,9 @@ bool Workbench::save_session(const std::filesystem::path& path) {
   s.scenario = scenario();
   s.speed = worker_.speed();
   s.tab = tab_;
+  s.live_layout = live_layout_;
+  s.study_layout = study_layout_;
+  for (const LogOverlay& o : logs_) s.logs.push_back({o.file, o.part, o.offset_s});
   try {
     workbench::save_session(path, s);
   } catch (const std::exception& e) {
@@ -340,21 +378,44 @@ bool Workbench::open_session(const std::filesystem::path& path) {
     say(std::string("Session not opened: ") + e.what());
     return false;
   }
+  // Its logs read again from their files; one that is gone or changed is left out and named.
+  std::vector<LogOverlay> logs;
+  std::string left_out;
+  for (const SessionLog& l : s.logs) {
+    try {
+      std::vector<ImportedLog> read = read_logs(l.file);
+      if (l.part >= read.size()) {
+        throw std::runtime_error(l.file + ": has " + std::to_string(read.size()) +
+                                 " logs, the session's was number " + std::to_string(l.part + 1));
+      }
+      logs.push_back({std::move(read[l.part]), l.offset_s, l.file, l.part});
+    } catch (const std::exception& e) {
+      left_out += std::string("; log left out: ") + e.what();
+    }
+  }
   // The study first, as its file has it (its values are what a reset restores), then the
   // session's edited scenario as the live one.
   const bool closed_loop = scenario().closed_loop();
+  live_layout_ = s.live_layout;
+  study_layout_ = s.study_layout;
+  logs_ = std::move(logs);
   doc_.load(std::move(st), s.study, s.variant);
   if (observer_ != nullptr) observer_->study_loaded();
   doc_.replace_live(s.scenario);
   set_speed(s.speed);
   load_live(scenario().closed_loop() != closed_loop);
-  tab_ = s.tab;
   session_path_ = path.string();
+  if (observer_ != nullptr) {
+    observer_->logs_changed();
+    observer_->layout_changed(PlotArea::kLive);
+    observer_->layout_changed(PlotArea::kStudy);
+  }
+  tab_ = s.tab;  // after the views were told (a view may show the tab its change is drawn on)
   if (observer_ != nullptr) {
     observer_->session_opened();
     observer_->file_used(session_path_);
   }
-  say("Opened the session " + path.string(), false);
+  say("Opened the session " + path.string() + left_out, !left_out.empty());
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <qcustomplot.h>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "vsa/widgets/plots/plot_view.hpp"
@@ -111,6 +112,41 @@ TEST(PlotViewStorage, AReservedTraceTakesTheWholeRunWithoutMovingItsPoints) {
   const auto* curve = qobject_cast<const QCPCurve*>(view.customPlot()->plottable(1));
   ASSERT_EQ(curve->data()->size(), kBatches * kBatch);
   EXPECT_EQ((curve->data()->constEnd() - 1)->t, kBatches * kBatch - 1);  // in order, none lost
+}
+
+// A panel drawn against a column (an X–Y panel of the free layout) over a store that grows, as the
+// live run's does: the curve takes the samples as they come, every n-th once it is long, and
+// never holds more than 2 × kCurvePoints points.
+TEST(PlotViewStorage, AnXyPanelOfAGrowingStoreFillsAsItGrowsAndStaysBounded) {
+  PlotView view;
+  view.setPanels({PlotSpec{"Phase", {"omega"}, "theta"}});
+  workbench::TraceStore store;
+  const int series = view.addSeries(QString(), SeriesRole::kRun);
+  view.setSeriesData(series, store);
+  auto* curve = static_cast<QCPCurve*>(view.plottable(series, 0, 0));
+  const std::size_t total = 5 * PlotView::kCurvePoints + 123;
+  std::vector<Sample> all(total);
+  for (std::size_t i = 0; i < total; ++i) {
+    all[i].t = 1e-4 * static_cast<double>(i);
+    all[i].theta = static_cast<double>(i);  // x is the sample's index
+    all[i].omega = std::sin(1e-3 * static_cast<double>(i));
+  }
+  for (std::size_t at = 0; at < total; at += 997) {  // drains of 997 samples
+    const std::span<const Sample> batch(all.data() + at, std::min<std::size_t>(997, total - at));
+    store.append(batch);
+    view.storeGrew(series, batch);
+    ASSERT_LE(curve->dataCount(), 2 * PlotView::kCurvePoints);
+  }
+  // Every n-th sample from the first, n a power of two: here 4 (110 123 samples, ≤ 40 000 points).
+  ASSERT_GE(curve->dataCount(), PlotView::kCurvePoints);
+  const double step = curve->data()->at(1)->key;
+  EXPECT_EQ(step, 4.0);
+  int k = 0;
+  for (auto it = curve->data()->constBegin(); it != curve->data()->constEnd(); ++it, ++k) {
+    ASSERT_EQ(it->key, step * k) << "point " << k;
+    ASSERT_EQ(it->value, all[static_cast<std::size_t>(step) * static_cast<std::size_t>(k)].omega);
+  }
+  EXPECT_EQ(static_cast<std::size_t>(k), (total + 3) / 4);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST(StudyFigure, OverlaysEveryVariantUnderTheStudyTitle) {
     runs.push_back({v.label, workbench::TraceStore::from(run(v.scenario)), {}});
   }
   PlotView view;
-  show_study(view, st, runs);
+  show_study(view, st, workbench::study_panels(st), runs);
   view.resize(800, 600);
   view.show();
   view.customPlot()->replot();  // a stored run's traces hold what the frame shows
@@ -78,15 +78,6 @@ TEST(StudyFigure, ADivergingVariantThrowsItsOwnErrorNamingTheVariantAndWritesNot
     EXPECT_NE(std::string(e.what()).find("variant \"runaway\""), std::string::npos) << e.what();
   }
   EXPECT_FALSE(QFileInfo::exists(path));
-}
-
-TEST(StudyFigure, OpenLoopStudyWithoutPlotsGetsTheLivePanels) {
-  Study st;
-  Scenario s;
-  st.variants.push_back({"open loop", s});
-  EXPECT_EQ(study_panels(st).size(), live_panels(s).size());
-  s.controller.type = ControllerType::kDobSmc;
-  EXPECT_GT(live_panels(s).size(), study_panels(st).size());  // closed loop adds e1 and s1
 }
 
 }  // namespace

@@ -23,6 +23,23 @@ QString axis_label(const PlotSpec& spec) {
                         : QStringLiteral("%1 [%2]").arg(QString::fromStdString(spec.title), unit);
 }
 
+}  // namespace
+
+QString right_axis_label(const PlotSpec& spec) {
+  QStringList symbols;
+  QString unit;
+  for (const std::string& name : spec.y2) {
+    const SampleColumn* c = find_sample_column(name);
+    if (c == nullptr) continue;
+    symbols << utf8(c->symbol);
+    unit = utf8(c->unit);
+  }
+  if (symbols.isEmpty()) return {};
+  return QStringLiteral("%1 [%2]").arg(symbols.join(QStringLiteral(", ")), unit);
+}
+
+namespace {
+
 QString x_label(const std::string& spec) {
   const XColumn x = x_column(spec);
   if (x.column == nullptr) return QString::fromStdString(spec);
@@ -59,6 +76,12 @@ PanelParts add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last
   plot->plotLayout()->addElement(row, 0, rect);
   rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
   rect->axis(QCPAxis::atLeft)->setLabel(axis_label(spec));
+  if (!spec.y2.empty()) {  // a second unit: its own axis, without a second grid
+    QCPAxis* right = rect->axis(QCPAxis::atRight);
+    right->setVisible(true);
+    right->grid()->setVisible(false);
+    right->setLabel(right_axis_label(spec));
+  }
   if (spec.x != "t") {
     rect->axis(QCPAxis::atBottom)->setLabel(x_label(spec.x));
   } else if (last) {

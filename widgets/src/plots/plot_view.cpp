@@ -251,10 +251,20 @@ QString PlotView::readoutAt(int panel, double t) const {
       if (!graph->visible()) continue;
       const auto it = graph->data()->findBegin(t, false);
       if (it == graph->data()->constEnd()) continue;
-      parts << QStringLiteral("%1 = %2").arg(graph->name()).arg(it->value, 0, 'g', 4);
+      QString part = QStringLiteral("%1 = %2").arg(graph->name()).arg(it->value, 0, 'g', 4);
+      // Two units in the panel: each value with its own.
+      if (!panels_[pi].spec.y2.empty()) {
+        for (const SampleColumn& c : kSampleColumns) {
+          if (c.member == trace.y) part += QStringLiteral(" %1").arg(utf8(c.unit));
+        }
+      }
+      parts << part;
     }
   }
   if (parts.isEmpty()) return {};
+  if (!panels_[pi].spec.y2.empty()) {
+    return QStringLiteral("t = %1 s │ %2").arg(t, 0, 'f', 4).arg(parts.join(QStringLiteral(", ")));
+  }
   const SampleColumn* y =
       panels_[pi].spec.y.empty() ? nullptr : find_sample_column(panels_[pi].spec.y.front());
   return QStringLiteral("t = %1 s │ %2%3")
@@ -283,6 +293,11 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
     p.rect = parts.rect;
     p.legend = parts.legend;
     p.label = p.rect->axis(QCPAxis::atLeft)->label();
+    if (!p.spec.y2.empty()) {  // the wheel and a drag move both value axes with the time
+      const QList<QCPAxis*> values{p.rect->axis(QCPAxis::atLeft), p.rect->axis(QCPAxis::atRight)};
+      p.rect->setRangeDragAxes({p.rect->axis(QCPAxis::atBottom)}, values);
+      p.rect->setRangeZoomAxes({p.rect->axis(QCPAxis::atBottom)}, values);
+    }
     p.short_label = short_axis_label(p.spec);
     if (p.time_axis) {
       connect(p.rect->axis(QCPAxis::atBottom),
@@ -341,16 +356,21 @@ int PlotView::addSeries(const QString& label, SeriesRole role, int colour) {
     QCPLegend* legend = p.legend;
     const XColumn xc = x_column(p.spec.x);
     int column = 0;
-    for (const std::string& col : p.spec.y) {
-      const SampleColumn* yc = find_sample_column(col);
+    // The left axis's columns, then the right one's: a trace's column index counts both.
+    std::vector<std::pair<const std::string*, bool>> columns;
+    for (const std::string& col : p.spec.y) columns.emplace_back(&col, false);
+    for (const std::string& col : p.spec.y2) columns.emplace_back(&col, true);
+    for (const auto& [col, right] : columns) {
+      const SampleColumn* yc = find_sample_column(*col);
       if (yc == nullptr || xc.column == nullptr) continue;
       Trace trace;
       trace.x = xc.column->member;
       trace.x_minus = xc.minus != nullptr ? xc.minus->member : nullptr;
       trace.y = yc->member;
       trace.curve = !p.time_axis;
+      trace.right = right;
       QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
-      QCPAxis* ya = p.rect->axis(QCPAxis::atLeft);
+      QCPAxis* ya = p.rect->axis(right ? QCPAxis::atRight : QCPAxis::atLeft);
       if (trace.curve) {
         trace.plottable = new QCPCurve(xa, ya);
       } else {
@@ -428,10 +448,11 @@ void PlotView::setSeriesData(int series, const workbench::TraceStore& samples) {
   const std::size_t n = samples.size();
   // X–Y traces: every n-th raw sample (a decimated curve; the envelope pairs no x with y).
   std::vector<Sample> every_nth;
-  const std::size_t stride = std::max<std::size_t>(1, (n + kCurvePoints - 1) / kCurvePoints);
+  s.curve_stride = std::max<std::size_t>(1, (n + kCurvePoints - 1) / kCurvePoints);
+  s.curve_seen = n;
   samples.for_each_piece(0, n, [&, i = std::size_t{0}](std::span<const Sample> piece) mutable {
     for (const Sample& x : piece) {
-      if (i++ % stride == 0) every_nth.push_back(x);
+      if (i++ % s.curve_stride == 0) every_nth.push_back(x);
     }
   });
   for (auto& panel : s.traces) {
@@ -598,13 +619,42 @@ void PlotView::widenBounds(Trace& trace, double x, double y) {
 void PlotView::storeGrew(int series, std::span<const Sample> samples) {
   Series& s = series_.at(static_cast<std::size_t>(series));
   if (samples.empty() || !s.store) return;
+  // X–Y traces take every curve_stride-th sample; past 2 × kCurvePoints points they keep every
+  // other one and the stride doubles, so that a long run's curve stays at most that many points.
+  std::vector<Sample> every_nth;
+  for (const Sample& x : samples) {
+    if (s.curve_seen++ % s.curve_stride == 0) every_nth.push_back(x);
+  }
+  bool thin = false;
   for (std::size_t pi = 0; pi < s.traces.size(); ++pi) {
-    if (!panels_[pi].time_axis) continue;  // X–Y traces of a store are drawn from it once
     for (Trace& trace : s.traces[pi]) {
+      if (trace.curve) {
+        appendTrace(trace, every_nth);
+        thin = thin || static_cast<QCPCurve*>(trace.plottable)->dataCount() > 2 * kCurvePoints;
+        continue;
+      }
       for (const Sample& x : samples) widenBounds(trace, x.t + s.t_offset_s, x.*trace.y);
     }
   }
+  if (thin) thinCurves(s);
   filled_.reset();  // the next frame reads the window again, with the new samples
+}
+
+void PlotView::thinCurves(Series& s) {
+  s.curve_stride *= 2;
+  for (auto& panel : s.traces) {
+    for (Trace& trace : panel) {
+      if (!trace.curve) continue;
+      auto* points = static_cast<QCPCurve*>(trace.plottable)->data().data();
+      QVector<QCPCurveData> kept;
+      kept.reserve(points->size() / 2 + 1);
+      int i = 0;
+      for (auto it = points->constBegin(); it != points->constEnd(); ++it, ++i) {
+        if (i % 2 == 0) kept.append(*it);
+      }
+      points->set(kept, true);
+    }
+  }
 }
 
 void PlotView::appendPoints(Trace& trace, const QVector<double>& xs, const QVector<double>& ys) {
@@ -729,8 +779,9 @@ void PlotView::fitValues() {
     QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
     // Autoscale undoes a time zoom as well: the whole span again.
     if (p.time_axis && span_t1_s_ > span_t0_s_) xa->setRange(span_t0_s_, span_t1_s_);
-    bool first = true;
-    QCPRange yr, xr;
+    // Each y axis fits its own traces; the x range all of them.
+    bool first = true, first_right = true;
+    QCPRange yr, xr, yr_right;
     for (const Series& s : series_) {
       for (const Trace& trace : s.traces[pi]) {
         if (trace.x_lo > trace.x_hi || !trace.plottable->visible()) continue;
@@ -742,20 +793,28 @@ void PlotView::fitValues() {
           r = trace.plottable->getValueRange(found, QCP::sdBoth, xa->range());
           if (!found) continue;
         }
-        if (first) {
-          yr = r;
+        if (first && first_right) {
           xr = k;
-          first = false;
         } else {
-          yr.expand(r);
           xr.expand(k);
+        }
+        bool& none = trace.right ? first_right : first;
+        QCPRange& range = trace.right ? yr_right : yr;
+        if (none) {
+          range = r;
+          none = false;
+        } else {
+          range.expand(r);
         }
       }
     }
-    if (first) continue;
-    const double pad = std::max(yr.size() * 0.06, 1e-9 + std::abs(yr.center()) * 1e-3);
-    ya->setRange(yr.lower - pad, yr.upper + pad);
-    if (!p.time_axis) xa->setRange(xr.lower, xr.upper);
+    const auto fit = [](QCPAxis* axis, const QCPRange& r) {
+      const double pad = std::max(r.size() * 0.06, 1e-9 + std::abs(r.center()) * 1e-3);
+      axis->setRange(r.lower - pad, r.upper + pad);
+    };
+    if (!first) fit(ya, yr);
+    if (!first_right) fit(p.rect->axis(QCPAxis::atRight), yr_right);
+    if ((!first || !first_right) && !p.time_axis) xa->setRange(xr.lower, xr.upper);
   }
 }
 
@@ -821,8 +880,14 @@ void PlotView::setTriggerMarks(double t_s, const QString& column, double level) 
     p.trigger_t->setVisible(shown);
     p.trigger_t->point1->setCoords(t_s, 0.0);
     p.trigger_t->point2->setCoords(t_s, 1.0);
-    const bool drawn = std::find(p.spec.y.begin(), p.spec.y.end(), name) != p.spec.y.end();
-    p.trigger_level->setVisible(shown && drawn);
+    const bool left = std::find(p.spec.y.begin(), p.spec.y.end(), name) != p.spec.y.end();
+    const bool right = std::find(p.spec.y2.begin(), p.spec.y2.end(), name) != p.spec.y2.end();
+    // At the level on the axis the column is drawn against.
+    for (QCPItemPosition* pos : {p.trigger_level->point1, p.trigger_level->point2}) {
+      pos->setAxes(p.rect->axis(QCPAxis::atBottom),
+                   p.rect->axis(right ? QCPAxis::atRight : QCPAxis::atLeft));
+    }
+    p.trigger_level->setVisible(shown && (left || right));
     p.trigger_level->point1->setCoords(0.0, level);
     p.trigger_level->point2->setCoords(1.0, level);
   }

@@ -7,28 +7,9 @@
 
 namespace vsa::widgets {
 
-std::vector<PlotSpec> live_panels(const Scenario& s) {
-  if (s.closed_loop()) {
-    return {{"Angles", {"theta", "theta_pm", "theta_d"}, "t"},
-            {"Velocity", {"omega"}, "t"},
-            {"Torques", {"T_pm", "T_a", "T_vs", "T_f", "T_d", "T_d_hat"}, "t"},
-            {"Error e1", {"e1"}, "t"},
-            {"Sliding s1", {"s1"}, "t"},
-            {"Stiffness", {"K"}, "t"}};
-  }
-  return {{"Angles", {"theta", "theta_pm"}, "t"},
-          {"Velocity", {"omega", "omega_pm"}, "t"},
-          {"Torques", {"T_pm", "T_a", "T_vs", "T_f", "T_g"}, "t"},
-          {"Stiffness", {"K"}, "t"}};
-}
-
-std::vector<PlotSpec> study_panels(const Study& study) {
-  if (!study.plots.empty() || study.variants.empty()) return study.plots;
-  return live_panels(study.variants.front().scenario);
-}
-
-void show_study(PlotView& view, const Study& study, const std::vector<workbench::RunResult>& runs) {
-  view.setPanels(study_panels(study));
+void show_study(PlotView& view, const Study& study, const workbench::PanelLayout& panels,
+                const std::vector<workbench::RunResult>& runs) {
+  view.setPanels(panels);
   view.setTitle(QString::fromStdString(study.title.empty() ? study.name : study.title));
   double t_end = 0.0;
   int colour = 0;
@@ -59,7 +40,7 @@ bool render_study(const Study& study, const QString& path, int width, int height
     }
   }
   PlotView view;
-  show_study(view, study, runs);
+  show_study(view, study, workbench::study_panels(study), runs);
   const int panels = static_cast<int>(std::max<std::size_t>(1, view.panelCount()));
   return view.exportImage(path, error, width, height > 0 ? height : 60 + 260 * panels);
 }

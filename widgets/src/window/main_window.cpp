@@ -13,6 +13,7 @@
 #include "vsa/widgets/identify/identify_menu.hpp"
 #include "vsa/widgets/plots/measure_panel.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
+#include "vsa/widgets/plots/signal_list.hpp"
 #include "vsa/widgets/window/file_actions.hpp"
 #include "vsa/widgets/window/help_menu.hpp"
 #include "vsa/widgets/window/plot_tabs.hpp"
@@ -36,6 +37,7 @@ MainWindow::MainWindow(QWidget* parent)
                            [this](const QString& action) { return files_->mayDiscard(action); });
   status_ = new StatusLine(statusBar());
   addMeasure();
+  addSignals();
   auto* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
   addIdentifyMenu(this, model_, [this](const std::vector<FittedValue>& values) {
@@ -54,6 +56,7 @@ MainWindow::MainWindow(QWidget* parent)
     model_.set_tab(tab);
     status_->clearReadout();  // it read another tab's plot
     measureShownTab();
+    showSignalTarget();
   });
   docks_->loadLessons();
 
@@ -116,6 +119,7 @@ void MainWindow::study_loaded() {
   run_->showVariants();
   docks_->showStudy();
   tabs_->showStudy();
+  showSignalTarget();
   setWindowTitle(tr("VSA Workbench — %1")
                      .arg(QString::fromStdString(study.title.empty() ? study.name : study.title)));
 }
@@ -137,6 +141,7 @@ void MainWindow::live_restarted(bool layout_changed) {
   status_->restartLive(model_.scenario().sim.output_dt);
   run_->showOutputStep(model_.scenario().sim.output_dt);
   run_->showRunState();
+  showSignalTarget();  // open ↔ closed loop has other default live panels
 }
 
 void MainWindow::live_finished() {
@@ -154,14 +159,50 @@ void MainWindow::results_changed() {
 
 void MainWindow::reference_pinned() {
   tabs_->showReference();
+  signals_->setSources(model_.document().reference().has_value(), model_.logs());
   measure_->scheduleRefresh();  // a row for the reference's traces
 }
 
 void MainWindow::logs_changed() {
-  tabs_->showResults(model_.document().results());  // the logs are drawn beside the runs
+  tabs_->logsChanged();  // the logs are drawn beside the runs, on the Live and Study plots
   tabs_->showStudyTab();
   docks_->showLogs();
+  signals_->setSources(model_.document().reference().has_value(), model_.logs());
   measure_->scheduleRefresh();  // a row for each log's traces
+}
+
+void MainWindow::layout_changed(workbench::PlotArea area) {
+  tabs_->layoutChanged(area);
+  showSignalTarget();
+  measure_->scheduleRefresh();  // the traces between the cursors are the new panels'
+}
+
+void MainWindow::addSignals() {
+  // Tabbed behind the lessons on the right: the docks keep their sizes and places.
+  signals_ = new SignalList(this);
+  auto* dock = new QDockWidget(tr("Signals"), this);
+  dock->setObjectName(QStringLiteral("dock.signals"));
+  dock->setWidget(signals_);
+  auto* lessons = findChild<QDockWidget*>(QStringLiteral("dock.lessons"));
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  if (lessons != nullptr) {
+    tabifyDockWidget(lessons, dock);
+    lessons->raise();
+  }
+  connect(signals_, &SignalList::editRequested, this, [this](const workbench::LayoutEdit& e) {
+    if (const auto area = tabs_->shownArea()) model_.edit_layout(*area, e);
+  });
+  showSignalTarget();
+}
+
+void MainWindow::showSignalTarget() {
+  const auto area = tabs_->shownArea();
+  if (!area) {
+    signals_->setTarget(QString(), {});
+    return;
+  }
+  signals_->setTarget(*area == workbench::PlotArea::kLive ? tr("Live") : tr("Study"),
+                      model_.layout(*area));
 }
 
 void MainWindow::addMeasure() {

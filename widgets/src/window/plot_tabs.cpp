@@ -54,12 +54,22 @@ PlotTabs::PlotTabs(workbench::Workbench& model, QWidget* parent)
   xy_->setPanels({PlotSpec{"T_vs (mechanism)", {"T_vs"}, "theta"},
                   PlotSpec{"T_a (transmission)", {"T_a"}, "theta_pm-theta"}});
   for (PlotView* v : {live_, study_}) connect(v, &PlotView::readout, this, &PlotTabs::readout);
+  // The free layout: the views ask, the model edits (or refuses, with a message), and
+  // layoutChanged lays the view out again.
+  for (const auto& [view, area] : {std::pair{live_, workbench::PlotArea::kLive},
+                                   std::pair{study_, workbench::PlotArea::kStudy}}) {
+    view->setLayoutEditable(true);
+    connect(view, &PlotView::layoutEditRequested, this,
+            [this, a = area](const workbench::LayoutEdit& e) { model_.edit_layout(a, e); });
+    connect(view, &PlotView::layoutResetRequested, this,
+            [this, a = area] { model_.reset_layout(a); });
+  }
   connect(&drain_timer_, &QTimer::timeout, this, &PlotTabs::drain);
   drain_timer_.start(kDrainIntervalMs);
 }
 
 void PlotTabs::showStudy() {
-  show_study(*study_, model_.document().study(), {});
+  show_study(*study_, model_.document().study(), model_.layout(workbench::PlotArea::kStudy), {});
   study_->setTimeRange(0.0, model_.scenario().sim.duration);
   study_->redraw();
 }
@@ -71,7 +81,7 @@ void PlotTabs::showStudyTab() {
 void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
   const auto range = study_->timeRange();
   const bool zoomed = !study_->autoscale();
-  show_study(*study_, model_.document().study(), runs);
+  show_study(*study_, model_.document().study(), model_.layout(workbench::PlotArea::kStudy), runs);
   for (const workbench::RunResult& g : model_.document().ghost()) {  // faint, under the new one
     const int i = study_->addSeries(QString::fromStdString(g.label), SeriesRole::kGhost);
     study_->setSeriesData(i, g.samples);
@@ -90,13 +100,11 @@ void PlotTabs::showResults(const std::vector<workbench::RunResult>& runs) {
 
 void PlotTabs::restartLive(bool layout_changed) {
   const Scenario& s = model_.scenario();
-  if (layout_changed || !live_->panelCount()) live_->setPanels(live_panels(s));
-  live_->clearSeries();
+  if (layout_changed || !live_->panelCount()) {
+    live_->setPanels(model_.layout(workbench::PlotArea::kLive));
+  }
   xy_->clearSeries();
-  // The Live tab draws from the model's store (its window, or the envelope per pixel column): a
-  // run recorded at every step does not grow the plot. The X–Y curves hold every n-th sample,
-  // at most 100 000 points per curve (2.4 MB; reserved, so a drain never copies them).
-  live_->setSeriesData(live_->addSeries(QString(), SeriesRole::kRun), model_.live_samples());
+  fillLive();
   constexpr double kMaxXyPoints = 100000.0;
   const double expected = s.sim.duration / s.sim.output_dt + 2.0;
   xy_stride_ = static_cast<std::size_t>(std::max(1.0, std::ceil(expected / kMaxXyPoints)));
@@ -110,6 +118,54 @@ void PlotTabs::restartLive(bool layout_changed) {
   xy_->setAutoscale(true);
   showReference();
   xy_->redraw();
+}
+
+void PlotTabs::fillLive() {
+  // The Live tab draws from the model's store (its window, or the envelope per pixel column): a
+  // run recorded at every step does not grow the plot. The X–Y curves hold every n-th sample,
+  // at most 100 000 points per curve (2.4 MB; reserved, so a drain never copies them).
+  live_->clearSeries();
+  live_->setSeriesData(live_->addSeries(QString(), SeriesRole::kRun), model_.live_samples());
+  // The imported logs, each in one colour with a line style per column, at its offset.
+  int colour = 1;
+  for (const workbench::LogOverlay& o : model_.logs()) {
+    const int i = live_->addSeries(QString::fromStdString(o.log.label), SeriesRole::kRun, colour++);
+    live_->setSeriesData(i, o.log.samples);
+    live_->setSeriesOffset(i, o.offset_s);
+  }
+}
+
+void PlotTabs::relayoutLive() {
+  const auto range = live_->timeRange();
+  const bool zoomed = !live_->autoscale();
+  live_->setPanels(model_.layout(workbench::PlotArea::kLive));
+  fillLive();
+  live_->setTimeRange(0.0, std::max(model_.scenario().sim.duration, live_t_s_));
+  if (live_trigger_->active() && live_trigger_->capture()->captures() > 0) {
+    showLiveCapture();
+  } else if (zoomed) {
+    live_->zoomTime(range.first, range.second);  // the user's zoom stays
+  }
+  showReference();
+}
+
+void PlotTabs::layoutChanged(workbench::PlotArea area) {
+  if (area == workbench::PlotArea::kLive) {
+    relayoutLive();
+  } else {
+    showResults(model_.document().results());
+  }
+}
+
+void PlotTabs::logsChanged() {
+  showResults(model_.document().results());
+  relayoutLive();
+}
+
+std::optional<workbench::PlotArea> PlotTabs::shownArea() const {
+  if (currentWidget() == live_page_) return workbench::PlotArea::kLive;
+  if (currentWidget() == study_) return workbench::PlotArea::kStudy;
+  return std::nullopt;
 }
 
 void PlotTabs::showReference() {

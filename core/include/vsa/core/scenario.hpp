@@ -80,10 +80,14 @@ struct Scenario {
   bool closed_loop() const { return controller.type != ControllerType::kNone; }
 };
 
+// One panel of a plot: the columns (CSV names) on its left y axis and, in another unit, on its
+// right one, against time or against another column (an X–Y panel).
 struct PlotSpec {
   std::string title;
-  std::vector<std::string> y;  // CSV column names
+  std::vector<std::string> y;  // CSV column names, on the left axis
   std::string x = "t";
+  std::vector<std::string> y2{};  // on the right axis (initialised: {title, y, x} is complete)
+  bool operator==(const PlotSpec&) const = default;
 };
 
 struct Variant {
@@ -113,6 +117,13 @@ Study parse_study_text(std::string_view text, const std::string& origin,
 Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
+
+// A panel from a study's "plots" entry or a session's layout, `where` naming it in messages
+// ("plots[2]"): {"title", "y": [...], "x", "y2": [...]}, every name a Sample column.
+PlotSpec parse_plot_spec(const nlohmann::json& j, const std::string& where,
+                         const std::string& origin);
+// The panel as parse_plot_spec reads it (round-trips).
+nlohmann::json to_json(const PlotSpec& p);
 
 // The scenario as JSON, in the same vocabulary parse_scenario reads (round-trips).
 nlohmann::json to_json(const Scenario& s);

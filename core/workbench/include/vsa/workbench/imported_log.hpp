@@ -26,6 +26,8 @@ struct ImportedLog {
 struct LogOverlay {
   ImportedLog log;
   double offset_s = 0.0;
+  std::string file;      // the file it was read from, absolute (a session reads it again)
+  std::size_t part = 0;  // its index among read_logs(file)
 };
 
 // The offset that puts the log's arm, or its first sample when it has none, at t = 0, where the

@@ -13,6 +13,7 @@
 #include "vsa/core/report.hpp"
 #include "vsa/workbench/imported_log.hpp"
 #include "vsa/workbench/lesson.hpp"
+#include "vsa/workbench/plot_layout.hpp"
 #include "vsa/workbench/sim_worker.hpp"
 #include "vsa/workbench/study_document.hpp"
 #include "vsa/workbench/study_run.hpp"
@@ -33,6 +34,8 @@ class WorkbenchObserver {
   virtual void results_changed() {}  // the study's re-run is in (the previous one is the ghost)
   virtual void reference_pinned() {}
   virtual void logs_changed() {}  // a log imported, moved in time or removed
+  // The panels of the Live or Study plot were edited, reset or restored from a session.
+  virtual void layout_changed(PlotArea area) { (void)area; }
   virtual void speed_changed() {}
   virtual void session_opened() {}  // tab() is the session's shown tab
   virtual void file_used(const std::string& path) { (void)path; }  // opened or saved
@@ -88,6 +91,14 @@ class Workbench {
   void remove_log(std::size_t index);
   const std::vector<LogOverlay>& logs() const { return logs_; }
 
+  // The panels of the Live or Study plot (issue 16): the user's layout once edited (it stays
+  // across studies for Live; a study opened brings its own), else the default (live_panels of
+  // the live scenario, study_panels of the study). A refused edit changes nothing and says why.
+  PanelLayout layout(PlotArea area) const;
+  bool layout_edited(PlotArea area) const;
+  EditResult edit_layout(PlotArea area, const LayoutEdit& edit);
+  void reset_layout(PlotArea area);
+
   // The plot tab shown, kept in sessions.
   void set_tab(int tab) { tab_ = tab; }
   int tab() const { return tab_; }
@@ -111,6 +122,10 @@ class Workbench {
   void rerun_study();
   void take_results();
   void say(const std::string& text, bool error = true);
+  void layout_changed(PlotArea area);
+  std::optional<PanelLayout>& user_layout(PlotArea area) {
+    return area == PlotArea::kLive ? live_layout_ : study_layout_;
+  }
 
   WorkbenchObserver* observer_;
   Post post_;
@@ -121,6 +136,7 @@ class Workbench {
   std::optional<RunSummary> live_summary_;
   bool live_summary_stale_ = false;
   std::vector<LogOverlay> logs_;
+  std::optional<PanelLayout> live_layout_, study_layout_;  // the user's, once edited
   std::vector<Sample> batch_;  // the last drain's samples (its capacity is kept)
   std::string session_path_;
   int tab_ = 0;

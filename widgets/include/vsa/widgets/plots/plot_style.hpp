@@ -34,9 +34,12 @@ struct PanelParts {
   QCPLegend* legend = nullptr;
 };
 // A new panel for `spec` in row `row` of `plot`: y labelled "title [unit of the first column]", x
-// by its column ("t [s]" on the last time panel only), its legend right of it in column 1.
+// by its column ("t [s]" on the last time panel only), the y2 columns on a right axis labelled
+// right_axis_label, its legend right of it in column 1.
 PanelParts add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last,
                      QCPMarginGroup* margins, const QString& font_family);
+// The label of a panel's right axis: "ω, ω_pm [rad/s]" of its y2 columns (empty without).
+QString right_axis_label(const PlotSpec& spec);
 // The y label of a panel too short for its full label: "symbol [unit]" of its first column.
 QString short_axis_label(const PlotSpec& spec);
 // A hidden vertical cursor line across a time panel.

@@ -13,9 +13,13 @@
 
 #include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
+#include "vsa/workbench/plot_layout.hpp"
 #include "vsa/workbench/trace_store.hpp"
 
 class QCustomPlot;
+class QDragEnterEvent;
+class QDragMoveEvent;
+class QDropEvent;
 class QCPAbstractPlottable;
 class QCPAxisRect;
 class QCPAbstractLegendItem;
@@ -37,9 +41,26 @@ class PlotView : public QWidget {
  public:
   explicit PlotView(QWidget* parent = nullptr);
 
-  // Replaces every panel (and every series).
+  // Replaces every panel (and every series). A panel's y2 columns are drawn on its right axis.
   void setPanels(const std::vector<PlotSpec>& panels);
   std::size_t panelCount() const { return panels_.size(); }
+  const PlotSpec& panelSpec(int panel) const {
+    return panels_.at(static_cast<std::size_t>(panel)).spec;
+  }
+
+  // A free layout (issue 16): a right click on a panel offers its signals, its place, its x and
+  // a reset; a signal dropped from the signal list (mime type kSignalMime, the column's CSV name)
+  // on a panel's data goes into it, on the axis below its data into a new panel below it, and
+  // elsewhere into a new panel at the bottom. The view only asks (layoutEditRequested); the model
+  // edits the layout and the view's owner lays it out again.
+  static constexpr const char* kSignalMime = "application/x-vsa-signal";
+  void setLayoutEditable(bool on);
+  bool layoutEditable() const { return editable_; }
+  // The panel whose row (its axes, labels and legend) holds `pos`, in the view's pixels; -1 if
+  // none.
+  int panelAt(const QPoint& pos) const;
+  // What a signal dropped at `pos` would do.
+  workbench::LayoutEdit dropEdit(const QPoint& pos, const std::string& column) const;
   // A title row above the panels (empty removes it).
   void setTitle(const QString& title);
   QString title() const;
@@ -66,7 +87,8 @@ class PlotView : public QWidget {
   static constexpr int kRawSamplesPerPixel = 4;
   static constexpr int kCurvePoints = 20000;
   // The store of a series set from a TraceStore has grown by `samples` (the live run, appended
-  // by the model): the bounds take them in and the next frame fills the window from the store.
+  // by the model): the bounds take them in and the next frame fills the window from the store;
+  // X–Y traces append every n-th of them (at most 2 × kCurvePoints points, thinned as it grows).
   void storeGrew(int series, std::span<const Sample> samples);
   // More samples of a streaming run (every trace stays drawn).
   void appendSeriesData(int series, std::span<const Sample> samples);
@@ -148,12 +170,18 @@ class PlotView : public QWidget {
   void readout(const QString& text);
   // A measure cursor moved, was selected, or Measure was switched on or off.
   void measureCursorsChanged();
+  // The user asked for another layout (setLayoutEditable).
+  void layoutEditRequested(const vsa::workbench::LayoutEdit& edit);
+  void layoutResetRequested();
 
  protected:
   void changeEvent(QEvent* event) override;
   void showEvent(QShowEvent* event) override;
   void leaveEvent(QEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dragMoveEvent(QDragMoveEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   struct Trace {
@@ -162,6 +190,7 @@ class PlotView : public QWidget {
     double Sample::*x_minus = nullptr;  // x is x − x_minus (a deflection) when set
     double Sample::*y = nullptr;
     bool curve = false;
+    bool right = false;  // on the panel's right axis (a y2 column)
     // Bounds of all the data, kept as it is appended: autoscale over the whole run then reads
     // them instead of scanning every point each frame. Empty (lo > hi) without finite data.
     double x_lo = 1.0, x_hi = 0.0, y_lo = 1.0, y_hi = 0.0;
@@ -171,6 +200,8 @@ class PlotView : public QWidget {
     std::vector<std::vector<Trace>> traces;      // [panel][column]
     std::optional<workbench::TraceStore> store;  // set: the time traces are filled from it
     double t_offset_s = 0.0;                     // drawn at the store's t + t_offset_s
+    // X–Y traces of a store: every curve_stride-th of the curve_seen samples so far.
+    std::size_t curve_stride = 1, curve_seen = 0;
   };
   // What the stored series' time traces were filled for: a frame with another range or width
   // fills them again.
@@ -195,6 +226,7 @@ class PlotView : public QWidget {
   void fillStored();
   void fillWindow(Series& s, const QCPRange& range, int width_px);
   void hideZeroTraces(Series& s);
+  void thinCurves(Series& s);
   void fitLayout();
   void applyPalette();
   void onMouseMove(QMouseEvent* event);
@@ -210,6 +242,7 @@ class PlotView : public QWidget {
   bool grabMeasureCursor(const QPoint& pos);
   void releaseMeasureCursor(const QPoint& pos);
   const Panel* timePanelAt(const QPoint& pos) const;
+  void showPanelMenu(const QPoint& pos);
 
   QCustomPlot* plot_ = nullptr;
   QCPTextElement* title_ = nullptr;
@@ -228,6 +261,7 @@ class PlotView : public QWidget {
   int selected_cursor_ = 0;
   int dragged_cursor_ = -1;  // the cursor the mouse holds, or -1
   double trigger_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  bool editable_ = false;
 };
 
 }  // namespace vsa::widgets

@@ -16,6 +16,7 @@ class FileActions;
 class MeasurePanel;
 class PlotTabs;
 class RunControls;
+class SignalList;
 class StatusLine;
 class WindowDocks;
 
@@ -52,12 +53,15 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   void results_changed() override;
   void reference_pinned() override;
   void logs_changed() override;
+  void layout_changed(workbench::PlotArea area) override;
   void speed_changed() override;
   void session_opened() override;
   void file_used(const std::string& path) override;
   void message(const std::string& text, bool error) override;
   void addMeasure();
   void measureShownTab();
+  void addSignals();
+  void showSignalTarget();  // the shown tab's plot is where the signal list's menu puts signals
 
   workbench::Workbench model_;  // first: the parts below use it
   PlotTabs* tabs_ = nullptr;
@@ -67,6 +71,7 @@ class MainWindow : public QMainWindow, private workbench::WorkbenchObserver {
   StatusLine* status_ = nullptr;
   MeasurePanel* measure_ = nullptr;  // the Measure dock: cursors, statistics, spectrum
   QDockWidget* measure_dock_ = nullptr;
+  SignalList* signals_ = nullptr;  // the Signals dock: every column, dragged into the plots
 };
 
 }  // namespace vsa::widgets

@@ -7,6 +7,7 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,13 @@ class PlotTabs : public QTabWidget {
   PlotView* study() const { return study_; }
   // The shown tab's plot when Measure can read it (Live or Study), else nullptr.
   PlotView* measurableView() const;
+  // The shown tab's plot when its layout is free (Live or Study), else none.
+  std::optional<workbench::PlotArea> shownArea() const;
+  // The model's layout of `area` changed: its plot is laid out again with the same runs, and a
+  // zoom the user made stays.
+  void layoutChanged(workbench::PlotArea area);
+  // The imported logs changed: both plots draw them.
+  void logsChanged();
   // The scenario was loaded or edited: the Frequency tab recomputes its curves.
   void scenarioChanged();
   // The study's layout and title, without runs yet.
@@ -66,6 +74,9 @@ class PlotTabs : public QTabWidget {
   void showLiveCapture();
   void showLiveRoll();
   void appendXy(std::span<const Sample> batch);  // every xy_stride_-th live sample
+  // The live plot's series from the model: the run (series 0), the logs, the reference.
+  void fillLive();
+  void relayoutLive();
 
   workbench::Workbench& model_;
   QWidget* live_page_ = nullptr;  // the Live tab: the trigger row above the live plot
