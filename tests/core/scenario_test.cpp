@@ -134,6 +134,27 @@ TEST(Study, VariantsApplyTheirSetsAndTheCallersOverridesWin) {
   EXPECT_EQ(st.plots[0].y[1], "theta_pm");
 }
 
+TEST(Study, APlotsSecondUnitGoesOnItsRightAxisAndRoundTrips) {
+  const json panel = {{"title", "angles and speed"},
+                      {"y", {"theta"}},
+                      {"y2", {"omega", "omega_pm"}},
+                      {"x", "t"}};
+  const Study st = parse_study({{"base", json::object()}, {"plots", {panel}}}, "s.json");
+  ASSERT_EQ(st.plots.size(), 1u);
+  EXPECT_EQ(st.plots[0].y2, (std::vector<std::string>{"omega", "omega_pm"}));
+  EXPECT_EQ(parse_plot_spec(to_json(st.plots[0]), "p", "s.json"), st.plots[0]);
+  EXPECT_FALSE(to_json(PlotSpec{"a", {"theta"}, "t"}).contains("y2"));  // absent when empty
+  json bad = panel;
+  bad["y2"] = {"omega", "speed"};
+  try {
+    parse_study({{"base", json::object()}, {"plots", {bad}}}, "s.json");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("plots[0].y2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown column 'speed'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Study, BadVariantNamesTheVariant) {
   const json j = {{"base", json::object()},
                   {"variants", {{{"label", "broken"}, {"set", {{"plant.J", 0}}}}}}};
