@@ -135,10 +135,8 @@ TEST(Study, VariantsApplyTheirSetsAndTheCallersOverridesWin) {
 }
 
 TEST(Study, APlotsSecondUnitGoesOnItsRightAxisAndRoundTrips) {
-  const json panel = {{"title", "angles and speed"},
-                      {"y", {"theta"}},
-                      {"y2", {"omega", "omega_pm"}},
-                      {"x", "t"}};
+  const json panel = {
+      {"title", "angles and speed"}, {"y", {"theta"}}, {"y2", {"omega", "omega_pm"}}, {"x", "t"}};
   const Study st = parse_study({{"base", json::object()}, {"plots", {panel}}}, "s.json");
   ASSERT_EQ(st.plots.size(), 1u);
   EXPECT_EQ(st.plots[0].y2, (std::vector<std::string>{"omega", "omega_pm"}));
