@@ -540,17 +540,19 @@ struct BenchLoop::Impl {
       return;
     }
     const bool continuous = have_believed && clk.dt_s > 0;
-    const double since_believed = clk.rig_time_s - believed_rig_time;
+    const double since_believed =
+        static_cast<double>(clk.rig_time_us - believed_rig_time_us) * 1e-6;
     if (auto bad = check_telemetry(v, continuous ? &believed : nullptr, since_believed, bounds)) {
       refuse(tm, s, v, clk.rig_time_s, reason_of(bad->fault), bad->text);
       return;
     }
     const double dt = continuous ? since_believed : 1.0 / nominal_hz;
     believed = v;
-    believed_rig_time = clk.rig_time_s;
+    believed_rig_time_us = clk.rig_time_us;
     have_believed = true;
     ++believed_streak;
     rig_time = clk.rig_time_s;
+    rig_time_us = clk.rig_time_us;
     stale = false;
     arm_watchdog();
     ++stats.telemetry;
@@ -637,7 +639,7 @@ struct BenchLoop::Impl {
         GainChange change;
         change.host_time = s.host_time;
         change.rig_time = rig_time;
-        change.t = state_ == BenchState::kArmed ? rig_time - t_arm : 0.0;
+        change.t = state_ == BenchState::kArmed ? since_arm_s() : 0.0;
         change.gains = g;
         std::lock_guard<std::mutex> lock(mu);
         gain_history.push_back(change);
@@ -675,7 +677,7 @@ struct BenchLoop::Impl {
       arm_req = false;
       arm_wait_s = 0.0;
       controller->reset();
-      t_arm = rig_time;
+      t_arm_us = rig_time_us;
       rig_enabled_seen = false;
       reset_saturation_window();
       set_state(BenchState::kArmed);
@@ -692,7 +694,7 @@ struct BenchLoop::Impl {
       if (rig_on) rig_enabled_seen = true;
     }
     if (state_ == BenchState::kArmed) {
-      s.t = rig_time - t_arm;
+      s.t = since_arm_s();
       const ReferenceSample r = reference.sample(s.t);
       try {
         const Command c = controller->update(y, r, dt);
@@ -887,7 +889,7 @@ struct BenchLoop::Impl {
   RigClock rig_clock{0.01};
   TelemetryBounds bounds{};
   TelemetryValues believed{};
-  double believed_rig_time = 0.0;
+  std::int64_t believed_rig_time_us = 0;  // the last believed frame's rig time
   bool have_believed = false;
   int believed_streak = 0;
   double arm_wait_s = 0.0;  // rig time an arm request has waited with the gains verified
@@ -900,7 +902,11 @@ struct BenchLoop::Impl {
   unsigned nominal_hz = 1000;
   double nominal_us = 1000.0;
   std::uint16_t last_seq = 0, cmd_seq = 0, last_echo = 0xFFFF;
-  double rig_time = 0.0, t_arm = 0.0;
+  double rig_time = 0.0;                       // s, the newest believed frame's
+  std::int64_t rig_time_us = 0, t_arm_us = 0;  // the same and the arm's, in whole µs
+  // The law's time (θd's t): from whole µs, so that it is the same number however long the rig
+  // ran before the arm (a difference of two rounded seconds is not).
+  double since_arm_s() const { return static_cast<double>(rig_time_us - t_arm_us) * 1e-6; }
   Reference reference{};
   std::array<Clock::time_point, 65536> sent_at{};
   std::array<bool, 65536> sent_valid{};

@@ -88,9 +88,11 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   if (!have_) {
     have_ = true;
     last_us_ = rig_us;
-    rig_s_ = first_rig_s_ = rig_us * 1e-6;
+    rig_us_ = rig_us;
+    rig_s_ = first_rig_s_ = static_cast<double>(rig_us_) * 1e-6;
     first_offset_ = min_offset_ = host_s - rig_s_;
     r.rig_time_s = rig_s_;
+    r.rig_time_us = rig_us_;
     return r;
   }
   // The stamp wraps at 2^32 µs (71 min): the step is the signed difference.
@@ -98,6 +100,7 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   if (step_us <= 0) {
     r.verdict = Verdict::kNotAdvancing;
     r.rig_time_s = rig_s_;
+    r.rig_time_us = rig_us_;
     r.text = step_us == 0
                  ? std::string("did not advance: a new frame with the same stamp (frozen clock)")
                  : fmt("stepped back: a new frame stamped %.6g ms before the "
@@ -109,6 +112,7 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   if (dt > max_age_s_) {
     r.verdict = Verdict::kJumped;
     r.rig_time_s = rig_s_;
+    r.rig_time_us = rig_us_;
     r.text =
         fmt("jumped forward by %.6g ms in one frame (more than the host watchdog, "
             "%.6g ms)",
@@ -116,8 +120,10 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
     return r;
   }
   last_us_ = rig_us;
-  rig_s_ += dt;
+  rig_us_ += step_us;
+  rig_s_ = static_cast<double>(rig_us_) * 1e-6;  // not a running sum of dt: no rounding drift
   r.rig_time_s = rig_s_;
+  r.rig_time_us = rig_us_;
   r.dt_s = dt;
   const double offset = host_s - rig_s_;
   const double elapsed = rig_s_ - first_rig_s_;

@@ -4,9 +4,11 @@
 // the bench log's armed rows are read back as the fit reads a log (hw::record_from_bench_log)
 // and fitted from the study's values. The estimates within 3 % (plant) and 10 % (friction) of the
 // rig's truth, and the truth within 3 standard errors (docs/model.md, "Identification"; the
-// open-loop record leaves K_a out, why is stated there).
+// open-loop record leaves K_a out, the closed-loop one fits the motor's damping C_pm with the
+// load's C known: why is stated there).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,19 +59,25 @@ Scenario rig_truth(Scenario s) {
 class OpenLoopInput : public Controller {
  public:
   explicit OpenLoopInput(Signal input) : input_(std::move(input)) {}
-  Command update(const Measurement& y, const ReferenceSample&, double) override {
-    if (!std::isfinite(t0_)) t0_ = y.t;
+  // The time since the arm is the sum of the loop's dt (exact µs steps of the rig's clock), not
+  // y.t − y.t at the arm: that difference of two rounded rig times rounded with how long the rig
+  // ran before the arm, and now and then a command crossed a 4 mN·m step of the wire differently
+  // (a second realisation of the record under load, 2 runs in 8).
+  Command update(const Measurement&, const ReferenceSample&, double dt) override {
+    t_ = started_ ? t_ + dt : 0.0;
+    started_ = true;
     Command c;
-    c.T_pm = input_.value(y.t - t0_);
+    c.T_pm = input_.value(t_);
     return c;
   }
-  void reset() override { t0_ = std::numeric_limits<double>::quiet_NaN(); }
+  void reset() override { started_ = false; }
   void set_gains(const ControllerGains&) override {}
   void set_model(const ControllerModel&) override {}
 
  private:
   Signal input_;
-  double t0_ = std::numeric_limits<double>::quiet_NaN();
+  bool started_ = false;
+  double t_ = 0.0;  // s since the arm
 };
 
 // The armed rows of a bench log that the rig measured enabled, kRecord_s of them at 1 kHz. With the
@@ -91,6 +99,17 @@ IdentRecord armed_record(const std::filesystem::path& csv) {
     if (cut.rows.size() < rows) cut.rows.push_back(row);
   }
   EXPECT_EQ(cut.rows.size(), rows) << "armed rows in " << csv;
+  // The rig's clock read something else at the arm in each run (the frames it sent before the
+  // host's first one), and the fit's time steps, differences of those rig times, rounded with it:
+  // the same rows then fitted 0.1 standard errors apart now and then (2 runs in 8). The record's
+  // clock starts at its first row, in the whole µs the rig stamps.
+  if (!cut.rows.empty()) {
+    const std::size_t clock = hw::column_index(log, "rig_time");
+    const double first_us = std::round(cut.rows.front().at(clock) * 1e6);
+    for (std::vector<double>& row : cut.rows) {
+      row.at(clock) = (std::round(row.at(clock) * 1e6) - first_us) * 1e-6;
+    }
+  }
   return hw::record_from_bench_log(cut, csv.string());
 }
 
@@ -178,14 +197,15 @@ TEST(IdentifyOnRig, OpenLoopMultisineRecordRecoversTheRigsPlant) {
   expect_recovers_the_rig(r, truth);
 }
 
-TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlant) {
+TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlantWithItsMotorDamping) {
   // The Figure 7 law (DOB-SMC) at a tenth of its surface gains: the bench's check before arming
   // refuses kp1 = 1500, kp2 = 50 at 1 kHz (81.5 % of the instants at the 100 N·m limit; the
   // simulated study accepts that), and a tenth is what the bench arms (as Bench.DobSmc…).
   Scenario base = study_variant(1);
   base.controller.kp1 /= 10.0;
   base.controller.kp2 /= 10.0;
-  const Scenario truth = rig_truth(base);
+  Scenario truth = rig_truth(base);
+  truth.plant.C_pm *= 1.2;  // and a motor damping that is not Table 1's
   hw::BenchConfig cfg;
   cfg.model = controller_model(base);
   cfg.reference = base.reference;
@@ -195,13 +215,29 @@ TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlant) {
   q.record =
       record_on_rig(truth, make_controller(base.controller, controller_model(base)), cfg, "closed");
   q.base = base;
-  q.keys = {"plant.J", "plant.C", "plant.K_a", "friction.T_c"};
   q.options.hold = InputHold::kZeroOrder;
+  // θ̇_pm follows θ̇ through the stiff transmission, so the load's and the motor's damping act as
+  // one: fitted together they correlate by −0.99998 and the fit says so. With the load's C known
+  // (the open-loop record fits it), the record gives the motor's.
+  IdentifyRequest both = q;
+  both.keys = {"plant.J", "plant.C", "plant.K_a", "plant.C_pm", "friction.T_c"};
+  const IdentifyResult together = identify(both);
+  const auto told =
+      std::find_if(together.warnings.begin(), together.warnings.end(), [](const std::string& w) {
+        return w.find("plant.C and plant.C_pm are correlated") != std::string::npos &&
+               w.find("does not tell them apart") != std::string::npos;
+      });
+  EXPECT_NE(told, together.warnings.end()) << "no warning that C and C_pm are one damping here";
+  q.base.plant.C = truth.plant.C;
+  q.keys = {"plant.J", "plant.K_a", "plant.C_pm", "friction.T_c"};
   const IdentifyResult r = identify(q);
   std::printf("closed loop on the rig: %zu rows, %zu segments, %d iterations\n", q.record.size(),
               r.segments, r.iterations);
-  expect_recovers_the_rig(r, truth);
+  expect_recovered(r, "plant.J", truth.plant.J, 0.03);
   expect_recovered(r, "plant.K_a", truth.plant.K_a, 0.03);
+  expect_recovered(r, "plant.C_pm", truth.plant.C_pm, 0.03);
+  expect_recovered(r, "friction.T_c", truth.friction.T_c, 0.10);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
 // A bench log kept from a run of the test above on a loaded machine (ASan, two CPU hogs): the

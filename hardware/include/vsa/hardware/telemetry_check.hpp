@@ -71,9 +71,12 @@ class RigClock {
   struct Result {
     Verdict verdict = Verdict::kOk;
     double rig_time_s = 0.0;  // unwrapped rig time of this frame
-    double dt_s = 0.0;        // rig time since the previous accepted frame (0 on the first)
-    double age_s = 0.0;       // how much later than the freshest frames this one arrived
-    std::string text;         // why, with the numbers (not kOk)
+    // The same in whole µs: a difference of two is exact (the time since the arm does not round
+    // differently with how long the rig ran before).
+    std::int64_t rig_time_us = 0;
+    double dt_s = 0.0;   // rig time since the previous accepted frame (0 on the first)
+    double age_s = 0.0;  // how much later than the freshest frames this one arrived
+    std::string text;    // why, with the numbers (not kOk)
   };
 
   explicit RigClock(double max_age_s) : max_age_s_(max_age_s) {}
@@ -86,7 +89,8 @@ class RigClock {
   double max_age_s_;
   bool have_ = false;
   std::uint32_t last_us_ = 0;
-  double rig_s_ = 0.0;         // unwrapped rig time of the last frame that advanced it
+  std::int64_t rig_us_ = 0;    // unwrapped rig time of the last frame that advanced it, µs
+  double rig_s_ = 0.0;         // the same in s
   double first_rig_s_ = 0.0;   // rig time at the baseline's start
   double first_offset_ = 0.0;  // host − rig at the baseline's start
   double min_offset_ = 0.0;  // least host − rig seen (the link's latency), creeping by the drift
