@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vsa/core/identify.hpp"
 
@@ -36,5 +37,33 @@ inline void expect_recovered(const IdentifyResult& r, std::string_view key, doub
   EXPECT_LT(error, 3.0 * p.std_error);
   EXPECT_GT(p.std_error, 0.0);
 }
+
+// The standardised errors (estimate − truth)/SE of one parameter over many records: with
+// standard errors of the right size their spread is about 1, and |z| > 3 in about 0.3 % of them.
+class ZScores {
+ public:
+  void add(const IdentifyResult& r, std::string_view key, double truth) {
+    const FittedParameter& p = param(r, key);
+    z_.push_back((p.value - truth) / p.std_error);
+  }
+  // "J: z mean +0.26, spread 1.31, |z| > 3 in 1 of 24"
+  void print(std::string_view name) const {
+    double sum = 0.0, sum2 = 0.0;
+    int beyond = 0;
+    for (const double z : z_) {
+      sum += z;
+      sum2 += z * z;
+      beyond += std::abs(z) > 3.0 ? 1 : 0;
+    }
+    const double n = static_cast<double>(z_.size());
+    const double mean = sum / n;
+    std::printf("%-14s z mean %+.2f, spread %.2f, |z| > 3 in %d of %zu\n",
+                std::string(name).c_str(), mean, std::sqrt(sum2 / n - mean * mean), beyond,
+                z_.size());
+  }
+
+ private:
+  std::vector<double> z_;
+};
 
 }  // namespace vsa::test

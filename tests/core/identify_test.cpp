@@ -111,6 +111,49 @@ TEST(Identify, ClosedLoopFigure7RecordRecoversJKaCpmAndCoulombFriction) {
   expect_recovered(r, "friction.T_c", truth.friction.T_c, 0.10);
 }
 
+// A measurement, not a check (run by hand: vsa_core_tests --gtest_also_run_disabled_tests
+// --gtest_filter='*StandardErrors*'; 35 s): are the standard errors of the right size? The
+// closed-loop record above with 24 noise seeds, with and without the encoders' quantisation
+// (docs/model.md, "Are the standard errors of the right size?").
+TEST(Identify, DISABLED_StandardErrorsOverNoiseSeedsOfTheClosedLoopRecord) {
+  Scenario truth = perturbed(study_variant(1));
+  truth.plant.C = study_variant(1).plant.C;
+  truth.plant.C_pm *= 1.2;
+  truth.sim.duration = 3.0;
+  const std::vector<Sample> run_samples = run(truth);
+  const double q = 2.0 * std::numbers::pi / std::ldexp(1.0, kEncoderBits);
+  for (const bool quantised : {false, true}) {
+    std::printf("%s\n", quantised ? "quantised to 16 bits, plus noise" : "noise alone");
+    test::ZScores j, k_a, c_pm, t_c;
+    for (unsigned seed = 100; seed < 124; ++seed) {
+      std::mt19937 rng(seed);
+      std::normal_distribution<double> noise(0.0, kNoise_rad);
+      const auto measured = [&](double x) {
+        return (quantised ? q * std::round(x / q) : x) + noise(rng);
+      };
+      IdentifyRequest r;
+      r.record.origin = "simulated record";
+      for (const Sample& x : run_samples) {
+        r.record.t_s.push_back(x.t);
+        r.record.theta_rad.push_back(measured(x.theta));
+        r.record.theta_pm_rad.push_back(measured(x.theta_pm));
+        r.record.T_pm_Nm.push_back(x.T_pm);
+      }
+      r.base = study_variant(1);
+      r.keys = {"plant.J", "plant.K_a", "plant.C_pm", "friction.T_c"};
+      const IdentifyResult fit = identify(r);
+      j.add(fit, "plant.J", truth.plant.J);
+      k_a.add(fit, "plant.K_a", truth.plant.K_a);
+      c_pm.add(fit, "plant.C_pm", truth.plant.C_pm);
+      t_c.add(fit, "friction.T_c", truth.friction.T_c);
+    }
+    j.print("plant.J");
+    k_a.print("plant.K_a");
+    c_pm.print("plant.C_pm");
+    t_c.print("friction.T_c");
+  }
+}
+
 IdentRecord small_record() {
   Scenario s = study_variant(0);
   s.sim.duration = 0.3;

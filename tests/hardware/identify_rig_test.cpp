@@ -240,6 +240,35 @@ TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlantWithItsMotorDampi
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
+// A measurement, not a check (run by hand: vsa_hardware_tests --gtest_also_run_disabled_tests
+// --gtest_filter='*StandardErrors*'; about a minute): the open-loop rig record above with the
+// rig's noise from 16 seeds, each fitted; are the standard errors of the right size
+// (docs/model.md)?
+TEST(IdentifyOnRig, DISABLED_StandardErrorsOverTheRigsNoiseSeedsOfTheOpenLoopRecord) {
+  const Scenario base = study_variant(0);
+  test::ZScores j, c, t_c;
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    Scenario truth = rig_truth(base);
+    truth.loop.seed = seed;  // the rig's noise (RigOptions::noise_rad) is drawn from it
+    hw::BenchConfig cfg;
+    cfg.model = controller_model(base);
+    cfg.limits.torque_Nm = 100.0;
+    cfg.allow_unverified_gains = true;
+    IdentifyRequest q;
+    q.record = record_on_rig(truth, std::make_unique<OpenLoopInput>(base.input), cfg, "open");
+    q.base = base;
+    q.keys = {"plant.J", "plant.C", "friction.T_c"};
+    q.options.hold = InputHold::kZeroOrder;
+    const IdentifyResult r = identify(q);
+    j.add(r, "plant.J", truth.plant.J);
+    c.add(r, "plant.C", truth.plant.C);
+    t_c.add(r, "friction.T_c", truth.friction.T_c);
+  }
+  j.print("plant.J");
+  c.print("plant.C");
+  t_c.print("friction.T_c");
+}
+
 // A bench log kept from a run of the test above on a loaded machine (ASan, two CPU hogs): the
 // loop waited 194 frames before arming, so its first segment is all zeros, at rest. The segment's
 // starting friction state flipped sign with the fitted starting velocity at 0, its Jacobian
