@@ -5,6 +5,9 @@
 #include <QDropEvent>
 #include <QMenu>
 #include <QMimeData>
+#include <algorithm>
+#include <string>
+#include <string_view>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
