@@ -30,20 +30,25 @@ TEST(PlotLayout, OpenLoopStudyWithoutPlotsGetsTheLivePanels) {
   EXPECT_GT(live_panels(s).size(), study_panels(st).size());  // closed loop adds e1 and s1
 }
 
-TEST(PlotLayout, ASignalOfThePanelsUnitGoesOnTheLeftAxisAnotherUnitOnTheRight) {
+TEST(PlotLayout, ASignalOfThePanelsUnitGoesOnTheLeftAxisEachOtherUnitOnARightAxisOfItsOwn) {
   PanelLayout l = two_panels();
   EXPECT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "theta_d"}), "");
   EXPECT_EQ(l[0].y, (std::vector<std::string>{"theta", "theta_pm", "theta_d"}));
   EXPECT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "omega"}), "");  // rad/s
   EXPECT_EQ(l[0].y2, std::vector<std::string>{"omega"});
+  EXPECT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "T_pm"}), "");      // N·m: a third unit
   EXPECT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "omega_pm"}), "");  // rad/s again
-  EXPECT_EQ(l[0].y2, (std::vector<std::string>{"omega", "omega_pm"}));
-  // A third unit is refused, naming both axes' units, and nothing changes.
-  const PanelLayout before = l;
-  const std::string why = apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "T_pm"});
-  EXPECT_NE(why.find("rad on its left axis"), std::string::npos) << why;
-  EXPECT_NE(why.find("rad/s on its right one"), std::string::npos) << why;
-  EXPECT_EQ(l, before);
+  EXPECT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, "K"}), "");         // N·m/rad
+  EXPECT_EQ(l[0].y2, (std::vector<std::string>{"omega", "T_pm", "omega_pm", "K"}));
+  // One axis per unit, in the order the units came: every column of Sample fits one panel.
+  EXPECT_EQ(right_axis_units(l[0]), (std::vector<std::string>{"rad/s", "N·m", "N·m/rad"}));
+  EXPECT_EQ(value_axis_of(l[0], "theta_d"), 0);
+  EXPECT_EQ(value_axis_of(l[0], "omega"), 1);
+  EXPECT_EQ(value_axis_of(l[0], "omega_pm"), 1);
+  EXPECT_EQ(value_axis_of(l[0], "T_pm"), 2);
+  EXPECT_EQ(value_axis_of(l[0], "K"), 3);
+  EXPECT_EQ(value_axis_of(l[0], "T_f"), -1);  // not in the panel
+  EXPECT_TRUE(right_axis_units(l[1]).empty());
 }
 
 TEST(PlotLayout, RefusesWhatAPanelCannotDraw) {
@@ -77,6 +82,19 @@ TEST(PlotLayout, RemovingALeftSignalLeavesTheRightUnitOnTheLeftAndAnEmptyPanelGo
             "the last panel keeps its last signal");
   EXPECT_EQ(apply_layout_edit(l, {Kind::kRemovePanel, 0, 0, ""}),
             "the plot keeps at least one panel");
+}
+
+TEST(PlotLayout, AnEmptiedLeftAxisTakesTheFirstRightUnitAndTheOthersKeepTheirAxes) {
+  PanelLayout l = two_panels();
+  for (const char* column : {"T_pm", "omega", "T_f", "K", "omega_pm"}) {
+    ASSERT_EQ(apply_layout_edit(l, {Kind::kAddSignal, 0, 0, column}), "") << column;
+  }
+  ASSERT_EQ(apply_layout_edit(l, {Kind::kRemoveSignal, 0, 0, "theta"}), "");
+  ASSERT_EQ(apply_layout_edit(l, {Kind::kRemoveSignal, 0, 0, "theta_pm"}), "");
+  EXPECT_EQ(l[0].y, (std::vector<std::string>{"T_pm", "T_f"}));  // N·m came first
+  EXPECT_EQ(l[0].y2, (std::vector<std::string>{"omega", "K", "omega_pm"}));
+  EXPECT_EQ(right_axis_units(l[0]), (std::vector<std::string>{"rad/s", "N·m/rad"}));
+  EXPECT_EQ(check_layout(l), "");
 }
 
 TEST(PlotLayout, PanelsAreAddedMovedAndDrawnAgainstAColumn) {

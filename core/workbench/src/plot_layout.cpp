@@ -58,21 +58,45 @@ std::string add_signal(PlotSpec& p, std::size_t index, const std::string& column
   if (std::string why = drawable(column); !why.empty()) return why;
   if (holds(p, column)) return symbol_of(column) + " is already in " + name_of(p, index);
   if (column == p.x) return symbol_of(column) + " is the x axis of " + name_of(p, index);
-  const std::string unit = unit_of(column);
-  // The left axis takes the first unit, the right one a second; a third needs a panel of its own.
-  if (p.y.empty() || unit_of(p.y.front()) == unit) {
+  // The left axis takes the first unit; every other unit an axis of its own on the right.
+  if (p.y.empty() || unit_of(p.y.front()) == unit_of(column)) {
     p.y.push_back(column);
-  } else if (p.y2.empty() || unit_of(p.y2.front()) == unit) {
-    p.y2.push_back(column);
   } else {
-    return name_of(p, index) + " has " + unit_of(p.y.front()) + " on its left axis and " +
-           unit_of(p.y2.front()) + " on its right one: put " + symbol_of(column) + " [" + unit +
-           "] in a panel of its own";
+    p.y2.push_back(column);
   }
   return {};
 }
 
+// Out of a panel: a left axis left empty takes the first right axis's unit.
+void remove_signal(PlotSpec& p, const std::string& column) {
+  std::erase(p.y, column);
+  std::erase(p.y2, column);
+  if (!p.y.empty() || p.y2.empty()) return;
+  const std::string unit = unit_of(p.y2.front());
+  const auto first_unit = std::stable_partition(
+      p.y2.begin(), p.y2.end(), [&](const std::string& c) { return unit_of(c) == unit; });
+  p.y.assign(p.y2.begin(), first_unit);
+  p.y2.erase(p.y2.begin(), first_unit);
+}
+
 }  // namespace
+
+std::vector<std::string> right_axis_units(const PlotSpec& panel) {
+  std::vector<std::string> units;
+  for (const std::string& column : panel.y2) {
+    const std::string unit = unit_of(column);
+    if (std::find(units.begin(), units.end(), unit) == units.end()) units.push_back(unit);
+  }
+  return units;
+}
+
+int value_axis_of(const PlotSpec& panel, const std::string& column) {
+  if (std::find(panel.y.begin(), panel.y.end(), column) != panel.y.end()) return 0;
+  if (std::find(panel.y2.begin(), panel.y2.end(), column) == panel.y2.end()) return -1;
+  const std::vector<std::string> units = right_axis_units(panel);
+  return 1 +
+         static_cast<int>(std::find(units.begin(), units.end(), unit_of(column)) - units.begin());
+}
 
 std::string apply_layout_edit(PanelLayout& layout, const LayoutEdit& e) {
   using Kind = LayoutEdit::Kind;
@@ -91,9 +115,7 @@ std::string apply_layout_edit(PanelLayout& layout, const LayoutEdit& e) {
     case Kind::kRemoveSignal: {
       PlotSpec& p = edited[e.panel];
       if (!holds(p, e.column)) return symbol_of(e.column) + " is not in " + name_of(p, e.panel);
-      std::erase(p.y, e.column);
-      std::erase(p.y2, e.column);
-      if (p.y.empty()) std::swap(p.y, p.y2);  // the right axis's unit becomes the left one
+      remove_signal(p, e.column);
       if (p.y.empty()) {
         if (edited.size() == 1) return "the last panel keeps its last signal";
         edited.erase(edited.begin() + static_cast<std::ptrdiff_t>(e.panel));

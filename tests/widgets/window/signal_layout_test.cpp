@@ -1,6 +1,6 @@
 // The free signal layout (issue 16, item 4) as a user makes it: a signal dragged from the Signals
-// dock into a panel of the Live plot (onto its right axis when its unit is another one), below a
-// panel's data into a new panel, the panel's right-click menu (move, plot against a column,
+// dock into a panel of the Live plot (onto a right axis of its unit when that is another one),
+// below a panel's data into a new panel, the panel's right-click menu (move, plot against a column,
 // remove), the signal list's own menu, a refused edit told in the status bar, and the layout
 // saved in a session and reopened the same. Drops are the QDropEvents a drag delivers, carrying
 // what the list's model gives a drag of that row; menus are the popups a right click opens.
@@ -102,41 +102,55 @@ MainWindow* live_window(std::unique_ptr<MainWindow>& w) {
   return w.get();
 }
 
-TEST(SignalLayout, ASignalDraggedIntoAPanelOfAnotherUnitGetsTheRightAxisAndItsData) {
+TEST(SignalLayout, SignalsOfOtherUnitsDraggedIntoAPanelGetARightAxisEachHoldingTheirData) {
   std::unique_ptr<MainWindow> owner;
   MainWindow& w = *live_window(owner);
   auto* live = test::find<PlotView>(w, "plot.live");
   ASSERT_EQ(live->panelSpec(0).title, "Angles");
-  // T_f [N·m] onto the angles [rad]: the right axis, labelled with it.
+  // T_f [N·m] onto the angles [rad]: the right axis, labelled with it; then K [N·m/rad], a third
+  // unit: an axis of its own beside it.
   ASSERT_TRUE(drag_signal(w, *live, "T_f", in_panel(*live, 0))) << test::status(w);
   ASSERT_EQ(live->panelSpec(0).y2, std::vector<std::string>{"T_f"});
   QCPAxis* right = live->axisRect(0)->axis(QCPAxis::atRight);
   EXPECT_TRUE(right->visible());
   EXPECT_EQ(right->label(), QStringLiteral("T_f [N·m]"));
-  // Run to the end: the right axis holds T_f's data, the left one the angles'.
+  ASSERT_TRUE(drag_signal(w, *live, "K", in_panel(*live, 0))) << test::status(w);
+  ASSERT_EQ(live->panelSpec(0).y2, (std::vector<std::string>{"T_f", "K"}));
+  const QList<QCPAxis*> rights = live->axisRect(0)->axes(QCPAxis::atRight);
+  ASSERT_EQ(rights.size(), 2);
+  right = rights[0];
+  QCPAxis* stiffness = rights[1];
+  EXPECT_EQ(right->label(), QStringLiteral("T_f [N·m]"));
+  EXPECT_TRUE(stiffness->visible());
+  EXPECT_EQ(stiffness->label(), QStringLiteral("K [N·m/rad]"));
+  // Run to the end: each value axis holds its own traces' data, the left one the angles'.
   test::trigger(w, "action.run");
   ASSERT_TRUE(test::wait_until([&] { return w.model().run_state() == workbench::RunState::kReady; },
                                20000));
   QTest::qWait(100);  // the last drain draws
   live->customPlot()->replot(QCustomPlot::rpImmediateRefresh);
-  auto* t_f = live->plottable(0, 0, 3);  // θ, θ_pm, θd on the left, then T_f
-  ASSERT_EQ(t_f->valueAxis(), right);
-  bool found = false;
-  const QCPRange values = t_f->getValueRange(found);
-  ASSERT_TRUE(found);
-  EXPECT_LT(values.upper - values.lower, 1e6);
-  EXPECT_LE(right->range().lower, values.lower);
-  EXPECT_GE(right->range().upper, values.upper);
-  found = false;
-  const QCPRange theta = live->plottable(0, 0, 0)->getValueRange(found);
-  ASSERT_TRUE(found);
-  QCPAxis* left = live->axisRect(0)->axis(QCPAxis::atLeft);
-  EXPECT_LE(left->range().lower, theta.lower);
-  EXPECT_GE(left->range().upper, theta.upper);
-  EXPECT_LT(left->range().size(), 10.0 * std::max(1e-9, theta.size()));  // not T_f's range
+  const auto holds = [](QCPAbstractPlottable* trace, QCPAxis* axis) {
+    EXPECT_EQ(trace->valueAxis(), axis) << axis->label().toStdString();
+    bool found = false;
+    const QCPRange values = trace->getValueRange(found);
+    ASSERT_TRUE(found);
+    EXPECT_LE(axis->range().lower, values.lower) << axis->label().toStdString();
+    EXPECT_GE(axis->range().upper, values.upper) << axis->label().toStdString();
+    // Fitted to them, not to another unit's range (a constant, K: within 0.1 % of its value).
+    const double span = std::max(values.size(), 2e-3 * std::abs(values.center()));
+    EXPECT_LT(axis->range().size(), 10.0 * std::max(1e-6, span)) << axis->label().toStdString();
+  };
+  holds(live->plottable(0, 0, 0), live->axisRect(0)->axis(QCPAxis::atLeft));  // θ
+  holds(live->plottable(0, 0, 3), right);      // θ, θ_pm, θd on the left, then T_f
+  holds(live->plottable(0, 0, 4), stiffness);  // then K
+  // The second right axis is drawn beside the first, not over it, and the legend right of both.
+  EXPECT_GT(stiffness->offset(), right->offset());
+  QCPLegend* legend = live->legend(0);
+  ASSERT_NE(legend, nullptr);
+  EXPECT_GE(legend->outerRect().left(), live->axisRect(0)->outerRect().right());
 }
 
-TEST(SignalLayout, BelowAPanelsDataADropMakesANewPanelAndAThirdUnitIsRefusedAndTold) {
+TEST(SignalLayout, BelowAPanelsDataADropMakesANewPanelAndARefusedDropIsTold) {
   std::unique_ptr<MainWindow> owner;
   MainWindow& w = *live_window(owner);
   auto* live = test::find<PlotView>(w, "plot.live");
@@ -149,13 +163,12 @@ TEST(SignalLayout, BelowAPanelsDataADropMakesANewPanelAndAThirdUnitIsRefusedAndT
   ASSERT_EQ(live->panelCount(), panels + 1);
   EXPECT_EQ(live->panelSpec(2).y, std::vector<std::string>{"T_g"});
   EXPECT_EQ(live->panelSpec(3).title, "Torques");  // pushed down
-  // Angles with T_f on the right; K [N·m/rad] would be a third unit.
-  ASSERT_TRUE(drag_signal(w, *live, "T_f", in_panel(*live, 0)));
+  // θ is in the Angles panel already.
   const PlotSpec before = live->panelSpec(0);
-  EXPECT_TRUE(drag_signal(w, *live, "K", in_panel(*live, 0)));  // taken, then refused
+  EXPECT_TRUE(drag_signal(w, *live, "theta", in_panel(*live, 0)));  // taken, then refused
   EXPECT_EQ(live->panelSpec(0), before);
   EXPECT_NE(test::status(w).find("Layout not changed"), std::string::npos) << test::status(w);
-  EXPECT_NE(test::status(w).find("panel of its own"), std::string::npos) << test::status(w);
+  EXPECT_NE(test::status(w).find("already in panel 1"), std::string::npos) << test::status(w);
   // Something that is not a signal is not taken at all.
   QMimeData text;
   text.setText(QStringLiteral("theta"));

@@ -5,10 +5,14 @@
 #include <QFileInfo>
 #include <QSvgGenerator>
 #include <iterator>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/widgets/utf8.hpp"
+#include "vsa/workbench/plot_layout.hpp"
 
 namespace vsa::widgets {
 
@@ -25,17 +29,14 @@ QString axis_label(const PlotSpec& spec) {
 
 }  // namespace
 
-QString right_axis_label(const PlotSpec& spec) {
+QString right_axis_label(const PlotSpec& spec, const std::string& unit) {
   QStringList symbols;
-  QString unit;
   for (const std::string& name : spec.y2) {
     const SampleColumn* c = find_sample_column(name);
-    if (c == nullptr) continue;
-    symbols << utf8(c->symbol);
-    unit = utf8(c->unit);
+    if (c != nullptr && c->unit == unit) symbols << utf8(c->symbol);
   }
   if (symbols.isEmpty()) return {};
-  return QStringLiteral("%1 [%2]").arg(symbols.join(QStringLiteral(", ")), unit);
+  return QStringLiteral("%1 [%2]").arg(symbols.join(QStringLiteral(", ")), utf8(unit));
 }
 
 namespace {
@@ -76,11 +77,16 @@ PanelParts add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last
   plot->plotLayout()->addElement(row, 0, rect);
   rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
   rect->axis(QCPAxis::atLeft)->setLabel(axis_label(spec));
-  if (!spec.y2.empty()) {  // a second unit: its own axis, without a second grid
-    QCPAxis* right = rect->axis(QCPAxis::atRight);
+  std::vector<QCPAxis*> values{rect->axis(QCPAxis::atLeft)};
+  // Each further unit: an axis of its own right of the data (the first the rect's own, the
+  // others added outside it), without a grid of its own.
+  for (const std::string& unit : workbench::right_axis_units(spec)) {
+    QCPAxis* right =
+        values.size() == 1 ? rect->axis(QCPAxis::atRight) : rect->addAxis(QCPAxis::atRight);
     right->setVisible(true);
     right->grid()->setVisible(false);
-    right->setLabel(right_axis_label(spec));
+    right->setLabel(right_axis_label(spec, unit));
+    values.push_back(right);
   }
   if (spec.x != "t") {
     rect->axis(QCPAxis::atBottom)->setLabel(x_label(spec.x));
@@ -104,7 +110,7 @@ PanelParts add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last
   legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
   plot->plotLayout()->setColumnStretchFactor(1, 0.001);  // as wide as the widest legend
   plot->plotLayout()->setColumnSpacing(4);
-  return {rect, legend};
+  return {rect, legend, std::move(values)};
 }
 
 QCPItemStraightLine* add_cursor(QCustomPlot* plot, QCPAxisRect* rect) {

@@ -124,7 +124,7 @@ void PlotView::applyPalette() {
   // Follow the system light/dark palette: background, axes, grid and legends.
   plot_->setBackground(palette().color(QPalette::Base));
   for (const Panel& p : panels_) {
-    style_panel({p.rect, p.legend}, p.cursor, hover_, palette());
+    style_panel({p.rect, p.legend, p.values}, p.cursor, hover_, palette());
     // A solid, B dashed: told apart without colour, and neither is the hover cursor's colour.
     if (p.measure[0] != nullptr) p.measure[0]->setPen(QPen(QColor(214, 96, 0), 0));
     if (p.measure[1] != nullptr) p.measure[1]->setPen(QPen(QColor(214, 96, 0), 0, Qt::DashLine));
@@ -292,9 +292,10 @@ void PlotView::setPanels(const std::vector<PlotSpec>& panels) {
                                        margins, font().family());
     p.rect = parts.rect;
     p.legend = parts.legend;
+    p.values = parts.values;
     p.label = p.rect->axis(QCPAxis::atLeft)->label();
-    if (!p.spec.y2.empty()) {  // the wheel and a drag move both value axes with the time
-      const QList<QCPAxis*> values{p.rect->axis(QCPAxis::atLeft), p.rect->axis(QCPAxis::atRight)};
+    if (p.values.size() > 1) {  // the wheel and a drag move every value axis with the time
+      const QList<QCPAxis*> values(p.values.begin(), p.values.end());
       p.rect->setRangeDragAxes({p.rect->axis(QCPAxis::atBottom)}, values);
       p.rect->setRangeZoomAxes({p.rect->axis(QCPAxis::atBottom)}, values);
     }
@@ -356,11 +357,11 @@ int PlotView::addSeries(const QString& label, SeriesRole role, int colour) {
     QCPLegend* legend = p.legend;
     const XColumn xc = x_column(p.spec.x);
     int column = 0;
-    // The left axis's columns, then the right one's: a trace's column index counts both.
-    std::vector<std::pair<const std::string*, bool>> columns;
-    for (const std::string& col : p.spec.y) columns.emplace_back(&col, false);
-    for (const std::string& col : p.spec.y2) columns.emplace_back(&col, true);
-    for (const auto& [col, right] : columns) {
+    // The left axis's columns, then the right ones': a trace's column index counts all.
+    std::vector<const std::string*> columns;
+    for (const std::string& col : p.spec.y) columns.push_back(&col);
+    for (const std::string& col : p.spec.y2) columns.push_back(&col);
+    for (const std::string* col : columns) {
       const SampleColumn* yc = find_sample_column(*col);
       if (yc == nullptr || xc.column == nullptr) continue;
       Trace trace;
@@ -368,9 +369,9 @@ int PlotView::addSeries(const QString& label, SeriesRole role, int colour) {
       trace.x_minus = xc.minus != nullptr ? xc.minus->member : nullptr;
       trace.y = yc->member;
       trace.curve = !p.time_axis;
-      trace.right = right;
+      trace.axis = static_cast<std::size_t>(std::max(0, workbench::value_axis_of(p.spec, *col)));
       QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
-      QCPAxis* ya = p.rect->axis(right ? QCPAxis::atRight : QCPAxis::atLeft);
+      QCPAxis* ya = p.values.at(trace.axis);
       if (trace.curve) {
         trace.plottable = new QCPCurve(xa, ya);
       } else {
@@ -775,13 +776,12 @@ void PlotView::syncTimeAxes(QCPAxisRect* source) {
 void PlotView::fitValues() {
   for (std::size_t pi = 0; pi < panels_.size(); ++pi) {
     Panel& p = panels_[pi];
-    QCPAxis* ya = p.rect->axis(QCPAxis::atLeft);
     QCPAxis* xa = p.rect->axis(QCPAxis::atBottom);
     // Autoscale undoes a time zoom as well: the whole span again.
     if (p.time_axis && span_t1_s_ > span_t0_s_) xa->setRange(span_t0_s_, span_t1_s_);
-    // Each y axis fits its own traces; the x range all of them.
-    bool first = true, first_right = true;
-    QCPRange yr, xr, yr_right;
+    // Each value axis fits its own traces; the x range all of them.
+    std::vector<std::optional<QCPRange>> yr(p.values.size());
+    std::optional<QCPRange> xr;
     for (const Series& s : series_) {
       for (const Trace& trace : s.traces[pi]) {
         if (trace.x_lo > trace.x_hi || !trace.plottable->visible()) continue;
@@ -793,28 +793,23 @@ void PlotView::fitValues() {
           r = trace.plottable->getValueRange(found, QCP::sdBoth, xa->range());
           if (!found) continue;
         }
-        if (first && first_right) {
-          xr = k;
-        } else {
-          xr.expand(k);
-        }
-        bool& none = trace.right ? first_right : first;
-        QCPRange& range = trace.right ? yr_right : yr;
-        if (none) {
-          range = r;
-          none = false;
-        } else {
-          range.expand(r);
-        }
+        const auto widen = [](std::optional<QCPRange>& range, const QCPRange& by) {
+          if (range) {
+            range->expand(by);
+          } else {
+            range = by;
+          }
+        };
+        widen(xr, k);
+        widen(yr.at(trace.axis), r);
       }
     }
-    const auto fit = [](QCPAxis* axis, const QCPRange& r) {
-      const double pad = std::max(r.size() * 0.06, 1e-9 + std::abs(r.center()) * 1e-3);
-      axis->setRange(r.lower - pad, r.upper + pad);
-    };
-    if (!first) fit(ya, yr);
-    if (!first_right) fit(p.rect->axis(QCPAxis::atRight), yr_right);
-    if ((!first || !first_right) && !p.time_axis) xa->setRange(xr.lower, xr.upper);
+    for (std::size_t a = 0; a < yr.size(); ++a) {
+      if (!yr[a]) continue;
+      const double pad = std::max(yr[a]->size() * 0.06, 1e-9 + std::abs(yr[a]->center()) * 1e-3);
+      p.values[a]->setRange(yr[a]->lower - pad, yr[a]->upper + pad);
+    }
+    if (xr && !p.time_axis) xa->setRange(xr->lower, xr->upper);
   }
 }
 
@@ -880,14 +875,13 @@ void PlotView::setTriggerMarks(double t_s, const QString& column, double level) 
     p.trigger_t->setVisible(shown);
     p.trigger_t->point1->setCoords(t_s, 0.0);
     p.trigger_t->point2->setCoords(t_s, 1.0);
-    const bool left = std::find(p.spec.y.begin(), p.spec.y.end(), name) != p.spec.y.end();
-    const bool right = std::find(p.spec.y2.begin(), p.spec.y2.end(), name) != p.spec.y2.end();
+    const int axis = workbench::value_axis_of(p.spec, name);
     // At the level on the axis the column is drawn against.
     for (QCPItemPosition* pos : {p.trigger_level->point1, p.trigger_level->point2}) {
       pos->setAxes(p.rect->axis(QCPAxis::atBottom),
-                   p.rect->axis(right ? QCPAxis::atRight : QCPAxis::atLeft));
+                   p.values.at(static_cast<std::size_t>(std::max(0, axis))));
     }
-    p.trigger_level->setVisible(shown && (left || right));
+    p.trigger_level->setVisible(shown && axis >= 0);
     p.trigger_level->point1->setCoords(0.0, level);
     p.trigger_level->point2->setCoords(1.0, level);
   }

@@ -80,13 +80,14 @@ struct Scenario {
   bool closed_loop() const { return controller.type != ControllerType::kNone; }
 };
 
-// One panel of a plot: the columns (CSV names) on its left y axis and, in another unit, on its
-// right one, against time or against another column (an X–Y panel).
+// One panel of a plot: the columns (CSV names) on its left y axis and, in other units, on axes
+// right of it (one per unit, in the order the units first appear in y2), against time or against
+// another column (an X–Y panel).
 struct PlotSpec {
   std::string title;
   std::vector<std::string> y;  // CSV column names, on the left axis
   std::string x = "t";
-  std::vector<std::string> y2{};  // on the right axis (initialised: {title, y, x} is complete)
+  std::vector<std::string> y2{};  // on the right axes (initialised: {title, y, x} is complete)
   bool operator==(const PlotSpec&) const = default;
 };
 

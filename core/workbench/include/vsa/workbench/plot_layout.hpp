@@ -1,9 +1,9 @@
 #pragma once
 // The panels of the Live and Study tabs and the user's edits of them (issue 16, a free signal
-// layout): a signal goes into a panel (onto its left axis, or in another unit its right one),
-// comes out of it, starts a new panel; panels are removed and reordered, and any panel can be
-// drawn against a column instead of time (an X–Y panel). Qt-free: the views forward the user's
-// edit here and draw what comes back.
+// layout): a signal goes into a panel (onto its left axis, or in another unit onto that unit's
+// axis right of the data), comes out of it, starts a new panel; panels are removed and
+// reordered, and any panel can be drawn against a column instead of time (an X–Y panel). Qt-free:
+// the views forward the user's edit here and draw what comes back.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -38,6 +38,12 @@ struct LayoutEdit {
 };
 
 inline constexpr std::size_t kMaxPanels = 12;
+
+// A panel's value axes: 0 is the left one (its y columns); axis k ≥ 1, right of the data, draws
+// the y2 columns of the k-th unit among them (in the order the units first appear).
+std::vector<std::string> right_axis_units(const PlotSpec& panel);
+// The value axis that draws `column`, or -1 when the panel does not draw it.
+int value_axis_of(const PlotSpec& panel, const std::string& column);
 
 // Applies `edit` to `layout`; returns why it was refused (then `layout` is unchanged), or "".
 std::string apply_layout_edit(PanelLayout& layout, const LayoutEdit& edit);

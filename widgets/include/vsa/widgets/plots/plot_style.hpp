@@ -7,12 +7,15 @@
 #include <QPalette>
 #include <QString>
 #include <Qt>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/core/scenario.hpp"
 
 class QCustomPlot;
+class QCPAxis;
 class QCPAxisRect;
 class QCPItemStraightLine;
 class QCPItemText;
@@ -32,14 +35,16 @@ XColumn x_column(std::string_view spec);
 struct PanelParts {
   QCPAxisRect* rect = nullptr;
   QCPLegend* legend = nullptr;
+  std::vector<QCPAxis*> values;  // the value axes: [0] the left one, [k] the k-th right one
 };
 // A new panel for `spec` in row `row` of `plot`: y labelled "title [unit of the first column]", x
-// by its column ("t [s]" on the last time panel only), the y2 columns on a right axis labelled
-// right_axis_label, its legend right of it in column 1.
+// by its column ("t [s]" on the last time panel only), the y2 columns on right axes, one per unit
+// (workbench::right_axis_units) labelled right_axis_label, its legend right of it in column 1.
 PanelParts add_panel(QCustomPlot* plot, int row, const PlotSpec& spec, bool last,
                      QCPMarginGroup* margins, const QString& font_family);
-// The label of a panel's right axis: "ω, ω_pm [rad/s]" of its y2 columns (empty without).
-QString right_axis_label(const PlotSpec& spec);
+// The label of a panel's right axis for `unit`: "ω, ω_pm [rad/s]" of its y2 columns in that unit
+// (empty without).
+QString right_axis_label(const PlotSpec& spec, const std::string& unit);
 // The y label of a panel too short for its full label: "symbol [unit]" of its first column.
 QString short_axis_label(const PlotSpec& spec);
 // A hidden vertical cursor line across a time panel.

@@ -21,6 +21,7 @@ class QDragEnterEvent;
 class QDragMoveEvent;
 class QDropEvent;
 class QCPAbstractPlottable;
+class QCPAxis;
 class QCPAxisRect;
 class QCPAbstractLegendItem;
 class QCPItemStraightLine;
@@ -41,7 +42,8 @@ class PlotView : public QWidget {
  public:
   explicit PlotView(QWidget* parent = nullptr);
 
-  // Replaces every panel (and every series). A panel's y2 columns are drawn on its right axis.
+  // Replaces every panel (and every series). A panel's y2 columns are drawn on axes right of its
+  // data, one per unit.
   void setPanels(const std::vector<PlotSpec>& panels);
   std::size_t panelCount() const { return panels_.size(); }
   const PlotSpec& panelSpec(int panel) const {
@@ -190,7 +192,7 @@ class PlotView : public QWidget {
     double Sample::*x_minus = nullptr;  // x is x − x_minus (a deflection) when set
     double Sample::*y = nullptr;
     bool curve = false;
-    bool right = false;  // on the panel's right axis (a y2 column)
+    std::size_t axis = 0;  // the panel's value axis it is drawn on (0 left, k ≥ 1 a y2 unit's)
     // Bounds of all the data, kept as it is appended: autoscale over the whole run then reads
     // them instead of scanning every point each frame. Empty (lo > hi) without finite data.
     double x_lo = 1.0, x_hi = 0.0, y_lo = 1.0, y_hi = 0.0;
@@ -214,6 +216,7 @@ class PlotView : public QWidget {
     PlotSpec spec;
     QCPAxisRect* rect = nullptr;
     QCPLegend* legend = nullptr;
+    std::vector<QCPAxis*> values;  // [0] the left axis, [k] the k-th unit of its y2 columns
     QCPItemStraightLine* cursor = nullptr;
     std::array<QCPItemStraightLine*, 2> measure{};  // cursors A and B
     QCPItemStraightLine* trigger_t = nullptr;       // the trigger instant
