@@ -8,6 +8,11 @@ find_package(Ceres REQUIRED)  # Debian: libceres-dev; the rig identification (co
 file(GLOB VSA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(vsa_core STATIC ${VSA_CORE_SOURCES})
 add_library(vsa::core ALIAS vsa_core)
+# The simulation's inner loop is compiled on its own: in a unity batch GCC stops inlining
+# plant_derivative and the control step into Simulation::advance (the batch uses up its inlining
+# budget), and Figure 7 ran 40 % slower (BM_Fig7ClosedLoopFastSetting 28.9 ms against 20.7 ms).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/simulation.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(vsa_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsa_core PUBLIC vsa::control Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
                                PRIVATE PkgConfig::FFTW3 Ceres::ceres vsa_warnings)
