@@ -6,12 +6,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "vsa/core/identify.hpp"
+#include "vsa/core/keys.hpp"
+#include "vsa/core/scenario.hpp"
 
 namespace vsa::test {
 
@@ -38,32 +43,41 @@ inline void expect_recovered(const IdentifyResult& r, std::string_view key, doub
   EXPECT_GT(p.std_error, 0.0);
 }
 
-// The standardised errors (estimate − truth)/SE of one parameter over many records: with
-// standard errors of the right size their spread is about 1, and |z| > 3 in about 0.3 % of them.
+// The standardised errors (estimate − truth)/SE of every fitted parameter over many records, the
+// truth read from the true scenario by the parameter's key: with standard errors of the right
+// size their spread is about 1, and |z| > 3 in about 0.3 % of them.
 class ZScores {
  public:
-  void add(const IdentifyResult& r, std::string_view key, double truth) {
-    const FittedParameter& p = param(r, key);
-    z_.push_back((p.value - truth) / p.std_error);
-  }
-  // "J: z mean +0.26, spread 1.31, |z| > 3 in 1 of 24"
-  void print(std::string_view name) const {
-    double sum = 0.0, sum2 = 0.0;
-    int beyond = 0;
-    for (const double z : z_) {
-      sum += z;
-      sum2 += z * z;
-      beyond += std::abs(z) > 3.0 ? 1 : 0;
+  void add(const IdentifyResult& r, const Scenario& truth) {
+    for (const FittedParameter& p : r.parameters) {
+      const double t = key_value_json(scenario_key(p.key), truth).get<double>();
+      std::vector<double>& z = z_[p.key];
+      if (z.empty()) order_.push_back(p.key);
+      z.push_back((p.value - t) / p.std_error);
     }
-    const double n = static_cast<double>(z_.size());
-    const double mean = sum / n;
-    std::printf("%-14s z mean %+.2f, spread %.2f, |z| > 3 in %d of %zu\n",
-                std::string(name).c_str(), mean, std::sqrt(sum2 / n - mean * mean), beyond,
-                z_.size());
+  }
+  // A line per parameter, in the order fitted: "plant.J z mean +0.26, spread 1.31, |z| > 3 in 1
+  // of 24".
+  void print() const {
+    for (const std::string& key : order_) {
+      const std::vector<double>& z = z_.at(key);
+      double sum = 0.0, sum2 = 0.0;
+      int beyond = 0;
+      for (const double v : z) {
+        sum += v;
+        sum2 += v * v;
+        beyond += std::abs(v) > 3.0 ? 1 : 0;
+      }
+      const double n = static_cast<double>(z.size());
+      const double mean = sum / n;
+      std::printf("%-14s z mean %+.2f, spread %.2f, |z| > 3 in %d of %zu\n", key.c_str(), mean,
+                  std::sqrt(sum2 / n - mean * mean), beyond, z.size());
+    }
   }
 
  private:
-  std::vector<double> z_;
+  std::map<std::string, std::vector<double>> z_;
+  std::vector<std::string> order_;
 };
 
 }  // namespace vsa::test

@@ -124,7 +124,7 @@ TEST(Identify, DISABLED_StandardErrorsOverNoiseSeedsOfTheClosedLoopRecord) {
   const double q = 2.0 * std::numbers::pi / std::ldexp(1.0, kEncoderBits);
   for (const bool quantised : {false, true}) {
     std::printf("%s\n", quantised ? "quantised to 16 bits, plus noise" : "noise alone");
-    test::ZScores j, k_a, c_pm, t_c;
+    test::ZScores z;
     for (unsigned seed = 100; seed < 124; ++seed) {
       std::mt19937 rng(seed);
       std::normal_distribution<double> noise(0.0, kNoise_rad);
@@ -141,16 +141,9 @@ TEST(Identify, DISABLED_StandardErrorsOverNoiseSeedsOfTheClosedLoopRecord) {
       }
       r.base = study_variant(1);
       r.keys = {"plant.J", "plant.K_a", "plant.C_pm", "friction.T_c"};
-      const IdentifyResult fit = identify(r);
-      j.add(fit, "plant.J", truth.plant.J);
-      k_a.add(fit, "plant.K_a", truth.plant.K_a);
-      c_pm.add(fit, "plant.C_pm", truth.plant.C_pm);
-      t_c.add(fit, "friction.T_c", truth.friction.T_c);
+      z.add(identify(r), truth);
     }
-    j.print("plant.J");
-    k_a.print("plant.K_a");
-    c_pm.print("plant.C_pm");
-    t_c.print("friction.T_c");
+    z.print();
   }
 }
 

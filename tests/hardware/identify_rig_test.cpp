@@ -246,7 +246,7 @@ TEST(IdentifyOnRig, ClosedLoopFigure7RecordRecoversTheRigsPlantWithItsMotorDampi
 // (docs/model.md)?
 TEST(IdentifyOnRig, DISABLED_StandardErrorsOverTheRigsNoiseSeedsOfTheOpenLoopRecord) {
   const Scenario base = study_variant(0);
-  test::ZScores j, c, t_c;
+  test::ZScores z;
   for (unsigned seed = 1; seed <= 16; ++seed) {
     Scenario truth = rig_truth(base);
     truth.loop.seed = seed;  // the rig's noise (RigOptions::noise_rad) is drawn from it
@@ -259,14 +259,9 @@ TEST(IdentifyOnRig, DISABLED_StandardErrorsOverTheRigsNoiseSeedsOfTheOpenLoopRec
     q.base = base;
     q.keys = {"plant.J", "plant.C", "friction.T_c"};
     q.options.hold = InputHold::kZeroOrder;
-    const IdentifyResult r = identify(q);
-    j.add(r, "plant.J", truth.plant.J);
-    c.add(r, "plant.C", truth.plant.C);
-    t_c.add(r, "friction.T_c", truth.friction.T_c);
+    z.add(identify(q), truth);
   }
-  j.print("plant.J");
-  c.print("plant.C");
-  t_c.print("friction.T_c");
+  z.print();
 }
 
 // A bench log kept from a run of the test above on a loaded machine (ASan, two CPU hogs): the
