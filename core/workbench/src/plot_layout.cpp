@@ -38,11 +38,6 @@ std::string symbol_of(const std::string& column) {
   return c != nullptr ? std::string(c->symbol) : column;
 }
 
-bool holds(const PlotSpec& p, const std::string& column) {
-  return std::find(p.y.begin(), p.y.end(), column) != p.y.end() ||
-         std::find(p.y2.begin(), p.y2.end(), column) != p.y2.end();
-}
-
 std::string name_of(const PlotSpec& p, std::size_t index) {
   return "panel " + std::to_string(index + 1) + (p.title.empty() ? "" : " '" + p.title + "'");
 }
@@ -56,7 +51,7 @@ std::string drawable(const std::string& column) {
 
 std::string add_signal(PlotSpec& p, std::size_t index, const std::string& column) {
   if (std::string why = drawable(column); !why.empty()) return why;
-  if (holds(p, column)) return symbol_of(column) + " is already in " + name_of(p, index);
+  if (panel_draws(p, column)) return symbol_of(column) + " is already in " + name_of(p, index);
   if (column == p.x) return symbol_of(column) + " is the x axis of " + name_of(p, index);
   // The left axis takes the first unit; every other unit an axis of its own on the right.
   if (p.y.empty() || unit_of(p.y.front()) == unit_of(column)) {
@@ -80,6 +75,11 @@ void remove_signal(PlotSpec& p, const std::string& column) {
 }
 
 }  // namespace
+
+bool panel_draws(const PlotSpec& panel, std::string_view column) {
+  return std::find(panel.y.begin(), panel.y.end(), column) != panel.y.end() ||
+         std::find(panel.y2.begin(), panel.y2.end(), column) != panel.y2.end();
+}
 
 std::vector<std::string> right_axis_units(const PlotSpec& panel) {
   std::vector<std::string> units;
@@ -114,7 +114,8 @@ std::string apply_layout_edit(PanelLayout& layout, const LayoutEdit& e) {
       break;
     case Kind::kRemoveSignal: {
       PlotSpec& p = edited[e.panel];
-      if (!holds(p, e.column)) return symbol_of(e.column) + " is not in " + name_of(p, e.panel);
+      if (!panel_draws(p, e.column))
+        return symbol_of(e.column) + " is not in " + name_of(p, e.panel);
       remove_signal(p, e.column);
       if (p.y.empty()) {
         if (edited.size() == 1) return "the last panel keeps its last signal";
@@ -147,7 +148,7 @@ std::string apply_layout_edit(PanelLayout& layout, const LayoutEdit& e) {
     case Kind::kSetX: {
       PlotSpec& p = edited[e.panel];
       if (find_sample_column(e.column) == nullptr) return "unknown column '" + e.column + "'";
-      if (e.column != "t" && holds(p, e.column)) {
+      if (e.column != "t" && panel_draws(p, e.column)) {
         return symbol_of(e.column) + " is drawn in " + name_of(p, e.panel) +
                ": take it out first, or plot the panel against another column";
       }

@@ -5,9 +5,7 @@
 #include <QDropEvent>
 #include <QMenu>
 #include <QMimeData>
-#include <algorithm>
 #include <string>
-#include <string_view>
 
 #include "vsa/core/sample.hpp"
 #include "vsa/widgets/plots/plot_view.hpp"
@@ -21,11 +19,6 @@ using Kind = workbench::LayoutEdit::Kind;
 
 QString column_text(const SampleColumn& c) {
   return QStringLiteral("%1 [%2] — %3").arg(utf8(c.symbol), utf8(c.unit), utf8(c.doc));
-}
-
-bool in_panel(const PlotSpec& p, std::string_view column) {
-  return std::find(p.y.begin(), p.y.end(), column) != p.y.end() ||
-         std::find(p.y2.begin(), p.y2.end(), column) != p.y2.end();
 }
 
 std::string signal_of(const QMimeData* mime) {
@@ -119,7 +112,7 @@ void PlotView::showPanelMenu(const QPoint& plot_pos) {
       const std::string name(c.name);
       const QString id = utf8(c.name);
       const QString text = column_text(c);
-      if (in_panel(spec, c.name)) {
+      if (workbench::panel_draws(spec, c.name)) {
         connect(named(remove->addAction(text), QStringLiteral("layout.remove.") + id),
                 &QAction::triggered, this, [ask, p, name] {
                   ask({Kind::kRemoveSignal, p, 0, name});

@@ -6,6 +6,7 @@
 // the views forward the user's edit here and draw what comes back.
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vsa/core/scenario.hpp"
@@ -42,6 +43,8 @@ inline constexpr std::size_t kMaxPanels = 12;
 // A panel's value axes: 0 is the left one (its y columns); axis k ≥ 1, right of the data, draws
 // the y2 columns of the k-th unit among them (in the order the units first appear).
 std::vector<std::string> right_axis_units(const PlotSpec& panel);
+// Whether the panel draws `column` (on any of its value axes).
+bool panel_draws(const PlotSpec& panel, std::string_view column);
 // The value axis that draws `column`, or -1 when the panel does not draw it.
 int value_axis_of(const PlotSpec& panel, const std::string& column);
 
