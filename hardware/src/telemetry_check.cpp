@@ -83,24 +83,27 @@ std::optional<TelemetryViolation> check_telemetry(const TelemetryValues& now,
   return std::nullopt;
 }
 
+void RigClock::stamp(Result& r) const {
+  r.rig_time_us = rig_us_;
+  r.rig_time_s = static_cast<double>(rig_us_) * 1e-6;  // from the count, not a running sum of dt
+}
+
 RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   Result r;
   if (!have_) {
     have_ = true;
     last_us_ = rig_us;
     rig_us_ = rig_us;
-    rig_s_ = first_rig_s_ = static_cast<double>(rig_us_) * 1e-6;
-    first_offset_ = min_offset_ = host_s - rig_s_;
-    r.rig_time_s = rig_s_;
-    r.rig_time_us = rig_us_;
+    stamp(r);
+    first_rig_s_ = r.rig_time_s;
+    first_offset_ = min_offset_ = host_s - r.rig_time_s;
     return r;
   }
   // The stamp wraps at 2^32 µs (71 min): the step is the signed difference.
   const auto step_us = static_cast<std::int32_t>(rig_us - last_us_);
   if (step_us <= 0) {
     r.verdict = Verdict::kNotAdvancing;
-    r.rig_time_s = rig_s_;
-    r.rig_time_us = rig_us_;
+    stamp(r);
     r.text = step_us == 0
                  ? std::string("did not advance: a new frame with the same stamp (frozen clock)")
                  : fmt("stepped back: a new frame stamped %.6g ms before the "
@@ -111,8 +114,7 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   const double dt = step_us * 1e-6;
   if (dt > max_age_s_) {
     r.verdict = Verdict::kJumped;
-    r.rig_time_s = rig_s_;
-    r.rig_time_us = rig_us_;
+    stamp(r);
     r.text =
         fmt("jumped forward by %.6g ms in one frame (more than the host watchdog, "
             "%.6g ms)",
@@ -121,12 +123,10 @@ RigClock::Result RigClock::accept(double host_s, std::uint32_t rig_us) {
   }
   last_us_ = rig_us;
   rig_us_ += step_us;
-  rig_s_ = static_cast<double>(rig_us_) * 1e-6;  // not a running sum of dt: no rounding drift
-  r.rig_time_s = rig_s_;
-  r.rig_time_us = rig_us_;
+  stamp(r);
   r.dt_s = dt;
-  const double offset = host_s - rig_s_;
-  const double elapsed = rig_s_ - first_rig_s_;
+  const double offset = host_s - r.rig_time_s;
+  const double elapsed = r.rig_time_s - first_rig_s_;
   const double ahead = first_offset_ - offset - kDriftAllowance * elapsed;
   if (ahead > max_age_s_) {
     r.verdict = Verdict::kAhead;

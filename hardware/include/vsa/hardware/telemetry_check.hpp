@@ -86,11 +86,13 @@ class RigClock {
   void rebase() { have_ = false; }
 
  private:
+  // r's rig time (both units) from rig_us_.
+  void stamp(Result& r) const;
+
   double max_age_s_;
   bool have_ = false;
   std::uint32_t last_us_ = 0;
   std::int64_t rig_us_ = 0;    // unwrapped rig time of the last frame that advanced it, µs
-  double rig_s_ = 0.0;         // the same in s
   double first_rig_s_ = 0.0;   // rig time at the baseline's start
   double first_offset_ = 0.0;  // host − rig at the baseline's start
   double min_offset_ = 0.0;  // least host − rig seen (the link's latency), creeping by the drift
